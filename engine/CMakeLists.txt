@@ -1,0 +1,6 @@
+# One static library per module; the order follows the dependency order.
+add_subdirectory(core)
+add_subdirectory(ecs)
+add_subdirectory(fg)
+add_subdirectory(gpu)
+add_subdirectory(render)

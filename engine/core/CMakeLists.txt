@@ -1,0 +1,1 @@
+penumbra_module(core SOURCES assert.cpp log.cpp)

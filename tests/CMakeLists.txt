@@ -1,0 +1,7 @@
+include(GoogleTest)
+# Test labels: unit (no Vulkan), gpu (lavapipe under validation), window (Xvfb).
+add_subdirectory(core)
+add_subdirectory(ecs)
+add_subdirectory(fg)
+add_subdirectory(gpu)
+add_subdirectory(render)

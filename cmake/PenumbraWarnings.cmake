@@ -2,6 +2,8 @@
 function(penumbra_warnings target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion
+    # Vulkan structs are initialized as `VkFoo foo{VK_STRUCTURE_TYPE_FOO};`, zeroing the rest on purpose.
+    -Wno-missing-field-initializers
     -Werror)
 endfunction()
 

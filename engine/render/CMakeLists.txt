@@ -1,1 +1,5 @@
-# placeholder: filled in by the module's owner
+penumbra_module(render
+  SOURCES mesh_shapes.cpp view_math.cpp builtin_scene.cpp systems.cpp renderer.cpp frame_passes.cpp shadow_probe.cpp frame_loop.cpp
+  DEPS penumbra::ecs penumbra::fg_vulkan glm::glm)
+target_include_directories(penumbra_render PUBLIC ${PROJECT_SOURCE_DIR}/shaders)
+add_dependencies(penumbra_render penumbra_shaders)

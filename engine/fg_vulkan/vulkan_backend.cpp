@@ -1,0 +1,260 @@
+#include "fg_vulkan/vulkan_backend.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/log.h"
+#include "fg_vulkan/vulkan_mapping.h"
+#include "gpu/barrier.h"
+#include "gpu/debug_label.h"
+#include "gpu/vk_check.h"
+
+namespace penumbra::fg_vulkan {
+namespace {
+
+double now_ms() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void set_latest(std::vector<std::pair<std::string, double>>& table, const std::string& name, double value) {
+  for (auto& [key, v] : table) {
+    if (key == name) {
+      v = value;
+      return;
+    }
+  }
+  table.emplace_back(name, value);
+}
+
+const double* find_latest(const std::vector<std::pair<std::string, double>>& table, const std::string& name) {
+  for (const auto& [key, v] : table)
+    if (key == name) return &v;
+  return nullptr;
+}
+
+}  // namespace
+
+VulkanBackend::VulkanBackend(Device& device, BackendOptions options) : device_(device), options_(options) {
+  PENUMBRA_ASSERT(options_.frames_in_flight >= 1, "VulkanBackend: frames_in_flight must be at least 1");
+  timeline_ = create_timeline(device_);
+  slots_.resize(options_.frames_in_flight);
+  for (FrameSlot& slot : slots_) {
+    slot.cmd = allocate_command_buffer(device_);
+    slot.isolation_fence = create_fence(device_);
+    slot.timer = create_gpu_timer(device_, options_.max_passes);
+  }
+}
+
+VulkanBackend::~VulkanBackend() {
+  wait_all();
+  release_finished_destroys();  // everything has finished, so this releases them all
+  for (auto& image : images_) penumbra::destroy_image(device_, *image);
+  for (auto& buffer : buffers_) penumbra::destroy_buffer(device_, *buffer);
+  for (FrameSlot& slot : slots_) {
+    destroy_gpu_timer(device_, slot.timer);
+    vkDestroyFence(device_.device, slot.isolation_fence, nullptr);
+    free_command_buffer(device_, slot.cmd);
+  }
+  destroy_timeline(device_, timeline_);
+}
+
+uint32_t VulkanBackend::acquire_frame_slot(uint64_t frame) {
+  const auto slot = static_cast<uint32_t>(frame % options_.frames_in_flight);
+  wait_timeline(device_, timeline_, slots_[slot].done_value);
+  return slot;
+}
+
+void VulkanBackend::set_frame_semaphores(std::vector<SemaphoreSubmit> waits, std::vector<SemaphoreSubmit> signals) {
+  waits_ = std::move(waits);
+  signals_ = std::move(signals);
+}
+
+void VulkanBackend::wait_all() { wait_timeline(device_, timeline_, timeline_.value); }
+
+std::vector<std::string> VulkanBackend::host_timed_passes() const {
+  std::vector<std::string> names;
+  for (const auto& [name, clock] : calibration_.clocks)
+    if (clock == TimingClock::HostWaitPerPass) names.push_back(name);
+  return names;
+}
+
+uint64_t VulkanBackend::create_image(const fg::ImageDesc& desc, fg::UseMask usage, std::string_view debug_name) {
+  ImageCreateInfo info;
+  info.format = to_vk_format(desc.format);
+  info.extent = {desc.width, desc.height};
+  info.layers = desc.layers;
+  info.mip_levels = desc.mip_levels;
+  info.usage = to_vk_image_usage(usage);
+  auto image = std::make_unique<Image>(penumbra::create_image(device_, info));
+  const std::string name(debug_name);
+  name_object(device_, image->image, name.c_str());
+  images_.push_back(std::move(image));
+  return physical_handle(*images_.back());
+}
+
+uint64_t VulkanBackend::create_buffer(const fg::BufferDesc& desc, fg::UseMask usage, std::string_view debug_name) {
+  auto buffer = std::make_unique<Buffer>(penumbra::create_buffer(device_, desc.size, to_vk_buffer_usage(usage), false));
+  const std::string name(debug_name);
+  name_object(device_, buffer->buffer, name.c_str());
+  buffers_.push_back(std::move(buffer));
+  return physical_handle(*buffers_.back());
+}
+
+// The pool calls these after the frame that last used the object was
+// submitted; destruction waits until the timeline passes that submission.
+void VulkanBackend::destroy_image(uint64_t physical) {
+  auto it = std::find_if(images_.begin(), images_.end(), [&](auto& i) { return physical_handle(*i) == physical; });
+  PENUMBRA_ASSERT(it != images_.end(), "VulkanBackend::destroy_image: not a transient of this backend");
+  pending_destroys_.push_back({timeline_.value, std::move(*it), nullptr});
+  images_.erase(it);
+}
+
+void VulkanBackend::destroy_buffer(uint64_t physical) {
+  auto it = std::find_if(buffers_.begin(), buffers_.end(), [&](auto& b) { return physical_handle(*b) == physical; });
+  PENUMBRA_ASSERT(it != buffers_.end(), "VulkanBackend::destroy_buffer: not a transient of this backend");
+  pending_destroys_.push_back({timeline_.value, nullptr, std::move(*it)});
+  buffers_.erase(it);
+}
+
+void VulkanBackend::release_finished_destroys() {
+  const uint64_t completed = timeline_completed_value(device_, timeline_);
+  std::erase_if(pending_destroys_, [&](PendingDestroy& pending) {
+    if (pending.after_value > completed) return false;
+    if (pending.image) penumbra::destroy_image(device_, *pending.image);
+    if (pending.buffer) penumbra::destroy_buffer(device_, *pending.buffer);
+    return true;
+  });
+}
+
+void VulkanBackend::begin_frame(uint64_t frame_index) {
+  frame_ = frame_index;
+  slot_ = acquire_frame_slot(frame_index);
+  FrameSlot& slot = slots_[slot_];
+  resolve_slot(slot);  // the frame that used this slot before is done: keep its GPU times
+  release_finished_destroys();
+  slot.frame = frame_index;
+  slot.pass_names.assign(options_.max_passes, std::string());
+  slot.host_ms.assign(options_.max_passes, -1.0);
+  waits_consumed_ = false;
+  VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
+  begin_commands(slot.cmd);
+  slot.timer.reset(slot.cmd);
+}
+
+bool VulkanBackend::calibrating() const {
+  return options_.timing == TimingMode::Auto && !calibrated_ && frame_ == 1;
+}
+
+bool VulkanBackend::isolates(const fg::CompiledPass& pass) const {
+  if (options_.timing == TimingMode::HostWaitPerPass || calibrating()) return true;
+  return options_.timing == TimingMode::Auto && calibrated_ &&
+         calibration_.clock_for(pass.name) == TimingClock::HostWaitPerPass;
+}
+
+// Ends the current command buffer, submits it alone and waits, then begins
+// recording again. Returns the host milliseconds from submit to completion.
+void VulkanBackend::submit_isolated(bool timed, uint32_t pass_index) {
+  FrameSlot& slot = slots_[slot_];
+  VK_CHECK(vkEndCommandBuffer(slot.cmd));
+  const double start = now_ms();
+  submit(device_, slot.cmd, waits_consumed_ ? std::span<const SemaphoreSubmit>() : std::span(waits_), {},
+         slot.isolation_fence);
+  waits_consumed_ = true;
+  VK_CHECK(vkWaitForFences(device_.device, 1, &slot.isolation_fence, VK_TRUE, UINT64_MAX));
+  if (timed) slot.host_ms[pass_index] = now_ms() - start;
+  VK_CHECK(vkResetFences(device_.device, 1, &slot.isolation_fence));
+  VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
+  begin_commands(slot.cmd);
+}
+
+void VulkanBackend::record_batch(std::span<const fg::Barrier> batch) {
+  std::vector<VkImageMemoryBarrier2> images;
+  std::vector<VkBufferMemoryBarrier2> buffers;
+  for (const fg::Barrier& barrier : batch) {
+    PENUMBRA_ASSERT(barrier.physical != 0, "barrier for '" + barrier.name + "' has no physical resource");
+    if (barrier.is_image) {
+      const Image& image = image_of(barrier.physical);
+      images.push_back(to_vk_image_barrier(barrier, image.image, image.aspect));
+    } else {
+      buffers.push_back(to_vk_buffer_barrier(barrier, buffer_of(barrier.physical).buffer));
+    }
+  }
+  pipeline_barrier(command_buffer(), images, buffers);
+}
+
+void VulkanBackend::barriers(const fg::CompiledPass& pass, std::span<const fg::Barrier> batch) {
+  // An isolated pass starts from an empty queue so its submission times it alone.
+  if (isolates(pass)) submit_isolated(false, pass.index);
+  record_batch(batch);
+}
+
+void VulkanBackend::begin_pass(const fg::CompiledPass& pass) {
+  FrameSlot& slot = slots_[slot_];
+  PENUMBRA_ASSERT(pass.index < options_.max_passes,
+                  "frame has more passes than BackendOptions::max_passes (" + std::to_string(options_.max_passes) + ")");
+  slot.pass_names[pass.index] = pass.name;
+  begin_label(device_, slot.cmd, pass.name.c_str());
+  slot.timer.begin(slot.cmd, pass.index);
+}
+
+void VulkanBackend::end_pass(const fg::CompiledPass& pass) {
+  FrameSlot& slot = slots_[slot_];
+  slot.timer.end(slot.cmd, pass.index);
+  end_label(device_, slot.cmd);
+  if (isolates(pass)) submit_isolated(true, pass.index);
+}
+
+void VulkanBackend::final_barriers(std::span<const fg::Barrier> batch) { record_batch(batch); }
+
+void VulkanBackend::end_frame() {
+  FrameSlot& slot = slots_[slot_];
+  VK_CHECK(vkEndCommandBuffer(slot.cmd));
+  slot.done_value = submit_signal_timeline(device_, slot.cmd, timeline_,
+                                           waits_consumed_ ? std::span<const SemaphoreSubmit>() : std::span(waits_),
+                                           signals_);
+  slot.recorded = true;
+  waits_.clear();
+  signals_.clear();
+  const bool was_calibrating = calibrating();
+  if (options_.frames_in_flight == 1 || was_calibrating) {
+    wait_timeline(device_, timeline_, slot.done_value);
+    resolve_slot(slot);
+  }
+  if (!was_calibrating) return;
+  for (uint32_t i = 0; i < options_.max_passes; ++i) {
+    if (slot.pass_names[i].empty() || slot.host_ms[i] < 0.0) continue;
+    const double* gpu = find_latest(latest_gpu_ms_, slot.pass_names[i]);
+    calibration_.observe(slot.pass_names[i], gpu ? *gpu : 0.0, slot.host_ms[i]);
+  }
+  calibrated_ = true;
+  for (const std::string& name : host_timed_passes())
+    PENUMBRA_INFO("timestamps of pass '%s' are implausible on this driver: its GPU time now comes from the host clock "
+                  "(cpu-fallback)", name.c_str());
+}
+
+void VulkanBackend::resolve_slot(FrameSlot& slot) {
+  if (!slot.recorded) return;
+  slot.recorded = false;
+  const std::vector<PassTime>& times = slot.timer.resolve(device_);
+  for (uint32_t i = 0; i < options_.max_passes && i < slot.pass_names.size(); ++i) {
+    if (slot.pass_names[i].empty()) continue;
+    if (times[i].available) set_latest(latest_gpu_ms_, slot.pass_names[i], times[i].ms);
+    if (slot.host_ms[i] >= 0.0) set_latest(latest_host_ms_, slot.pass_names[i], slot.host_ms[i]);
+  }
+}
+
+void VulkanBackend::collect_timings(std::span<fg::PassTiming> timings) {
+  const FrameSlot& slot = slots_[slot_];
+  for (uint32_t i = 0; i < timings.size(); ++i) {
+    fg::PassTiming& timing = timings[i];
+    if (i < slot.host_ms.size() && slot.host_ms[i] >= 0.0) {
+      timing.gpu_ms = slot.host_ms[i];  // this frame's own, exact
+      timing.gpu_clock = fg::GpuClock::CpuFallback;
+    } else if (const double* gpu = find_latest(latest_gpu_ms_, timing.name)) {
+      timing.gpu_ms = *gpu;  // this frame's with one frame in flight, else the latest finished frame's
+      timing.gpu_clock = fg::GpuClock::GpuTimestamp;
+    }
+  }
+}
+
+}  // namespace penumbra::fg_vulkan

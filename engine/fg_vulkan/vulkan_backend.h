@@ -1,0 +1,133 @@
+#pragma once
+// The frame graph's Vulkan backend: realizes transients as gpu Images and
+// Buffers, records each pass's barrier batch with one vkCmdPipelineBarrier2,
+// wraps passes in debug labels and timestamps, and submits the frame on a
+// timeline semaphore with `frames_in_flight` frames in flight.
+//
+// Physical handles are pointers to gpu::Image / gpu::Buffer structs cast to
+// uint64_t (physical_handle()); imported resources pass their own struct the
+// same way, so a pass reads `image_of(ctx.image(h).handle).view`.
+//
+// Per-pass GPU times. Timestamps are the normal clock, but some drivers'
+// cannot be trusted (lavapipe: compute timestamps read ~0 once anything has
+// been drawn). With TimingMode::Auto the second frame is a calibration frame:
+// every pass is submitted and waited for alone, timed on the host clock and
+// by timestamps; a pass whose timestamps are implausible (gpu_timer.h) is from
+// then on isolated in its own submission and timed on the host clock
+// (fg::GpuClock::CpuFallback). Each figure says which clock it came from.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fg/backend.h"
+#include "gpu/buffer.h"
+#include "gpu/commands.h"
+#include "gpu/device.h"
+#include "gpu/gpu_timer.h"
+#include "gpu/image.h"
+
+namespace penumbra::fg_vulkan {
+
+enum class TimingMode {
+  Auto,             // calibrate on the second frame, then timestamps where they are plausible
+  Timestamps,       // always timestamps
+  HostWaitPerPass,  // always isolate and host-time every pass (profiling)
+};
+
+struct BackendOptions {
+  uint32_t frames_in_flight = 2;
+  uint32_t max_passes = 64;
+  TimingMode timing = TimingMode::Auto;
+};
+
+inline uint64_t physical_handle(const Image& image) { return reinterpret_cast<uint64_t>(&image); }
+inline uint64_t physical_handle(const Buffer& buffer) { return reinterpret_cast<uint64_t>(&buffer); }
+inline const Image& image_of(uint64_t physical) { return *reinterpret_cast<const Image*>(physical); }
+inline const Buffer& buffer_of(uint64_t physical) { return *reinterpret_cast<const Buffer*>(physical); }
+
+class VulkanBackend final : public fg::Backend {
+ public:
+  VulkanBackend(Device& device, BackendOptions options = {});
+  ~VulkanBackend() override;
+  VulkanBackend(const VulkanBackend&) = delete;
+  VulkanBackend& operator=(const VulkanBackend&) = delete;
+
+  // Waits until the GPU is done with the slot frame `frame` will use and
+  // returns that slot, so per-frame data (uniform buffers) can be written
+  // before the graph executes. begin_frame() calls it too.
+  uint32_t acquire_frame_slot(uint64_t frame);
+  uint32_t frames_in_flight() const { return options_.frames_in_flight; }
+  // Semaphores the next submitted frame waits for and signals (swapchain
+  // acquire and present), consumed by end_frame().
+  void set_frame_semaphores(std::vector<SemaphoreSubmit> waits, std::vector<SemaphoreSubmit> signals);
+  // Host wait for every submitted frame (before readback or shutdown).
+  void wait_all();
+
+  Device& device() const { return device_; }
+  VkCommandBuffer command_buffer() const { return slots_[slot_].cmd; }
+  TimingMode timing_mode() const { return options_.timing; }
+  // Passes whose GPU times come from the host clock after calibration.
+  std::vector<std::string> host_timed_passes() const;
+
+  // fg::Backend
+  uint64_t create_image(const fg::ImageDesc& desc, fg::UseMask usage, std::string_view debug_name) override;
+  uint64_t create_buffer(const fg::BufferDesc& desc, fg::UseMask usage, std::string_view debug_name) override;
+  void destroy_image(uint64_t physical) override;
+  void destroy_buffer(uint64_t physical) override;
+  void begin_frame(uint64_t frame_index) override;
+  void barriers(const fg::CompiledPass& pass, std::span<const fg::Barrier> batch) override;
+  void begin_pass(const fg::CompiledPass& pass) override;
+  void end_pass(const fg::CompiledPass& pass) override;
+  void final_barriers(std::span<const fg::Barrier> batch) override;
+  void end_frame() override;
+  void collect_timings(std::span<fg::PassTiming> timings) override;
+
+ private:
+  struct FrameSlot {
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence isolation_fence = VK_NULL_HANDLE;  // for isolated (host-timed) submissions
+    GpuTimer timer;
+    uint64_t done_value = 0;  // timeline value its last submission signals
+    uint64_t frame = 0;
+    bool recorded = false;
+    std::vector<std::string> pass_names;  // by pass index, for lagged timestamp results
+    std::vector<double> host_ms;          // by pass index, isolated passes only (< 0: not isolated)
+  };
+  struct PendingDestroy {
+    uint64_t after_value;  // timeline value after which the GPU no longer uses it
+    std::unique_ptr<Image> image;
+    std::unique_ptr<Buffer> buffer;
+  };
+
+  bool isolates(const fg::CompiledPass& pass) const;
+  bool calibrating() const;
+  void submit_isolated(bool timed, uint32_t pass_index);
+  void record_batch(std::span<const fg::Barrier> batch);
+  void resolve_slot(FrameSlot& slot);
+  void release_finished_destroys();
+
+  Device& device_;
+  BackendOptions options_;
+  std::vector<FrameSlot> slots_;
+  uint32_t slot_ = 0;
+  uint64_t frame_ = 0;
+  Timeline timeline_;
+  std::vector<SemaphoreSubmit> waits_, signals_;
+  bool waits_consumed_ = false;
+  std::vector<std::unique_ptr<Image>> images_;
+  std::vector<std::unique_ptr<Buffer>> buffers_;
+  std::vector<PendingDestroy> pending_destroys_;
+  TimingCalibration calibration_;
+  bool calibrated_ = false;
+  double pass_host_start_ = 0.0;
+  // The latest resolved GPU times by pass name (frames in flight > 1 read
+  // them one or more frames late).
+  std::vector<std::pair<std::string, double>> latest_gpu_ms_;
+  std::vector<std::pair<std::string, double>> latest_host_ms_;
+};
+
+}  // namespace penumbra::fg_vulkan

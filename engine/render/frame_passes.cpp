@@ -1,0 +1,241 @@
+// Renderer::add_passes: the first frame's passes in the frame graph. Each
+// pass declares exactly what it touches; the graph derives the barriers and
+// culls the shadow map when shading does not sample it.
+#include <cstring>
+
+#include "fg_vulkan/vulkan_backend.h"
+#include "gpu/descriptors.h"
+#include "render/renderer.h"
+
+namespace penumbra::render {
+namespace {
+
+using fg::ImageHandle;
+using fg::BufferHandle;
+using fg::PassBuilder;
+using fg::PassContext;
+using fg::Stage;
+using fg::Use;
+using fg_vulkan::buffer_of;
+using fg_vulkan::image_of;
+using fg_vulkan::physical_handle;
+using fg_vulkan::VulkanBackend;
+
+// The geometry and per-frame uniforms every drawing pass reads.
+struct SceneInputs {
+  BufferHandle vertices, indices, uniforms;
+};
+
+SceneInputs read_scene(PassBuilder& builder, const SceneInputs& in, Stage uniform_stages) {
+  return {builder.read(in.vertices, Use::VertexBuffer), builder.read(in.indices, Use::IndexBuffer),
+          builder.read(in.uniforms, Use::UniformBuffer, uniform_stages)};
+}
+
+void set_viewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
+  const VkViewport viewport{0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, {width, height}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+VkRenderingAttachmentInfo depth_attachment(const Image& image, bool clear) {
+  VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  info.imageView = image.view;
+  info.imageLayout = clear ? VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
+  info.loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  // A read-only depth attachment stores nothing (STORE_OP_NONE), so the pass
+  // really is a reader and the graph's "read" declaration is true.
+  info.storeOp = clear ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_NONE;
+  info.clearValue.depthStencil = {1.0f, 0};
+  return info;
+}
+
+void begin_rendering(VkCommandBuffer cmd, uint32_t width, uint32_t height, const VkRenderingAttachmentInfo* color,
+                     const VkRenderingAttachmentInfo* depth) {
+  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  info.renderArea = {{0, 0}, {width, height}};
+  info.layerCount = 1;
+  info.colorAttachmentCount = color ? 1 : 0;
+  info.pColorAttachments = color;
+  info.pDepthAttachment = depth;
+  vkCmdBeginRendering(cmd, &info);
+  set_viewport(cmd, width, height);
+}
+
+}  // namespace
+
+void Renderer::draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, const Buffer& uniforms,
+                           float view_index) const {
+  (void)uniforms;
+  const VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.buffer, &offset);
+  vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+  for (const DrawItem& draw : packet.draws) {
+    const MeshRange& mesh = meshes_.at(draw.mesh);
+    shader::DrawPushConstants push{draw.model, draw.base_color, glm::vec4(view_index, 0.0f, 0.0f, 0.0f)};
+    vkCmdPushConstants(cmd, pipelines_.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(push), &push);
+    vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);
+  }
+}
+
+void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output) {
+  PENUMBRA_ASSERT((output.swapchain_image != nullptr) != output.readback,
+                  "FrameOutput: set exactly one of swapchain_image and readback");
+  std::memcpy(uniforms_.at(slot).mapped, &packet.uniforms, sizeof(packet.uniforms));
+  DescriptorArena* arena = nullptr;
+  if (!arenas_.empty()) {
+    arena = &arenas_.at(slot);
+    reset_descriptor_arena(device_, *arena);  // the slot's previous frame has finished
+  }
+
+  // Persistent inputs: uploaded once (vertex/index) or written by the host
+  // before submission (uniforms), so they start in a read state.
+  const fg::ResourceState vertex_state = fg::ResourceState::of(Use::VertexBuffer);
+  const fg::ResourceState index_state = fg::ResourceState::of(Use::IndexBuffer);
+  SceneInputs scene{
+      graph.import_buffer("mesh_vertices", {vertices_.size}, physical_handle(vertices_), vertex_state, vertex_state),
+      graph.import_buffer("mesh_indices", {indices_.size}, physical_handle(indices_), index_state, index_state),
+      graph.import_buffer("frame_uniforms", {sizeof(shader::FrameUniforms)}, physical_handle(uniforms_.at(slot)),
+                          fg::ResourceState::undefined())};
+  const Buffer* uniforms = &uniforms_.at(slot);
+  const uint32_t width = output.width, height = output.height;
+
+  struct DepthPass { SceneInputs scene; ImageHandle depth; };
+  const DepthPass& depth_pass = graph.add_pass<DepthPass>(
+      "depth_prepass",
+      [&](PassBuilder& b, DepthPass& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex);
+        d.depth = b.write(b.create_image("depth", {width, height, 1, fg::Format::D32F}), Use::DepthAttachmentWrite);
+      },
+      [this, &packet, uniforms, width, height, arena](const DepthPass& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.depth).handle), true);
+        begin_rendering(cmd, width, height, nullptr, &depth);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.depth);
+        const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
+                         std::span(&ubo, 1), arena);
+        draw_meshes(cmd, packet, *uniforms, 0.0f);
+        vkCmdEndRendering(cmd);
+      });
+
+  // The shadow map exists in the graph whether or not the light casts a
+  // shadow; when nothing samples it, the graph culls the pass (and says so).
+  struct ShadowPass { SceneInputs scene; ImageHandle shadow; };
+  const uint32_t shadow_res = packet.shadow_resolution;
+  const bool draw_nothing = debug.shadow_pass_writes_nothing;
+  const ShadowPass& shadow_pass = graph.add_pass<ShadowPass>(
+      "shadow_map",
+      [&](PassBuilder& b, ShadowPass& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex);
+        d.shadow = b.write(b.create_image("shadow_map", {shadow_res, shadow_res, 1, fg::Format::D32F}),
+                           Use::DepthAttachmentWrite);
+      },
+      [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.shadow).handle), true);
+        begin_rendering(cmd, shadow_res, shadow_res, nullptr, &depth);
+        if (!draw_nothing) {
+          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
+          vkCmdSetDepthBias(cmd, 1.25f, 0.0f, 1.75f);  // constant and slope bias against acne
+          const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
+          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
+                           std::span(&ubo, 1), arena);
+          draw_meshes(cmd, packet, *uniforms, 1.0f);
+        }
+        vkCmdEndRendering(cmd);
+      });
+
+  struct ShadePass { SceneInputs scene; ImageHandle depth, shadow, color; bool shadows; };
+  const bool shadows = packet.shadows;
+  const ShadePass& shade_pass = graph.add_pass<ShadePass>(
+      "shade",
+      [&](PassBuilder& b, ShadePass& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex | Stage::Fragment);
+        d.depth = b.read(depth_pass.depth, Use::DepthAttachmentRead);
+        d.shadows = shadows;
+        if (shadows) d.shadow = b.read(shadow_pass.shadow, Use::SampledRead, Stage::Fragment);
+        d.color = b.write(b.create_image("color", {width, height, 1, fg::Format::RGBA8Unorm}), Use::ColorAttachment);
+      },
+      [this, &packet, uniforms, width, height, arena](const ShadePass& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        color.imageView = image_of(ctx.image(d.color).handle).view;
+        color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        color.clearValue.color = {{0.55f, 0.68f, 0.85f, 1.0f}};  // sky
+        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.depth).handle), false);
+        begin_rendering(cmd, width, height, &color, &depth);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          d.shadows ? pipelines_.shade_shadowed : pipelines_.shade_unshadowed);
+        std::vector<DescriptorWrite> writes = {
+            buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms)};
+        if (d.shadows)
+          writes.push_back(image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                            image_of(ctx.image(d.shadow).handle).view,
+                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, shadow_sampler_));
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_, writes,
+                         arena);
+        draw_meshes(cmd, packet, *uniforms, 0.0f);
+        vkCmdEndRendering(cmd);
+      });
+
+  if (output.swapchain_image) {
+    const Image& target = *output.swapchain_image;
+    ImageHandle swapchain = graph.import_image(
+        "swapchain", {target.extent.width, target.extent.height, 1, fg::Format::BGRA8Unorm}, physical_handle(target),
+        // Acquired this frame: contents undefined, the acquire semaphore is waited at the transfer stage.
+        fg::ResourceState::undefined(Stage::Transfer));
+    struct Blit { ImageHandle color, target; };
+    const Blit& blit = graph.add_pass<Blit>(
+        "present_blit",
+        [&](PassBuilder& b, Blit& d) {
+          d.color = b.read(shade_pass.color, Use::TransferSrc);
+          d.target = b.write(swapchain, Use::TransferDst);
+        },
+        [width, height](const Blit& d, PassContext& ctx) {
+          VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+          const Image& dst = image_of(ctx.image(d.target).handle);
+          VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
+          region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+          region.srcOffsets[1] = {static_cast<int32_t>(width), static_cast<int32_t>(height), 1};
+          region.dstOffsets[1] = {static_cast<int32_t>(dst.extent.width), static_cast<int32_t>(dst.extent.height), 1};
+          VkBlitImageInfo2 info{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
+          info.srcImage = image_of(ctx.image(d.color).handle).image;
+          info.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+          info.dstImage = dst.image;
+          info.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+          info.regionCount = 1;
+          info.pRegions = &region;
+          info.filter = VK_FILTER_LINEAR;
+          vkCmdBlitImage2(cmd, &info);
+        });
+    graph.present(blit.target);
+    return;
+  }
+
+  const VkDeviceSize bytes = VkDeviceSize{width} * height * 4;
+  ensure_readback(slot, bytes);
+  BufferHandle host = graph.import_buffer("readback", {bytes}, physical_handle(readbacks_.at(slot)),
+                                          fg::ResourceState::undefined());
+  struct Readback { ImageHandle color; BufferHandle host; };
+  const Readback& readback = graph.add_pass<Readback>(
+      "readback",
+      [&](PassBuilder& b, Readback& d) {
+        d.color = b.read(shade_pass.color, Use::TransferSrc);
+        d.host = b.write(host, Use::TransferDst);
+      },
+      [width, height](const Readback& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {width, height, 1};
+        vkCmdCopyImageToBuffer(cmd, image_of(ctx.image(d.color).handle).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               buffer_of(ctx.buffer(d.host).handle).buffer, 1, &region);
+      });
+  graph.read_back(readback.host);
+}
+
+}  // namespace penumbra::render

@@ -1,0 +1,159 @@
+#include "render/renderer.h"
+
+#include <array>
+#include <cstring>
+
+#include "gpu/debug_label.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader.h"
+#include "gpu/vk_check.h"
+
+namespace penumbra::render {
+namespace {
+
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+
+std::vector<VkVertexInputAttributeDescription> vertex_attributes(bool with_normal) {
+  std::vector<VkVertexInputAttributeDescription> attributes = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)}};
+  if (with_normal) attributes.push_back({1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)});
+  return attributes;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::vector<MeshData>& meshes,
+                                                   uint32_t frames_in_flight) {
+  std::unique_ptr<Renderer> renderer(new Renderer(device));
+  if (Status status = renderer->create_pipelines(); !status) return status.error();
+  renderer->upload_meshes(meshes);
+  for (uint32_t i = 0; i < frames_in_flight; ++i) {
+    renderer->uniforms_.push_back(
+        create_buffer(device, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true));
+    name_object(device, renderer->uniforms_.back().buffer, "frame_uniforms");
+    if (!device.extensions.push_descriptor) renderer->arenas_.push_back(create_descriptor_arena(device, 16));
+  }
+  renderer->readbacks_.resize(frames_in_flight);
+  return renderer;
+}
+
+Renderer::~Renderer() {
+  vkDeviceWaitIdle(device_.device);
+  for (VkPipeline p : {pipelines_.depth, pipelines_.shadow, pipelines_.shade_shadowed, pipelines_.shade_unshadowed})
+    vkDestroyPipeline(device_.device, p, nullptr);
+  vkDestroyPipelineLayout(device_.device, pipelines_.layout, nullptr);
+  vkDestroySampler(device_.device, shadow_sampler_, nullptr);
+  destroy_descriptor_layout(device_, descriptors_);
+  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
+  for (Buffer& b : uniforms_) destroy_buffer(device_, b);
+  for (Buffer& b : readbacks_)
+    if (b.buffer) destroy_buffer(device_, b);
+  destroy_buffer(device_, vertices_);
+  destroy_buffer(device_, indices_);
+}
+
+Status Renderer::create_pipelines() {
+  const std::array<DescriptorBinding, 2> bindings = {{
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 1},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},
+  }};
+  descriptors_ = create_descriptor_layout(device_, bindings);
+  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                 sizeof(shader::DrawPushConstants)};
+  pipelines_.layout = create_pipeline_layout(device_, std::span(&descriptors_.layout, 1), std::span(&push, 1));
+
+  // Comparison sampler for the hard shadow test; nearest, the shader filters (3x3 PCF).
+  VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  sampler.magFilter = sampler.minFilter = VK_FILTER_NEAREST;
+  sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  sampler.compareEnable = VK_TRUE;
+  sampler.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  sampler.maxLod = 0.0f;
+  VK_CHECK(vkCreateSampler(device_.device, &sampler, nullptr, &shadow_sampler_));
+
+  auto depth_vert = load_shader(device_, "depth.vert");
+  auto shade_vert = load_shader(device_, "shade.vert");
+  auto shadowed = load_shader(device_, "shade_shadowed.frag");
+  auto unshadowed = load_shader(device_, "shade_unshadowed.frag");
+  for (auto* s : {&depth_vert, &shade_vert, &shadowed, &unshadowed})
+    if (!s->ok()) return s->error();
+
+  GraphicsPipelineInfo depth;
+  depth.vertex = depth_vert.value();
+  depth.vertex_bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  depth.vertex_attributes = vertex_attributes(false);
+  // No culling: the built-in shapes are closed, and a depth-only pass without
+  // culling cannot lose a face to a winding mistake.
+  depth.cull_mode = VK_CULL_MODE_NONE;
+  depth.depth_test = depth.depth_write = true;
+  depth.depth_format = kDepthFormat;
+  pipelines_.depth = create_graphics_pipeline(device_, pipelines_.layout, depth);
+  name_object(device_, pipelines_.depth, "depth_prepass");
+
+  GraphicsPipelineInfo shadow = depth;
+  shadow.depth_bias = true;
+  pipelines_.shadow = create_graphics_pipeline(device_, pipelines_.layout, shadow);
+  name_object(device_, pipelines_.shadow, "shadow_map");
+
+  GraphicsPipelineInfo shade;
+  shade.vertex = shade_vert.value();
+  shade.vertex_bindings = depth.vertex_bindings;
+  shade.vertex_attributes = vertex_attributes(true);
+  shade.cull_mode = VK_CULL_MODE_NONE;
+  shade.depth_test = true;
+  shade.depth_write = false;  // the prepass wrote depth; shading only tests against it
+  shade.color_formats = {kColorFormat};
+  shade.depth_format = kDepthFormat;
+  shade.fragment = shadowed.value();
+  pipelines_.shade_shadowed = create_graphics_pipeline(device_, pipelines_.layout, shade);
+  shade.fragment = unshadowed.value();
+  pipelines_.shade_unshadowed = create_graphics_pipeline(device_, pipelines_.layout, shade);
+
+  for (auto* s : {&depth_vert, &shade_vert, &shadowed, &unshadowed})
+    vkDestroyShaderModule(device_.device, s->value(), nullptr);
+  return Ok{};
+}
+
+void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  for (const MeshData& mesh : meshes) {
+    meshes_.push_back({static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(mesh.indices.size()),
+                       static_cast<int32_t>(vertices.size())});
+    vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+  }
+  const VkDeviceSize vertex_bytes = vertices.size() * sizeof(Vertex);
+  const VkDeviceSize index_bytes = indices.size() * sizeof(uint32_t);
+  vertices_ = create_buffer(device_, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            false);
+  indices_ = create_buffer(device_, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           false);
+  upload_buffer(device_, vertices_, vertices.data(), vertex_bytes);
+  upload_buffer(device_, indices_, indices.data(), index_bytes);
+  name_object(device_, vertices_.buffer, "mesh_vertices");
+  name_object(device_, indices_.buffer, "mesh_indices");
+}
+
+void Renderer::ensure_readback(uint32_t slot, VkDeviceSize size) {
+  Buffer& buffer = readbacks_.at(slot);
+  if (buffer.buffer && buffer.size == size) return;
+  if (buffer.buffer) {
+    vkDeviceWaitIdle(device_.device);  // only on a size change
+    destroy_buffer(device_, buffer);
+  }
+  buffer = create_buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  name_object(device_, buffer.buffer, "readback");
+}
+
+std::vector<uint8_t> Renderer::readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const {
+  const Buffer& buffer = readbacks_.at(slot);
+  const size_t size = size_t{width} * height * 4;
+  PENUMBRA_ASSERT(buffer.mapped != nullptr && buffer.size == size, "readback_pixels: no readback of that size in slot");
+  std::vector<uint8_t> pixels(size);
+  std::memcpy(pixels.data(), buffer.mapped, size);
+  return pixels;
+}
+
+}  // namespace penumbra::render

@@ -1,0 +1,86 @@
+#pragma once
+// The first frame's GPU side: meshes in device memory, the depth, shadow and
+// shading pipelines, and the Render-phase work of adding the frame's passes to
+// the frame graph:
+//
+//   depth_prepass  meshes + camera          → depth
+//   shadow_map     meshes + light           → shadow_map   (culled when the shade pass does not read it)
+//   shade          depth (+ shadow_map)     → color
+//   present_blit   color                    → swapchain image (presented)      windowed
+//   readback       color                    → host buffer (read back)          headless / capture
+#include <memory>
+#include <vector>
+
+#include "core/result.h"
+#include "fg/frame_graph.h"
+#include "gpu/buffer.h"
+#include "gpu/descriptors.h"
+#include "gpu/device.h"
+#include "gpu/image.h"
+#include "render/components.h"
+#include "render/mesh_shapes.h"
+
+namespace penumbra::render {
+
+// Where the frame ends. Exactly one of the two is set.
+struct FrameOutput {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  const Image* swapchain_image = nullptr;  // present into it (acquired this frame)
+  bool readback = false;                   // copy the colour into the slot's host buffer
+};
+
+// Test hooks: deliberately broken variants that image tests must catch.
+struct RenderDebug {
+  bool shadow_pass_writes_nothing = false;  // the shadow pass clears but draws nothing
+};
+
+class Renderer {
+ public:
+  static Result<std::unique_ptr<Renderer>> create(Device& device, const std::vector<MeshData>& meshes,
+                                                  uint32_t frames_in_flight);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Writes the slot's uniforms and adds the frame's passes. `slot` comes from
+  // VulkanBackend::acquire_frame_slot (its previous GPU use has finished).
+  void add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output);
+  // RGBA8 pixels of the last readback into `slot`, once that frame has finished.
+  std::vector<uint8_t> readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const;
+
+  RenderDebug debug;
+
+ private:
+  struct MeshRange {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    int32_t vertex_offset = 0;
+  };
+  struct Pipelines {
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline depth = VK_NULL_HANDLE;
+    VkPipeline shadow = VK_NULL_HANDLE;
+    VkPipeline shade_shadowed = VK_NULL_HANDLE;
+    VkPipeline shade_unshadowed = VK_NULL_HANDLE;
+  };
+
+  explicit Renderer(Device& device) : device_(device) {}
+  Status create_pipelines();
+  void upload_meshes(const std::vector<MeshData>& meshes);
+  void ensure_readback(uint32_t slot, VkDeviceSize size);
+  void draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, const Buffer& uniforms, float view_index) const;
+
+  Device& device_;
+  Buffer vertices_;
+  Buffer indices_;
+  std::vector<MeshRange> meshes_;
+  std::vector<Buffer> uniforms_;   // one per frame in flight, host visible
+  std::vector<Buffer> readbacks_;  // one per frame in flight, host visible
+  DescriptorLayout descriptors_;
+  std::vector<DescriptorArena> arenas_;  // used only without push descriptors
+  VkSampler shadow_sampler_ = VK_NULL_HANDLE;
+  Pipelines pipelines_;
+};
+
+}  // namespace penumbra::render

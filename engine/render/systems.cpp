@@ -1,0 +1,74 @@
+#include "render/systems.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/components.h"
+#include "render/view_math.h"
+
+namespace penumbra::render {
+
+// Rotation from the frame's absolute time rather than accumulated dt, so the
+// same frame index always gives the same image (determinism).
+void spin_entities(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext& frame) {
+  registry.view<const Spin, Transform>().each([&](ecs::Entity, const Spin& spin, Transform& transform) {
+    transform.rotation = glm::angleAxis(spin.radians_per_second * static_cast<float>(frame.time_s), spin.axis);
+  });
+}
+
+void update_world_matrices(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext&) {
+  registry.view<const Transform, WorldMatrix>().each([](ecs::Entity, const Transform& t, WorldMatrix& world) {
+    world.value = glm::translate(glm::mat4(1.0f), t.translation) * glm::mat4_cast(t.rotation) *
+                  glm::scale(glm::mat4(1.0f), t.scale);
+  });
+}
+
+void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext&) {
+  registry.view<FramePacket>().each([&](ecs::Entity, FramePacket& packet) {
+    packet.draws.clear();
+    bool first = true;
+    registry.view<const WorldMatrix, const MeshInstance>().each(
+        [&](ecs::Entity, const WorldMatrix& world, const MeshInstance& mesh) {
+          const Bounds b = transform_bounds(mesh.local_bounds, world.value);
+          packet.draws.push_back({mesh.mesh, world.value, mesh.base_color, b});
+          packet.scene_bounds = first ? b : merge_bounds(packet.scene_bounds, b);
+          first = false;
+        });
+    registry.view<const Camera>().each([&](ecs::Entity, const Camera& camera) {
+      packet.uniforms.camera_view_proj = camera_view_projection(
+          camera.position, camera.target, camera.vertical_fov_radians, camera.aspect, camera.near_plane,
+          camera.far_plane);
+      packet.uniforms.camera_position = glm::vec4(camera.position, 1.0f);
+    });
+    packet.shadows = false;
+    registry.view<const DirectionalLight>().each([&](ecs::Entity, const DirectionalLight& light) {
+      const glm::vec3 dir = glm::normalize(light.direction_to_light);
+      packet.uniforms.light_direction = glm::vec4(dir, 0.0f);
+      packet.uniforms.light_color = glm::vec4(light.color, light.ambient);
+      packet.uniforms.light_view_proj = directional_light_view_projection(dir, packet.scene_bounds);
+      packet.uniforms.shadow_params =
+          glm::vec4(1.0f / static_cast<float>(light.shadow_resolution), light.depth_bias, light.normal_offset, 0.0f);
+      packet.shadows = light.casts_shadow;
+      packet.shadow_resolution = light.shadow_resolution;
+    });
+  });
+}
+
+void register_render_systems(ecs::Schedule& schedule) {
+  schedule.add_system({.name = "spin_entities",
+                       .phase = ecs::Phase::Simulate,
+                       .reads = ecs::components<Spin>(),
+                       .writes = ecs::components<Transform>(),
+                       .run = &spin_entities});
+  schedule.add_system({.name = "update_world_matrices",
+                       .phase = ecs::Phase::Hierarchy,
+                       .reads = ecs::components<Transform>(),
+                       .writes = ecs::components<WorldMatrix>(),
+                       .run = &update_world_matrices});
+  schedule.add_system({.name = "extract_frame_packet",
+                       .phase = ecs::Phase::Extract,
+                       .reads = ecs::components<WorldMatrix, MeshInstance, Camera, DirectionalLight>(),
+                       .writes = ecs::components<FramePacket>(),
+                       .run = &extract_frame_packet});
+}
+
+}  // namespace penumbra::render

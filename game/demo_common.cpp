@@ -1,0 +1,59 @@
+#include "game/demo_common.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "core/log.h"
+
+namespace penumbra::game {
+
+DeviceOptions device_options(const DemoOptions& options) {
+  DeviceOptions device;
+  device.validate = options.validate;
+  device.sync_validation = options.sync_validation;
+  device.device_name = options.device_name;
+  return device;
+}
+
+render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frames_in_flight) {
+  render::FrameLoopOptions loop;
+  loop.width = options.width;
+  loop.height = options.height;
+  loop.shadows = options.shadows;
+  loop.frames_in_flight = frames_in_flight;
+  loop.timing = options.timing;
+  return loop;
+}
+
+void RunRecorder::frame_finished(const fg::FrameGraph& graph) {
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  stats_.add_frame(ms, graph.last_timings());
+  if (!options_.trace_path.empty()) trace_.add_frame(graph.last_timings());
+}
+
+Status RunRecorder::finish(const render::FrameLoop& loop) {
+  if (!options_.dump_graph_path.empty()) {
+    const std::string& path = options_.dump_graph_path;
+    const bool dot = path.size() >= 4 && path.compare(path.size() - 4, 4, ".dot") == 0;
+    std::ofstream file(path, std::ios::binary);
+    file << (dot ? loop.plan_dot() : loop.plan_text());
+    if (!file) return Error{"--dump-graph: cannot write " + path};
+  }
+  if (!options_.trace_path.empty()) {
+    if (Status written = trace_.write_file(options_.trace_path); !written) return written;
+  }
+  std::printf("%s", stats_.pass_table().c_str());
+  return Ok{};
+}
+
+int finish_run(const FrameStats& stats, Device& device, const Status& status) {
+  if (!status) PENUMBRA_ERROR("%s", status.error().message.c_str());
+  destroy_device(device);  // the layer reports leaks at destruction: count them too
+  const uint32_t errors = device.validation_error_count();
+  std::printf("%s\n", stats.summary_line(errors).c_str());
+  std::fflush(stdout);
+  if (!status) return 1;
+  return errors > 0 ? 1 : 0;
+}
+
+}  // namespace penumbra::game

@@ -1,0 +1,42 @@
+#include "game/options.h"
+
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+namespace penumbra::game {
+
+std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
+  CLI::App app{"Penumbra demo: the built-in scene with a hard shadow, rendered through the frame graph"};
+  app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");
+  app.add_option("--frames", options.frames, "Frames to render (headless default 60; windowed: until closed)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--width", options.width, "Window or offscreen width")->check(CLI::Range(16u, 16384u));
+  app.add_option("--height", options.height, "Window or offscreen height")->check(CLI::Range(16u, 16384u));
+  app.add_option("--capture", options.capture_path, "Write the last frame to this PNG file");
+  app.add_option("--trace", options.trace_path, "Write per-pass CPU/GPU timings as Chrome Trace Event JSON");
+  app.add_option("--dump-graph", options.dump_graph_path,
+                 "Write the last frame's frame-graph plan (text; a .dot name gives Graphviz)");
+  app.add_flag("--validate", options.validate, "Enable VK_LAYER_KHRONOS_validation; errors are counted");
+  app.add_flag("--sync-validation", options.sync_validation, "Also enable synchronization validation");
+  app.add_option("--device", options.device_name, "Use the Vulkan device whose name contains this text");
+  app.add_flag("!--no-shadow", options.shadows, "Turn the shadow off (the frame graph culls the shadow pass)");
+  app.add_flag("!--no-vsync", options.vsync, "Present without waiting for vertical blank");
+  const std::map<std::string, fg_vulkan::TimingMode> clocks = {
+      {"auto", fg_vulkan::TimingMode::Auto},
+      {"timestamps", fg_vulkan::TimingMode::Timestamps},
+      {"host-wait", fg_vulkan::TimingMode::HostWaitPerPass}};
+  app.add_option("--gpu-clock", options.timing,
+                 "Per-pass GPU times: auto (timestamps, host clock where they are implausible), timestamps, "
+                 "host-wait (submit and wait per pass)")
+      ->transform(CLI::CheckedTransformer(clocks, CLI::ignore_case));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (options.sync_validation) options.validate = true;
+  return std::nullopt;
+}
+
+}  // namespace penumbra::game

@@ -1,0 +1,31 @@
+#pragma once
+// The demo's command line (CLI11).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "fg_vulkan/vulkan_backend.h"
+
+namespace penumbra::game {
+
+struct DemoOptions {
+  bool headless = false;       // forced; without a display the demo is headless anyway
+  std::optional<uint64_t> frames;  // headless default 60; windowed: until closed
+  uint32_t width = 960;
+  uint32_t height = 540;
+  std::string capture_path;    // PNG of the last frame
+  std::string trace_path;      // Chrome Trace Event JSON
+  std::string dump_graph_path; // .dot: Graphviz, anything else: text plan
+  bool validate = false;
+  bool sync_validation = false;
+  std::string device_name;
+  bool shadows = true;
+  bool vsync = true;
+  fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
+};
+
+// Parses argv; returns the exit code to end with when parsing ended the
+// program (--help: 0, bad arguments: 2), else nullopt.
+std::optional<int> parse_options(int argc, char** argv, DemoOptions& options);
+
+}  // namespace penumbra::game

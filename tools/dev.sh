@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The two entry points of the README:
+#   bash tools/dev.sh demo [ARGS...]   install what is missing, build, play the demo
+#   bash tools/dev.sh test             install what is missing, build, run the whole suite
+#                                      (normal build, then the ASan+UBSan build)
+# Both work as root on a fresh Debian 12 machine (apt-get installs what is
+# missing; `apt-get update` runs once, only when something is missing) and are
+# incremental: a second run only rebuilds what changed.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+# Debian 12 packages the build, the demo and the tests need.
+packages=(
+  cmake ninja-build g++ pkg-config make
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
+  libglfw3-dev libglm-dev libtinygltf-dev libembree-dev libosd-dev libimgui-dev
+  nlohmann-json3-dev libcli11-dev libstb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+
+install_missing_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "dev.sh: installing missing Debian packages: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+# configure BUILD_DIR [cmake args...]: configure once; later runs reuse the cache.
+configure() {
+  local dir="$1"; shift
+  if [ ! -f "$dir/build.ninja" ]; then
+    cmake -S "$root" -B "$dir" -G Ninja "$@"
+  fi
+}
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+
+run_demo() {
+  configure build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  cmake --build build --target penumbra -j "$jobs"
+  exec build/bin/penumbra "$@"
+}
+
+run_tests() {
+  configure build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  cmake --build build -j "$jobs"
+  echo "== test suite (RelWithDebInfo) =="
+  ctest --test-dir build --output-on-failure -j "$jobs"
+
+  # The sanitizer build covers the unit and GPU tests (not the benchmarks).
+  configure build-sanitize -DCMAKE_BUILD_TYPE=Debug -DPENUMBRA_SANITIZE=ON -DPENUMBRA_BENCHMARKS=OFF
+  cmake --build build-sanitize -j "$jobs"
+  echo "== test suite (ASan + UBSan) =="
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "unit|gpu"
+}
+
+cmd="${1:-}"
+[ $# -gt 0 ] && shift
+install_missing_packages
+case "$cmd" in
+  demo) run_demo "$@" ;;
+  test) run_tests ;;
+  *) echo "usage: bash tools/dev.sh demo [demo arguments...] | bash tools/dev.sh test" >&2; exit 64 ;;
+esac

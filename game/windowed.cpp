@@ -60,6 +60,8 @@ int run_windowed(const DemoOptions& options) {
     if (!swapchain_result) return finish_run(recorder.stats(), dev, swapchain_result.error());
     Swapchain swapchain = std::move(swapchain_result).value();
     std::vector<Image> targets = wrap_swapchain_images(swapchain);
+    PENUMBRA_INFO("windowed swapchain %ux%u, %zu images, %s", swapchain.extent.width, swapchain.extent.height,
+                  targets.size(), options.vsync ? "vsync" : "no vsync");
     uint32_t generation = swapchain.generation;
     std::vector<VkSemaphore> image_available;
     for (uint32_t i = 0; i < kFramesInFlight; ++i) image_available.push_back(create_binary_semaphore(dev));

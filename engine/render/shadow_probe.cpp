@@ -9,8 +9,8 @@ namespace {
 constexpr float kGroundEpsilon = 1e-3f;
 
 // Slab test: does the ray origin + t * dir, t > 0, hit the box?
-bool ray_hits_box(const glm::vec3& origin, const glm::vec3& dir, const Bounds& box) {
-  float t_min = 1e-4f, t_max = 1e30f;
+bool ray_hits_box(const glm::vec3& origin, const glm::vec3& dir, const Bounds& box, float max_t = 1e30f) {
+  float t_min = 1e-4f, t_max = max_t;
   for (int axis = 0; axis < 3; ++axis) {
     if (std::abs(dir[axis]) < 1e-8f) {
       if (origin[axis] < box.min[axis] || origin[axis] > box.max[axis]) return false;
@@ -27,6 +27,12 @@ bool ray_hits_box(const glm::vec3& origin, const glm::vec3& dir, const Bounds& b
 }
 
 bool is_occluder(const DrawItem& draw) { return draw.world_bounds.max.y - draw.world_bounds.min.y > 0.1f; }
+
+bool occluded(const FramePacket& packet, const glm::vec3& origin, const glm::vec3& dir, float max_t = 1e30f) {
+  for (const DrawItem& draw : packet.draws)
+    if (is_occluder(draw) && ray_hits_box(origin, dir, draw.world_bounds, max_t)) return true;
+  return false;
+}
 
 std::optional<glm::vec2> to_pixel(const glm::mat4& view_proj, const glm::vec3& p, uint32_t width, uint32_t height) {
   const glm::vec4 clip = view_proj * glm::vec4(p, 1.0f);
@@ -47,11 +53,23 @@ bool clearly_lit(const FramePacket& packet, const glm::vec3& ground, const glm::
   for (float dx : {-0.4f, 0.0f, 0.4f}) {
     for (float dz : {-0.4f, 0.0f, 0.4f}) {
       const glm::vec3 origin = ground + glm::vec3(dx, kGroundEpsilon, dz);
-      for (const DrawItem& draw : packet.draws)
-        if (is_occluder(draw) && ray_hits_box(origin, to_light, draw.world_bounds)) return false;
+      if (occluded(packet, origin, to_light)) return false;
     }
   }
   return true;
+}
+
+// Surely shadowed: the point and its near neighbours all have an occluder
+// between them and the light, and the camera sees the point (it is not behind
+// an occluder, where the pixel would show the occluder instead).
+bool clearly_shadowed_and_visible(const FramePacket& packet, const glm::vec3& ground, const glm::vec3& to_light) {
+  for (float dx : {-0.1f, 0.0f, 0.1f})
+    for (float dz : {-0.1f, 0.0f, 0.1f})
+      if (!occluded(packet, ground + glm::vec3(dx, kGroundEpsilon, dz), to_light)) return false;
+  const glm::vec3 eye = glm::vec3(packet.uniforms.camera_position);
+  const glm::vec3 origin = ground + glm::vec3(0.0f, kGroundEpsilon, 0.0f);
+  const float distance = glm::length(eye - origin);
+  return !occluded(packet, origin, (eye - origin) / distance, distance);
 }
 
 }  // namespace
@@ -61,10 +79,21 @@ std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t
   const glm::mat4& view_proj = packet.uniforms.camera_view_proj;
   if (to_light.y <= 0.05f) return std::nullopt;
   std::optional<glm::vec2> shadowed, lit;
+  // Ground points straight below points inside each occluder, along the light.
   for (const DrawItem& draw : packet.draws) {
-    if (shadowed || !is_occluder(draw)) continue;
-    const glm::vec3 centre = 0.5f * (draw.world_bounds.min + draw.world_bounds.max);
-    shadowed = to_pixel(view_proj, centre - to_light * (centre.y / to_light.y), width, height);
+    if (!is_occluder(draw)) continue;
+    const Bounds& b = draw.world_bounds;
+    for (float fx : {0.5f, 0.25f, 0.75f}) {
+      for (float fz : {0.5f, 0.25f, 0.75f}) {
+        for (float fy : {0.5f, 0.25f, 0.75f}) {
+          if (shadowed) break;
+          const glm::vec3 inside = b.min + (b.max - b.min) * glm::vec3(fx, fy, fz);
+          const glm::vec3 ground = inside - to_light * (inside.y / to_light.y);
+          if (clearly_shadowed_and_visible(packet, ground, to_light))
+            shadowed = to_pixel(view_proj, ground, width, height);
+        }
+      }
+    }
   }
   // Candidates on a ring around the scene's centre, nearest first.
   const glm::vec3 middle = 0.5f * (packet.scene_bounds.min + packet.scene_bounds.max);

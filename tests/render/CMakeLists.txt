@@ -1,1 +1,28 @@
-# placeholder: filled in by the module's owner
+add_executable(render_tests first_frame_test.cpp image_compare.cpp)
+target_link_libraries(render_tests PRIVATE penumbra::render penumbra::gpu_testing GTest::gtest_main PkgConfig::STB)
+target_compile_definitions(render_tests PRIVATE PENUMBRA_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
+penumbra_warnings(render_tests)
+gtest_discover_tests(render_tests PROPERTIES LABELS gpu)
+# The same frame tests once more with synchronization validation on.
+add_test(NAME render_tests_sync_validation COMMAND render_tests)
+set_tests_properties(render_tests_sync_validation PROPERTIES LABELS gpu ENVIRONMENT PENUMBRA_SYNC_VALIDATION=1)
+
+# The demo executable itself: headless run under validation with every output.
+add_test(NAME demo_headless
+  COMMAND penumbra --headless --frames 5 --validate --width 320 --height 180
+          --capture ${CMAKE_CURRENT_BINARY_DIR}/demo.png --trace ${CMAKE_CURRENT_BINARY_DIR}/demo_trace.json
+          --dump-graph ${CMAKE_CURRENT_BINARY_DIR}/demo_plan.txt)
+set_tests_properties(demo_headless PROPERTIES LABELS gpu
+  PASS_REGULAR_EXPRESSION "summary: frames=5 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0")
+add_test(NAME demo_headless_no_shadow
+  COMMAND penumbra --headless --frames 3 --validate --no-shadow --width 320 --height 180)
+set_tests_properties(demo_headless_no_shadow PROPERTIES LABELS gpu
+  PASS_REGULAR_EXPRESSION "culled: shadow_map \\(3 frames\\)")
+# Windowed under Xvfb: window, surface, swapchain, present; 0 validation errors.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME demo_windowed_xvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:penumbra> --frames 20 --validate)
+  set_tests_properties(demo_windowed_xvfb PROPERTIES LABELS window
+    PASS_REGULAR_EXPRESSION "windowed swapchain(.|\n)*summary: frames=20 [^\n]*validation_errors=0")
+endif()

@@ -1,1 +1,2 @@
 # tools
+add_subdirectory(ecs_bench)

@@ -133,6 +133,8 @@ void VulkanBackend::begin_frame(uint64_t frame_index) {
   resolve_slot(slot);  // the frame that used this slot before is done: keep its GPU times
   release_finished_destroys();
   slot.frame = frame_index;
+  calibrating_ = wants_calibration();
+  ++frames_begun_;
   slot.pass_names.assign(options_.max_passes, std::string());
   slot.host_ms.assign(options_.max_passes, -1.0);
   waits_consumed_ = false;
@@ -141,14 +143,23 @@ void VulkanBackend::begin_frame(uint64_t frame_index) {
   slot.timer.reset(slot.cmd);
 }
 
-bool VulkanBackend::calibrating() const {
-  return options_.timing == TimingMode::Auto && !calibrated_ && frame_ == 1;
+// Calibrate once a pass has timestamp readings from ordinary frames but no
+// verdict yet (a new pass, or the start). The calibration frame isolates every
+// pass and times it on the host; end_frame() compares that with the pass's
+// ordinary-frame timestamps. (An isolated pass's own timestamps may look
+// right even where ordinary ones do not, so they are never the evidence.)
+bool VulkanBackend::wants_calibration() const {
+  if (options_.timing != TimingMode::Auto) return false;
+  for (const auto& [name, ms] : latest_gpu_ms_)
+    if (!calibration_.clocks.contains(name)) return true;
+  return false;
 }
+
+bool VulkanBackend::calibrating() const { return calibrating_; }
 
 bool VulkanBackend::isolates(const fg::CompiledPass& pass) const {
   if (options_.timing == TimingMode::HostWaitPerPass || calibrating()) return true;
-  return options_.timing == TimingMode::Auto && calibrated_ &&
-         calibration_.clock_for(pass.name) == TimingClock::HostWaitPerPass;
+  return options_.timing == TimingMode::Auto && calibration_.clock_for(pass.name) == TimingClock::HostWaitPerPass;
 }
 
 // Ends the current command buffer, submits it alone and waits, then begins
@@ -215,21 +226,23 @@ void VulkanBackend::end_frame() {
   slot.recorded = true;
   waits_.clear();
   signals_.clear();
-  const bool was_calibrating = calibrating();
-  if (options_.frames_in_flight == 1 || was_calibrating) {
+  if (calibrating_) {
+    const std::vector<std::string> before = host_timed_passes();
+    for (uint32_t i = 0; i < options_.max_passes; ++i) {
+      if (slot.pass_names[i].empty() || slot.host_ms[i] < 0.0) continue;
+      if (const double* gpu = find_latest(latest_gpu_ms_, slot.pass_names[i]))
+        calibration_.observe(slot.pass_names[i], *gpu, slot.host_ms[i]);
+    }
+    for (const std::string& name : host_timed_passes())
+      if (std::find(before.begin(), before.end(), name) == before.end())
+        PENUMBRA_INFO("timestamps of pass '%s' are implausible on this driver: its GPU time now comes from the "
+                      "host clock (cpu-fallback)", name.c_str());
+    calibrating_ = false;
+  }
+  if (options_.frames_in_flight == 1) {
     wait_timeline(device_, timeline_, slot.done_value);
     resolve_slot(slot);
   }
-  if (!was_calibrating) return;
-  for (uint32_t i = 0; i < options_.max_passes; ++i) {
-    if (slot.pass_names[i].empty() || slot.host_ms[i] < 0.0) continue;
-    const double* gpu = find_latest(latest_gpu_ms_, slot.pass_names[i]);
-    calibration_.observe(slot.pass_names[i], gpu ? *gpu : 0.0, slot.host_ms[i]);
-  }
-  calibrated_ = true;
-  for (const std::string& name : host_timed_passes())
-    PENUMBRA_INFO("timestamps of pass '%s' are implausible on this driver: its GPU time now comes from the host clock "
-                  "(cpu-fallback)", name.c_str());
 }
 
 void VulkanBackend::resolve_slot(FrameSlot& slot) {
@@ -238,8 +251,8 @@ void VulkanBackend::resolve_slot(FrameSlot& slot) {
   const std::vector<PassTime>& times = slot.timer.resolve(device_);
   for (uint32_t i = 0; i < options_.max_passes && i < slot.pass_names.size(); ++i) {
     if (slot.pass_names[i].empty()) continue;
-    if (times[i].available) set_latest(latest_gpu_ms_, slot.pass_names[i], times[i].ms);
-    if (slot.host_ms[i] >= 0.0) set_latest(latest_host_ms_, slot.pass_names[i], slot.host_ms[i]);
+    // Isolated passes were timed on the host; their timestamps are no evidence.
+    if (times[i].available && slot.host_ms[i] < 0.0) set_latest(latest_gpu_ms_, slot.pass_names[i], times[i].ms);
   }
 }
 

@@ -10,10 +10,11 @@
 //
 // Per-pass GPU times. Timestamps are the normal clock, but some drivers'
 // cannot be trusted (lavapipe: compute timestamps read ~0 once anything has
-// been drawn). With TimingMode::Auto the second frame is a calibration frame:
-// every pass is submitted and waited for alone, timed on the host clock and
-// by timestamps; a pass whose timestamps are implausible (gpu_timer.h) is from
-// then on isolated in its own submission and timed on the host clock
+// been drawn). With TimingMode::Auto, once a pass has timestamps from an
+// ordinary frame, the next frame is a calibration frame: every pass is
+// submitted and waited for alone and timed on the host clock; a pass whose
+// ordinary timestamps are implausible beside that (gpu_timer.h) is from then
+// on isolated in its own submission and timed on the host clock
 // (fg::GpuClock::CpuFallback). Each figure says which clock it came from.
 #include <vulkan/vulkan.h>
 
@@ -105,6 +106,7 @@ class VulkanBackend final : public fg::Backend {
 
   bool isolates(const fg::CompiledPass& pass) const;
   bool calibrating() const;
+  bool wants_calibration() const;
   void submit_isolated(bool timed, uint32_t pass_index);
   void record_batch(std::span<const fg::Barrier> batch);
   void resolve_slot(FrameSlot& slot);
@@ -122,12 +124,12 @@ class VulkanBackend final : public fg::Backend {
   std::vector<std::unique_ptr<Buffer>> buffers_;
   std::vector<PendingDestroy> pending_destroys_;
   TimingCalibration calibration_;
-  bool calibrated_ = false;
+  bool calibrating_ = false;
+  uint64_t frames_begun_ = 0;
   double pass_host_start_ = 0.0;
   // The latest resolved GPU times by pass name (frames in flight > 1 read
   // them one or more frames late).
   std::vector<std::pair<std::string, double>> latest_gpu_ms_;
-  std::vector<std::pair<std::string, double>> latest_host_ms_;
 };
 
 }  // namespace penumbra::fg_vulkan

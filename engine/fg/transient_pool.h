@@ -1,0 +1,70 @@
+#pragma once
+// Physical objects behind transient resources, kept across frames. The graph
+// is rebuilt every frame, but the same descriptor with the same usage gets the
+// same physical object back, so steady-state frames create nothing. compile()
+// only assigns slots (acquire); execute() realizes a slot through the backend
+// the first time it is needed; end_frame() destroys slots left unused for more
+// than `max_idle_frames` frames. Each slot also remembers the state its last
+// frame left it in, so the first barrier of the next frame waits for that work.
+// Within one frame two transients never share a slot (no aliasing yet).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fg/resources.h"
+
+namespace penumbra::fg {
+
+class Backend;
+
+struct PoolKey {
+  bool is_image = true;
+  ImageDesc image;
+  BufferDesc buffer;
+  UseMask usage = 0;
+  friend bool operator==(const PoolKey&, const PoolKey&) = default;
+};
+
+class TransientPool {
+ public:
+  struct Slot {
+    PoolKey key;
+    bool live = false;        // false: a vacated entry, free for a new key
+    bool taken = false;       // acquired by the frame being compiled
+    uint64_t physical = 0;    // 0 until realized
+    uint64_t last_frame = 0;  // last frame that acquired it
+    bool has_history = false; // a frame has executed with it
+    ResourceState last_state; // what that frame left it in
+    std::string debug_name;
+  };
+
+  explicit TransientPool(uint32_t max_idle_frames = 3) : max_idle_frames_(max_idle_frames) {}
+  TransientPool(const TransientPool&) = delete;
+  TransientPool& operator=(const TransientPool&) = delete;
+
+  // Forget which slots the current frame took (a new compile of the frame).
+  void begin_acquire();
+  // A slot for `key` not yet taken this frame: an existing one with the same
+  // key if there is one (`reused` = true), else a new, unrealized one.
+  uint32_t acquire(const PoolKey& key, uint64_t frame, std::string_view debug_name, bool* reused);
+  // The physical object of a slot, created through the backend on first need.
+  uint64_t realize(uint32_t slot, Backend& backend);
+  void remember_state(uint32_t slot, const ResourceState& state);
+  // Destroy live slots not acquired in the last `max_idle_frames` frames.
+  void end_frame(uint64_t frame, Backend& backend);
+  // Destroy everything (shutdown, or before the backend goes away).
+  void release_all(Backend& backend);
+
+  const Slot& slot(uint32_t index) const { return slots_.at(index); }
+  uint32_t slot_count() const { return static_cast<uint32_t>(slots_.size()); }
+  uint32_t realized_count() const;
+  uint32_t max_idle_frames() const { return max_idle_frames_; }
+
+ private:
+  void destroy(Slot& slot, Backend& backend);
+
+  std::vector<Slot> slots_;
+  uint32_t max_idle_frames_;
+};
+
+}  // namespace penumbra::fg

@@ -1,1 +1,10 @@
-# shaders
+# Every GLSL source, compiled to build/shaders/<file name>.spv.
+penumbra_shaders(penumbra_shaders SOURCES
+  render/depth.vert
+  render/shade.vert
+  render/shade_shadowed.frag
+  render/shade_unshadowed.frag
+  test/fill.comp
+  test/triangle.vert
+  test/color.frag
+)

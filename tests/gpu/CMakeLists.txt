@@ -1,1 +1,19 @@
-# placeholder: filled in by the module's owner
+# GPU tests: lavapipe under VK_LAYER_KHRONOS_validation (GpuTest fails a test
+# on any validation error). Window* tests need an X display (xvfb-run) and
+# skip without one; they carry the window label instead of gpu.
+add_executable(gpu_tests
+  compute_test.cpp
+  device_test.cpp
+  image_test.cpp
+  test_pipelines.cpp
+  timer_test.cpp
+  vk_check_test.cpp
+  window_test.cpp)
+target_link_libraries(gpu_tests PRIVATE penumbra::gpu penumbra::gpu_testing GTest::gtest_main PkgConfig::STB glfw)
+penumbra_warnings(gpu_tests)
+add_dependencies(gpu_tests penumbra_shaders)
+# VK_ICD_FILENAMES unset: the loader finds lavapipe (and any real driver) itself.
+gtest_discover_tests(gpu_tests TEST_FILTER "-Window*"
+  PROPERTIES LABELS gpu ENVIRONMENT_MODIFICATION "VK_ICD_FILENAMES=unset:")
+gtest_discover_tests(gpu_tests TEST_FILTER "Window*"
+  PROPERTIES LABELS window ENVIRONMENT_MODIFICATION "VK_ICD_FILENAMES=unset:")

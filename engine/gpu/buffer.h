@@ -1,0 +1,47 @@
+#pragma once
+// Buffers: one VkDeviceMemory per buffer. That is wasteful on drivers with a
+// low maxMemoryAllocationCount (4096 is the spec minimum) but the engine
+// creates tens of buffers, not thousands; a sub-allocator can replace it
+// behind these functions if that changes.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/result.h"
+#include "gpu/device.h"
+
+namespace penumbra {
+
+struct Buffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;  // persistently mapped when host visible (coherent memory), else null
+};
+
+// The index of a memory type in `type_bits` with all of `required` flags;
+// asserts when there is none (no conformant driver lacks the combinations used here).
+uint32_t find_memory_type(const Device& device, uint32_t type_bits, VkMemoryPropertyFlags required);
+
+// Error when a buffer of `size` with `usage` breaks a device limit:
+// maxBufferSize, or maxStorageBufferRange for storage buffers (which are
+// bound whole). For sizes that come from user input; create_buffer asserts the same.
+Status check_buffer_limits(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage);
+
+// host_visible: HOST_VISIBLE|HOST_COHERENT and mapped; else DEVICE_LOCAL.
+// Size 0 or a size past a limit is a programmer error (asserts, naming the limit).
+Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
+void destroy_buffer(const Device& device, Buffer& buffer);
+
+// Copies `size` bytes into `buffer` at `offset`: memcpy when mapped, else
+// through a staging buffer (needs TRANSFER_DST usage). Blocks until done.
+void upload_buffer(const Device& device, const Buffer& buffer, const void* data, VkDeviceSize size,
+                   VkDeviceSize offset = 0);
+
+// The whole buffer's contents after all work submitted so far has finished:
+// waits for the queue, makes device writes visible to the host and copies
+// (through staging unless mapped; needs TRANSFER_SRC usage then).
+std::vector<uint8_t> read_buffer(const Device& device, const Buffer& buffer);
+
+}  // namespace penumbra

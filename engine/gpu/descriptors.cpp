@@ -1,0 +1,146 @@
+#include "gpu/descriptors.h"
+
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "gpu/buffer.h"
+#include "gpu/vk_check.h"
+
+namespace penumbra {
+namespace {
+
+bool is_buffer_type(VkDescriptorType type) {
+  return type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER || type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER ||
+         type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC || type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+}
+
+std::vector<VkWriteDescriptorSet> to_vk_writes(VkDescriptorSet set, std::span<const DescriptorWrite> writes) {
+  std::vector<VkWriteDescriptorSet> vk_writes;
+  vk_writes.reserve(writes.size());
+  for (const DescriptorWrite& w : writes) {
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = set;  // ignored when pushed
+    write.dstBinding = w.binding;
+    write.dstArrayElement = w.array_element;
+    write.descriptorCount = 1;
+    write.descriptorType = w.type;
+    if (is_buffer_type(w.type)) write.pBufferInfo = &w.buffer;
+    else write.pImageInfo = &w.image;
+    vk_writes.push_back(write);
+  }
+  return vk_writes;
+}
+
+}  // namespace
+
+DescriptorLayout create_descriptor_layout(const Device& device, std::span<const DescriptorBinding> bindings,
+                                          bool allow_push) {
+  std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
+  for (const DescriptorBinding& b : bindings)
+    vk_bindings.push_back({b.binding, b.type, b.count, b.stages, nullptr});
+  DescriptorLayout layout;
+  layout.pushed = allow_push && device.extensions.push_descriptor;
+  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  if (layout.pushed) info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  info.bindingCount = static_cast<uint32_t>(vk_bindings.size());
+  info.pBindings = vk_bindings.data();
+  VK_CHECK(vkCreateDescriptorSetLayout(device.device, &info, nullptr, &layout.layout));
+  return layout;
+}
+
+void destroy_descriptor_layout(const Device& device, DescriptorLayout& layout) {
+  if (layout.layout) vkDestroyDescriptorSetLayout(device.device, layout.layout, nullptr);
+  layout = {};
+}
+
+DescriptorWrite buffer_descriptor(const Device& device, uint32_t binding, VkDescriptorType type, const Buffer& buffer,
+                                  VkDeviceSize offset, VkDeviceSize range) {
+  PENUMBRA_ASSERT(is_buffer_type(type), "buffer_descriptor: descriptor type " + std::to_string(type) + " is not a buffer type");
+  PENUMBRA_ASSERT(offset < buffer.size, "buffer_descriptor: offset past the end of the buffer");
+  const VkDeviceSize bound = range == VK_WHOLE_SIZE ? buffer.size - offset : range;
+  const bool storage = type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER || type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
+  const uint32_t limit = storage ? device.limits.maxStorageBufferRange : device.limits.maxUniformBufferRange;
+  PENUMBRA_ASSERT(bound <= limit, "buffer_descriptor: binding " + std::to_string(binding) + " range of " +
+                                      std::to_string(bound) + " bytes exceeds " +
+                                      (storage ? "maxStorageBufferRange (" : "maxUniformBufferRange (") +
+                                      std::to_string(limit) + ")");
+  DescriptorWrite write;
+  write.binding = binding;
+  write.type = type;
+  write.buffer = {buffer.buffer, offset, bound};
+  return write;
+}
+
+DescriptorWrite image_descriptor(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
+                                 VkSampler sampler) {
+  DescriptorWrite write;
+  write.binding = binding;
+  write.type = type;
+  write.image = {sampler, view, layout};
+  return write;
+}
+
+DescriptorArena create_descriptor_arena(const Device& device, uint32_t max_sets) {
+  // Room for a handful of each common type per set; the engine's sets are small.
+  const uint32_t per_type = max_sets * 8;
+  const VkDescriptorPoolSize sizes[] = {
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, per_type},         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, per_type},
+      {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, per_type},          {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, per_type},
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, per_type}, {VK_DESCRIPTOR_TYPE_SAMPLER, per_type},
+  };
+  VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  info.maxSets = max_sets;
+  info.poolSizeCount = static_cast<uint32_t>(std::size(sizes));
+  info.pPoolSizes = sizes;
+  DescriptorArena arena;
+  arena.max_sets = max_sets;
+  VK_CHECK(vkCreateDescriptorPool(device.device, &info, nullptr, &arena.pool));
+  return arena;
+}
+
+void reset_descriptor_arena(const Device& device, DescriptorArena& arena) {
+  VK_CHECK(vkResetDescriptorPool(device.device, arena.pool, 0));
+}
+
+void destroy_descriptor_arena(const Device& device, DescriptorArena& arena) {
+  if (arena.pool) vkDestroyDescriptorPool(device.device, arena.pool, nullptr);
+  arena = {};
+}
+
+VkDescriptorSet allocate_descriptor_set(const Device& device, DescriptorArena& arena, const DescriptorLayout& layout) {
+  PENUMBRA_ASSERT(!layout.pushed, "allocate_descriptor_set: the layout was made for push descriptors");
+  VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  info.descriptorPool = arena.pool;
+  info.descriptorSetCount = 1;
+  info.pSetLayouts = &layout.layout;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  const VkResult result = vkAllocateDescriptorSets(device.device, &info, &set);
+  PENUMBRA_ASSERT(result != VK_ERROR_OUT_OF_POOL_MEMORY && result != VK_ERROR_FRAGMENTED_POOL,
+                  "allocate_descriptor_set: arena of " + std::to_string(arena.max_sets) +
+                      " sets is full; reset it each frame or make it bigger");
+  VK_CHECK(result);
+  return set;
+}
+
+void write_descriptor_set(const Device& device, VkDescriptorSet set, std::span<const DescriptorWrite> writes) {
+  std::vector<VkWriteDescriptorSet> vk_writes = to_vk_writes(set, writes);
+  vkUpdateDescriptorSets(device.device, static_cast<uint32_t>(vk_writes.size()), vk_writes.data(), 0, nullptr);
+}
+
+void bind_descriptors(const Device& device, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
+                      VkPipelineLayout pipeline_layout, uint32_t set, const DescriptorLayout& layout,
+                      std::span<const DescriptorWrite> writes, DescriptorArena* arena) {
+  if (layout.pushed) {
+    std::vector<VkWriteDescriptorSet> vk_writes = to_vk_writes(VK_NULL_HANDLE, writes);
+    device.fn.cmd_push_descriptor_set(cmd, bind_point, pipeline_layout, set, static_cast<uint32_t>(vk_writes.size()),
+                                      vk_writes.data());
+    return;
+  }
+  PENUMBRA_ASSERT(arena, "bind_descriptors: this layout is not pushed, so it needs a DescriptorArena");
+  VkDescriptorSet descriptor_set = allocate_descriptor_set(device, *arena, layout);
+  write_descriptor_set(device, descriptor_set, writes);
+  vkCmdBindDescriptorSets(cmd, bind_point, pipeline_layout, set, 1, &descriptor_set, 0, nullptr);
+}
+
+}  // namespace penumbra

@@ -1,0 +1,70 @@
+#pragma once
+// Descriptor set layouts and binding resources to shaders. Where the device
+// has VK_KHR_push_descriptor, bind_descriptors pushes the writes straight into
+// the command buffer (no pools, no sets to track). Elsewhere it allocates a
+// set from a DescriptorArena, a plain pool that the caller keeps one of per
+// frame in flight and resets once that frame's work has finished.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <span>
+
+#include "gpu/device.h"
+
+namespace penumbra {
+
+struct Buffer;
+
+struct DescriptorBinding {
+  uint32_t binding = 0;
+  VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  VkShaderStageFlags stages = VK_SHADER_STAGE_ALL;
+  uint32_t count = 1;
+};
+
+struct DescriptorLayout {
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  bool pushed = false;  // made for vkCmdPushDescriptorSetKHR
+};
+
+// allow_push: bind this set with push descriptors when the device has them.
+// Only one set of a pipeline layout may be pushed; pass false for the others.
+DescriptorLayout create_descriptor_layout(const Device& device, std::span<const DescriptorBinding> bindings,
+                                          bool allow_push = true);
+void destroy_descriptor_layout(const Device& device, DescriptorLayout& layout);
+
+// One resource for one binding (array element `array_element`).
+struct DescriptorWrite {
+  uint32_t binding = 0;
+  uint32_t array_element = 0;
+  VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  VkDescriptorBufferInfo buffer{};  // buffer types
+  VkDescriptorImageInfo image{};    // image and sampler types
+};
+
+// Asserts the range fits maxStorageBufferRange / maxUniformBufferRange.
+DescriptorWrite buffer_descriptor(const Device& device, uint32_t binding, VkDescriptorType type, const Buffer& buffer,
+                                  VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
+DescriptorWrite image_descriptor(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
+                                 VkSampler sampler = VK_NULL_HANDLE);
+
+struct DescriptorArena {
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  uint32_t max_sets = 0;
+};
+
+DescriptorArena create_descriptor_arena(const Device& device, uint32_t max_sets = 256);
+// Frees every set from the arena: only once the GPU is done with them.
+void reset_descriptor_arena(const Device& device, DescriptorArena& arena);
+void destroy_descriptor_arena(const Device& device, DescriptorArena& arena);
+
+VkDescriptorSet allocate_descriptor_set(const Device& device, DescriptorArena& arena, const DescriptorLayout& layout);
+void write_descriptor_set(const Device& device, VkDescriptorSet set, std::span<const DescriptorWrite> writes);
+
+// Pushes (layout.pushed) or allocates from `arena`, writes and binds set
+// number `set` of `pipeline_layout`. `arena` may be null only for pushed layouts.
+void bind_descriptors(const Device& device, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
+                      VkPipelineLayout pipeline_layout, uint32_t set, const DescriptorLayout& layout,
+                      std::span<const DescriptorWrite> writes, DescriptorArena* arena);
+
+}  // namespace penumbra

@@ -1,0 +1,52 @@
+#pragma once
+// 2D images and 2D arrays with one view over all layers; one VkDeviceMemory
+// each (see buffer.h for why that is fine here).
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+#include "core/result.h"
+#include "gpu/device.h"
+
+namespace penumbra {
+
+struct ImageCreateInfo {
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkExtent2D extent{};
+  uint32_t layers = 1;
+  uint32_t mip_levels = 1;
+  VkImageUsageFlags usage = 0;
+  // VK_IMAGE_VIEW_TYPE_MAX_ENUM: 2D for one layer, 2D_ARRAY for several.
+  // Ask for 2D_ARRAY explicitly for a one-layer array that shaders index.
+  VkImageViewType view_type = VK_IMAGE_VIEW_TYPE_MAX_ENUM;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+};
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;  // all layers and mips; null for transfer-only usage
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkExtent2D extent{};
+  uint32_t layers = 1;
+  uint32_t mip_levels = 1;
+  VkImageAspectFlags aspect = 0;  // color, depth, or depth|stencil
+  VkImageViewType view_type = VK_IMAGE_VIEW_TYPE_2D;
+};
+
+// COLOR, DEPTH, or DEPTH|STENCIL as the format has them.
+VkImageAspectFlags aspect_of(VkFormat format);
+
+// Error when the image breaks maxImageDimension2D or maxImageArrayLayers, or
+// the device cannot make this format with this usage. For sizes that come
+// from user input; create_image asserts the same.
+Status check_image_limits(const Device& device, const ImageCreateInfo& info);
+
+Image create_image(const Device& device, const ImageCreateInfo& info);
+void destroy_image(const Device& device, Image& image);
+
+// A 2D view of one layer (for rendering into one slice of an array).
+// The caller destroys it with vkDestroyImageView.
+VkImageView create_layer_view(const Device& device, const Image& image, uint32_t layer);
+
+}  // namespace penumbra

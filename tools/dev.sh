@@ -62,8 +62,10 @@ run_tests() {
   configure build-sanitize -DCMAKE_BUILD_TYPE=Debug -DPENUMBRA_SANITIZE=ON -DPENUMBRA_BENCHMARKS=OFF
   cmake --build build-sanitize -j "$jobs"
   echo "== test suite (ASan + UBSan) =="
+  # Synchronization validation runs in the normal build only: the layer's own
+  # sync-validation state leaks at exit, which LeakSanitizer would report.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "unit|gpu"
+    ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "unit|gpu" -E "sync_validation"
 }
 
 cmd="${1:-}"

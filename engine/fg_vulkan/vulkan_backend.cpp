@@ -187,7 +187,7 @@ void VulkanBackend::record_batch(std::span<const fg::Barrier> batch) {
       const Image& image = image_of(barrier.physical);
       images.push_back(to_vk_image_barrier(barrier, image.image, image.aspect));
     } else {
-      buffers.push_back(to_vk_buffer_barrier(barrier, buffer_of(barrier.physical).buffer));
+      buffers.push_back(to_vk_buffer_barrier(barrier, buffer_of(barrier.physical)));
     }
   }
   pipeline_barrier(command_buffer(), images, buffers);

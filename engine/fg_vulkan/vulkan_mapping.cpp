@@ -1,6 +1,8 @@
 #include "fg_vulkan/vulkan_mapping.h"
 
 #include "core/assert.h"
+#include "gpu/barrier.h"
+#include "gpu/buffer.h"
 
 namespace penumbra::fg_vulkan {
 
@@ -105,34 +107,20 @@ VkBufferUsageFlags to_vk_buffer_usage(fg::UseMask uses) {
   return usage;
 }
 
+namespace {
+// Only writes need making available; read-after-read needs no source access.
+VkAccessFlags2 source_access(const fg::ResourceState& src) { return src.writes() ? to_vk_access(src.uses) : 0; }
+}  // namespace
+
 VkImageMemoryBarrier2 to_vk_image_barrier(const fg::Barrier& barrier, VkImage image, VkImageAspectFlags aspect) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = to_vk_stages(barrier.src.stages);
-  // Only writes need making available; read-after-read needs no access flags.
-  b.srcAccessMask = barrier.src.writes() ? to_vk_access(barrier.src.uses) : 0;
-  b.dstStageMask = to_vk_stages(barrier.dst.stages);
-  b.dstAccessMask = to_vk_access(barrier.dst.uses);
-  b.oldLayout = to_vk_layout(barrier.src.layout);
-  b.newLayout = to_vk_layout(barrier.dst.layout);
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {aspect, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
-  return b;
+  return image_barrier(image, aspect, to_vk_layout(barrier.src.layout), to_vk_layout(barrier.dst.layout),
+                       to_vk_stages(barrier.src.stages), source_access(barrier.src), to_vk_stages(barrier.dst.stages),
+                       to_vk_access(barrier.dst.uses));
 }
 
-VkBufferMemoryBarrier2 to_vk_buffer_barrier(const fg::Barrier& barrier, VkBuffer buffer) {
-  VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-  b.srcStageMask = to_vk_stages(barrier.src.stages);
-  b.srcAccessMask = barrier.src.writes() ? to_vk_access(barrier.src.uses) : 0;
-  b.dstStageMask = to_vk_stages(barrier.dst.stages);
-  b.dstAccessMask = to_vk_access(barrier.dst.uses);
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.buffer = buffer;
-  b.offset = 0;
-  b.size = VK_WHOLE_SIZE;
-  return b;
+VkBufferMemoryBarrier2 to_vk_buffer_barrier(const fg::Barrier& barrier, const Buffer& buffer) {
+  return buffer_barrier(buffer, to_vk_stages(barrier.src.stages), source_access(barrier.src),
+                        to_vk_stages(barrier.dst.stages), to_vk_access(barrier.dst.uses));
 }
 
 }  // namespace penumbra::fg_vulkan

@@ -7,6 +7,10 @@
 #include "fg/compiled.h"
 #include "fg/resources.h"
 
+namespace penumbra {
+struct Buffer;
+}
+
 namespace penumbra::fg_vulkan {
 
 VkFormat to_vk_format(fg::Format format);
@@ -19,6 +23,6 @@ VkBufferUsageFlags to_vk_buffer_usage(fg::UseMask uses);
 
 // The synchronization2 barriers for one batch.
 VkImageMemoryBarrier2 to_vk_image_barrier(const fg::Barrier& barrier, VkImage image, VkImageAspectFlags aspect);
-VkBufferMemoryBarrier2 to_vk_buffer_barrier(const fg::Barrier& barrier, VkBuffer buffer);
+VkBufferMemoryBarrier2 to_vk_buffer_barrier(const fg::Barrier& barrier, const Buffer& buffer);
 
 }  // namespace penumbra::fg_vulkan

@@ -1,5 +1,6 @@
 # Every GLSL source, compiled to build/shaders/<file name>.spv.
 penumbra_shaders(penumbra_shaders SOURCES
+  anim/skin.comp
   render/depth.vert
   render/shade.vert
   render/shade_shadowed.frag

@@ -1,0 +1,188 @@
+#include "render/gpu_skinning.h"
+
+#include <array>
+#include <cstring>
+
+#include "fg_vulkan/vulkan_backend.h"
+#include "gpu/debug_label.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader.h"
+
+namespace penumbra::render {
+namespace {
+
+constexpr VkBufferUsageFlags kStaticUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+Buffer upload_static(Device& device, const void* data, size_t bytes, const Buffer& empty, const char* name) {
+  if (bytes == 0) return empty;
+  Buffer buffer = create_buffer(device, bytes, kStaticUsage, false);
+  upload_buffer(device, buffer, data, bytes);
+  name_object(device, buffer.buffer, name);
+  return buffer;
+}
+
+VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
+  return alignment ? (value + alignment - 1) / alignment * alignment : value;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GpuSkinning>> GpuSkinning::create(Device& device, uint32_t frames_in_flight) {
+  std::unique_ptr<GpuSkinning> skinning(new GpuSkinning(device));
+  std::array<DescriptorBinding, 7> bindings{};
+  for (uint32_t i = 0; i < bindings.size(); ++i)
+    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT, 1};
+  skinning->descriptors_ = create_descriptor_layout(device, bindings);
+  const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(shader::SkinningPushConstants)};
+  skinning->layout_ = create_pipeline_layout(device, std::span(&skinning->descriptors_.layout, 1), std::span(&push, 1));
+  auto shader = load_shader(device, "skin.comp");
+  if (!shader) return shader.error();
+  skinning->pipeline_ = create_compute_pipeline(device, skinning->layout_, shader.value());
+  vkDestroyShaderModule(device.device, shader.value(), nullptr);
+  name_object(device, skinning->pipeline_, "skin");
+  skinning->empty_ = create_buffer(device, 64, kStaticUsage, false);
+  skinning->uploads_.resize(frames_in_flight);
+  if (!device.extensions.push_descriptor)
+    for (uint32_t i = 0; i < frames_in_flight; ++i) skinning->arenas_.push_back(create_descriptor_arena(device, 64));
+  return skinning;
+}
+
+GpuSkinning::~GpuSkinning() {
+  vkDeviceWaitIdle(device_.device);
+  for (MeshBuffers& mesh : meshes_) {
+    for (Buffer* b : {&mesh.bind_vertices, &mesh.joints, &mesh.weights, &mesh.morph_deltas})
+      if (b->buffer != empty_.buffer) destroy_buffer(device_, *b);
+    destroy_buffer(device_, mesh.output);
+  }
+  for (FrameUploads& uploads : uploads_) {
+    if (uploads.palettes.buffer) destroy_buffer(device_, uploads.palettes);
+    if (uploads.morph_weights.buffer) destroy_buffer(device_, uploads.morph_weights);
+  }
+  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
+  destroy_buffer(device_, empty_);
+  vkDestroyPipeline(device_.device, pipeline_, nullptr);
+  vkDestroyPipelineLayout(device_.device, layout_, nullptr);
+  destroy_descriptor_layout(device_, descriptors_);
+}
+
+uint32_t GpuSkinning::add_mesh(const SkinnedMeshData& mesh) {
+  PENUMBRA_ASSERT(mesh.vertex_count > 0 && mesh.bind_vertices.size() == size_t{mesh.vertex_count} * 6,
+                  "GpuSkinning::add_mesh: bind_vertices must hold 6 floats per vertex");
+  PENUMBRA_ASSERT(mesh.influence_count == 0 || (mesh.joints_packed.size() == size_t{mesh.vertex_count} * 4 &&
+                                                mesh.weights.size() == size_t{mesh.vertex_count} * 8 &&
+                                                mesh.joint_count > 0),
+                  "GpuSkinning::add_mesh: influences need 4 packed joint words and 8 weights per vertex");
+  PENUMBRA_ASSERT(mesh.morph_deltas.size() == size_t{mesh.vertex_count} * 6 * mesh.target_count,
+                  "GpuSkinning::add_mesh: morph_deltas must hold 6 floats per vertex per target");
+  MeshBuffers buffers;
+  buffers.params = {mesh.vertex_count, mesh.influence_count, mesh.target_count, mesh.joint_count};
+  buffers.bind_vertices = upload_static(device_, mesh.bind_vertices.data(), mesh.bind_vertices.size() * 4, empty_,
+                                        "skin_bind_vertices");
+  buffers.joints = upload_static(device_, mesh.joints_packed.data(), mesh.joints_packed.size() * 4, empty_,
+                                 "skin_joints");
+  buffers.weights = upload_static(device_, mesh.weights.data(), mesh.weights.size() * 4, empty_, "skin_weights");
+  buffers.morph_deltas = upload_static(device_, mesh.morph_deltas.data(), mesh.morph_deltas.size() * 4, empty_,
+                                       "skin_morph_deltas");
+  buffers.output = create_buffer(device_, mesh.bind_vertices.size() * 4,
+                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                 false);
+  name_object(device_, buffers.output.buffer, "skinned_vertices");
+  meshes_.push_back(std::move(buffers));
+  return static_cast<uint32_t>(meshes_.size() - 1);
+}
+
+void GpuSkinning::ensure_upload_capacity(FrameUploads& uploads, size_t palette_bytes, size_t weight_bytes) {
+  auto ensure = [&](Buffer& buffer, size_t bytes, const char* name) {
+    bytes = std::max<size_t>(bytes, 256);
+    if (buffer.buffer && buffer.size >= bytes) return;
+    if (buffer.buffer) destroy_buffer(device_, buffer);  // the slot's previous frame has finished
+    buffer = create_buffer(device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    name_object(device_, buffer.buffer, name);
+  };
+  ensure(uploads.palettes, palette_bytes, "skin_palettes");
+  ensure(uploads.morph_weights, weight_bytes, "skin_morph_weights");
+}
+
+std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint32_t slot,
+                                                    std::span<const SkinJob> jobs) {
+  std::vector<fg::BufferHandle> outputs;
+  for (size_t i = 0; i < meshes_.size(); ++i) {
+    MeshBuffers& mesh = meshes_[i];
+    outputs.push_back(graph.import_buffer("skinned_vertices[" + std::to_string(i) + "]", {mesh.output.size},
+                                          fg_vulkan::physical_handle(mesh.output), mesh.output_state));
+    mesh.graph_id = outputs.back().id;
+  }
+  if (jobs.empty()) return outputs;
+
+  // Pack this frame's palettes and morph weights, each job's range aligned
+  // for use as a descriptor offset. They are host-written before submission
+  // (which makes them visible) into the slot's own buffers, so the graph
+  // needs no barrier for them and they are not imported.
+  const VkDeviceSize alignment = device_.limits.minStorageBufferOffsetAlignment;
+  struct Range { VkDeviceSize palette_offset, palette_bytes, weight_offset, weight_bytes; };
+  std::vector<Range> ranges;
+  VkDeviceSize palette_end = 0, weight_end = 0;
+  for (const SkinJob& job : jobs) {
+    const MeshBuffers& mesh = meshes_.at(job.mesh);
+    PENUMBRA_ASSERT(job.palette.size() == mesh.params.joint_count && job.morph_weights.size() == mesh.params.target_count,
+                    "SkinJob for mesh " + std::to_string(job.mesh) + ": palette or morph weight count does not match");
+    Range r{align_up(palette_end, alignment), job.palette.size_bytes(), align_up(weight_end, alignment),
+            job.morph_weights.size_bytes()};
+    palette_end = r.palette_offset + r.palette_bytes;
+    weight_end = r.weight_offset + r.weight_bytes;
+    ranges.push_back(r);
+  }
+  FrameUploads& uploads = uploads_.at(slot);
+  ensure_upload_capacity(uploads, palette_end, weight_end);
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    std::memcpy(static_cast<uint8_t*>(uploads.palettes.mapped) + ranges[i].palette_offset, jobs[i].palette.data(),
+                ranges[i].palette_bytes);
+    std::memcpy(static_cast<uint8_t*>(uploads.morph_weights.mapped) + ranges[i].weight_offset,
+                jobs[i].morph_weights.data(), ranges[i].weight_bytes);
+  }
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  if (arena) reset_descriptor_arena(device_, *arena);
+
+  struct SkinPass { std::vector<std::pair<uint32_t, fg::BufferHandle>> targets; };
+  std::vector<SkinJob> job_list(jobs.begin(), jobs.end());
+  const SkinPass& pass = graph.add_pass<SkinPass>(
+      "skin",
+      [&](fg::PassBuilder& b, SkinPass& d) {
+        for (const SkinJob& job : job_list) {
+          outputs[job.mesh] = b.write(outputs[job.mesh], fg::Use::StorageWrite, fg::Stage::Compute);
+          d.targets.emplace_back(job.mesh, outputs[job.mesh]);
+        }
+      },
+      [this, ranges, &uploads, arena](const SkinPass& d, fg::PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<fg_vulkan::VulkanBackend>().command_buffer();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+        for (size_t i = 0; i < d.targets.size(); ++i) {
+          const MeshBuffers& mesh = meshes_.at(d.targets[i].first);
+          const Range& r = ranges[i];
+          const Buffer& output = fg_vulkan::buffer_of(ctx.buffer(d.targets[i].second).handle);
+          const VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+          const std::array<DescriptorWrite, 7> writes = {
+              buffer_descriptor(device_, 0, type, mesh.bind_vertices),
+              buffer_descriptor(device_, 1, type, mesh.joints),
+              buffer_descriptor(device_, 2, type, mesh.weights),
+              buffer_descriptor(device_, 3, type, uploads.palettes, r.palette_offset, std::max<VkDeviceSize>(r.palette_bytes, 64)),
+              buffer_descriptor(device_, 4, type, mesh.morph_deltas),
+              buffer_descriptor(device_, 5, type, uploads.morph_weights, r.weight_offset, std::max<VkDeviceSize>(r.weight_bytes, 4)),
+              buffer_descriptor(device_, 6, type, output)};
+          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, descriptors_, writes, arena);
+          vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(mesh.params), &mesh.params);
+          vkCmdDispatch(cmd, (mesh.params.vertex_count + PENUMBRA_SKINNING_GROUP_SIZE - 1) / PENUMBRA_SKINNING_GROUP_SIZE,
+                        1, 1);
+        }
+      });
+  (void)pass;
+  return outputs;
+}
+
+void GpuSkinning::end_frame(const fg::FrameGraph& graph) {
+  for (MeshBuffers& mesh : meshes_)
+    if (mesh.graph_id != fg::kInvalidResource) mesh.output_state = graph.end_state(mesh.graph_id);
+}
+
+}  // namespace penumbra::render

@@ -1,0 +1,92 @@
+#pragma once
+// The GPU skinning pass: for each skinned mesh whose pose changed this frame,
+// one compute dispatch (shaders/anim/skin.comp) applies morph targets and up
+// to 8 joint influences to the bind-pose vertices and writes the mesh's
+// skinned vertex buffer, which every later pass reads as its vertices.
+//
+// The output buffers persist across frames and are imported into the frame
+// graph with the state the last frame left them in: a mesh whose pose did not
+// change gets no dispatch and its consumers read last frame's result; when no
+// mesh changed, no "skin" pass is added at all.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/result.h"
+#include "fg/frame_graph.h"
+#include "gpu/buffer.h"
+#include "gpu/descriptors.h"
+#include "gpu/device.h"
+#include "shared/skinning_types.h"
+
+namespace penumbra::render {
+
+// A primitive's static skinning inputs, in skin.comp's buffer layouts
+// (shaders/shared/skinning_types.h).
+struct SkinnedMeshData {
+  uint32_t vertex_count = 0;
+  uint32_t influence_count = 0;  // 0, 4 or 8
+  uint32_t target_count = 0;
+  uint32_t joint_count = 0;
+  std::vector<float> bind_vertices;    // 6 per vertex: position, normal
+  std::vector<uint32_t> joints_packed;  // 4 per vertex: 8 x 16-bit joint indices
+  std::vector<float> weights;           // 8 per vertex
+  std::vector<float> morph_deltas;      // 6 per vertex per target
+};
+
+// This frame's pose of one mesh.
+struct SkinJob {
+  uint32_t mesh = 0;
+  std::span<const glm::mat4> palette;      // joint_count matrices
+  std::span<const float> morph_weights;    // target_count weights
+};
+
+class GpuSkinning {
+ public:
+  static Result<std::unique_ptr<GpuSkinning>> create(Device& device, uint32_t frames_in_flight);
+  ~GpuSkinning();
+  GpuSkinning(const GpuSkinning&) = delete;
+  GpuSkinning& operator=(const GpuSkinning&) = delete;
+
+  // Uploads a mesh's static inputs (once); returns its id.
+  uint32_t add_mesh(const SkinnedMeshData& mesh);
+  uint32_t mesh_count() const { return static_cast<uint32_t>(meshes_.size()); }
+
+  // Imports every mesh's skinned-vertex buffer into `graph` and, when `jobs`
+  // is not empty, adds the "skin" pass that rewrites the posed ones. Returns
+  // one handle per mesh (by id), the version later passes must read.
+  std::vector<fg::BufferHandle> add_pass(fg::FrameGraph& graph, uint32_t slot, std::span<const SkinJob> jobs);
+  // After the graph compiled: remember the state each output buffer ends in.
+  void end_frame(const fg::FrameGraph& graph);
+
+  const Buffer& skinned_vertices(uint32_t mesh) const { return meshes_.at(mesh).output; }
+
+ private:
+  struct MeshBuffers {
+    shader::SkinningPushConstants params{};
+    Buffer bind_vertices, joints, weights, morph_deltas, output;
+    fg::ResourceState output_state = fg::ResourceState::undefined();
+    fg::ResourceId graph_id = fg::kInvalidResource;
+  };
+  struct FrameUploads {  // host-visible, rewritten each frame the slot is used
+    Buffer palettes;
+    Buffer morph_weights;
+  };
+
+  explicit GpuSkinning(Device& device) : device_(device) {}
+  void ensure_upload_capacity(FrameUploads& uploads, size_t palette_bytes, size_t weight_bytes);
+
+  Device& device_;
+  DescriptorLayout descriptors_;
+  std::vector<DescriptorArena> arenas_;  // without push descriptors only
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  Buffer empty_;  // bound where a mesh has no morph targets or no influences
+  std::vector<MeshBuffers> meshes_;
+  std::vector<FrameUploads> uploads_;
+};
+
+}  // namespace penumbra::render

@@ -1,2 +1,3 @@
 # tools
 add_subdirectory(ecs_bench)
+add_subdirectory(contentgen)

@@ -19,7 +19,11 @@ packages=(
   nlohmann-json3-dev libcli11-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
+  clang-14 libclang-rt-14-dev   # the libFuzzer target of the glTF importer
 )
+# The Khronos glTF validator runs on node; Debian 12's nodejs + npm do, and so
+# does a node installed some other way (whose npm is not the Debian package).
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
 
 install_missing_packages() {
   local missing=()
@@ -55,6 +59,7 @@ run_demo() {
 run_tests() {
   configure build -DCMAKE_BUILD_TYPE=RelWithDebInfo
   cmake --build build -j "$jobs"
+  bash tools/contentgen/install_validator.sh  # into build/node; quick when already there
   echo "== test suite (RelWithDebInfo) =="
   ctest --test-dir build --output-on-failure -j "$jobs"
 

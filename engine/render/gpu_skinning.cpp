@@ -27,6 +27,31 @@ VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
 
 }  // namespace
 
+SkinnedMeshData make_skinned_mesh_data(const scene::Primitive& primitive, uint32_t joint_count) {
+  SkinnedMeshData data;
+  data.vertex_count = static_cast<uint32_t>(primitive.positions.size());
+  data.influence_count = joint_count > 0 ? primitive.influence_count : 0;
+  data.joint_count = joint_count;
+  data.target_count = static_cast<uint32_t>(primitive.targets.size());
+  for (uint32_t v = 0; v < data.vertex_count; ++v) {
+    const glm::vec3& p = primitive.positions[v];
+    const glm::vec3 n = v < primitive.normals.size() ? primitive.normals[v] : glm::vec3(0.0f);
+    data.bind_vertices.insert(data.bind_vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    if (data.influence_count == 0) continue;
+    for (uint32_t k = 0; k < scene::kMaxInfluences; k += 2)
+      data.joints_packed.push_back(uint32_t{primitive.joints[v][k]} | (uint32_t{primitive.joints[v][k + 1]} << 16));
+    data.weights.insert(data.weights.end(), primitive.weights[v].begin(), primitive.weights[v].end());
+  }
+  for (const scene::MorphTarget& target : primitive.targets) {
+    for (uint32_t v = 0; v < data.vertex_count; ++v) {
+      const glm::vec3 dp = v < target.positions.size() ? target.positions[v] : glm::vec3(0.0f);
+      const glm::vec3 dn = v < target.normals.size() ? target.normals[v] : glm::vec3(0.0f);
+      data.morph_deltas.insert(data.morph_deltas.end(), {dp.x, dp.y, dp.z, dn.x, dn.y, dn.z});
+    }
+  }
+  return data;
+}
+
 Result<std::unique_ptr<GpuSkinning>> GpuSkinning::create(Device& device, uint32_t frames_in_flight) {
   std::unique_ptr<GpuSkinning> skinning(new GpuSkinning(device));
   std::array<DescriptorBinding, 7> bindings{};

@@ -20,6 +20,7 @@
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
+#include "scene/asset.h"
 #include "shared/skinning_types.h"
 
 namespace penumbra::render {
@@ -36,6 +37,10 @@ struct SkinnedMeshData {
   std::vector<float> weights;           // 8 per vertex
   std::vector<float> morph_deltas;      // 6 per vertex per target
 };
+
+// Packs an imported primitive (bind pose, influences, morph targets) into
+// skin.comp's layouts. `joint_count` is its skin's joint count (0: unskinned).
+SkinnedMeshData make_skinned_mesh_data(const scene::Primitive& primitive, uint32_t joint_count);
 
 // This frame's pose of one mesh.
 struct SkinJob {

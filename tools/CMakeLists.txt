@@ -1,3 +1,4 @@
 # tools
 add_subdirectory(ecs_bench)
 add_subdirectory(contentgen)
+add_subdirectory(gltf_tool)

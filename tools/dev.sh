@@ -71,6 +71,11 @@ run_tests() {
   # sync-validation state leaks at exit, which LeakSanitizer would report.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "unit|gpu" -E "sync_validation"
+
+  # The glTF importer under libFuzzer (clang, ASan + UBSan): replay the seed
+  # corpus (every shared glTF file), then fuzz for FUZZ_SECONDS (default 60).
+  echo "== glTF import fuzzing =="
+  FUZZ_SECONDS="${FUZZ_SECONDS:-60}" bash tests/fuzz/run_fuzz.sh
 }
 
 cmd="${1:-}"

@@ -65,6 +65,11 @@ struct Primitive {
   std::vector<uint32_t> indices;  // widened to 32 bits; empty: non-indexed (draw in vertex order)
   int material = kNone;
   std::vector<MorphTarget> targets;
+  // When flat-normal generation un-shared vertices: for each vertex, the
+  // index in the file's POSITION accessor it came from (tools report vertices
+  // in accessor order). Empty when the vertices are in accessor order.
+  std::vector<uint32_t> source_vertex;
+  uint32_t source_vertex_count = 0;  // the POSITION accessor's count
 };
 
 struct Mesh {

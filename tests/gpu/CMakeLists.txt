@@ -17,3 +17,12 @@ gtest_discover_tests(gpu_tests TEST_FILTER "-Window*"
   PROPERTIES LABELS gpu ENVIRONMENT_MODIFICATION "VK_ICD_FILENAMES=unset:")
 gtest_discover_tests(gpu_tests TEST_FILTER "Window*"
   PROPERTIES LABELS window ENVIRONMENT_MODIFICATION "VK_ICD_FILENAMES=unset:")
+# The window tests once more under a virtual X server, so CI (no display)
+# runs them instead of skipping: window, surface, swapchain, resize, recreate.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME gpu_window_tests_xvfb
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gpu_tests> --gtest_filter=Window*)
+  set_tests_properties(gpu_window_tests_xvfb PROPERTIES LABELS window
+    PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] [1-9][0-9]* test" FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
+endif()

@@ -1,0 +1,179 @@
+// Materials, cameras, KHR_lights_punctual lights, and Penumbra's area lights
+// from node extras (schema in asset.h).
+#include <cmath>
+
+#include "scene/import_passes.h"
+
+namespace penumbra::scene::detail {
+namespace {
+
+float finite(const ImportContext& ctx, double v, const std::string& where) {
+  const float f = static_cast<float>(v);
+  if (!std::isfinite(f)) ctx.fail(where, "is not finite");
+  return f;
+}
+
+float number_in(const ImportContext& ctx, const tinygltf::Value& v, const std::string& where, double lo, double hi) {
+  if (!v.IsNumber()) ctx.fail(where, "is not a number");
+  const double d = v.GetNumberAsDouble();
+  if (!(d >= lo && d <= hi)) ctx.fail(where, std::to_string(d) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+  return static_cast<float>(d);
+}
+
+glm::vec3 colour(const ImportContext& ctx, const std::vector<double>& c, const std::string& where) {
+  if (c.empty()) return glm::vec3(1.0f);
+  if (c.size() != 3) ctx.fail(where, "needs 3 numbers");
+  return {finite(ctx, c[0], where), finite(ctx, c[1], where), finite(ctx, c[2], where)};
+}
+
+void read_area_light(const ImportContext& ctx, const tinygltf::Value& extras, AreaLight& light, const std::string& where) {
+  constexpr double kBig = 1e30;
+  for (const std::string& key : extras.Keys()) {
+    if (key.rfind("penumbra_", 0) != 0) continue;
+    const tinygltf::Value& v = extras.Get(key);
+    const std::string w = where + "." + key;
+    if (key == "penumbra_area_light") continue;
+    else if (key == "penumbra_width") light.width = number_in(ctx, v, w, 0.0, kBig);
+    else if (key == "penumbra_height") light.height = number_in(ctx, v, w, 0.0, kBig);
+    else if (key == "penumbra_intensity") light.intensity = number_in(ctx, v, w, 0.0, kBig);
+    else if (key == "penumbra_shadow_views") light.shadow_views = uint32_t(number_in(ctx, v, w, 1, 256));
+    else if (key == "penumbra_shadow_resolution") light.shadow_resolution = uint32_t(number_in(ctx, v, w, 16, 4096));
+    else if (key == "penumbra_shadow_constant_bias") light.shadow_constant_bias = number_in(ctx, v, w, -kBig, kBig);
+    else if (key == "penumbra_shadow_slope_bias") light.shadow_slope_bias = number_in(ctx, v, w, -kBig, kBig);
+    else if (key == "penumbra_shadow_normal_offset") light.shadow_normal_offset = number_in(ctx, v, w, -kBig, kBig);
+    else if (key == "penumbra_color") {
+      if (!v.IsArray() || v.ArrayLen() != 3) ctx.fail(w, "needs 3 numbers");
+      for (int c = 0; c < 3; ++c) light.color[c] = number_in(ctx, v.Get(c), w, 0.0, kBig);
+    } else if (key == "penumbra_shadow_technique") {
+      const std::string t = v.IsString() ? v.Get<std::string>() : std::string();
+      if (t != "vir" && t != "mvr" && t != "pcss" && t != "none") ctx.fail(w, "must be \"vir\", \"mvr\", \"pcss\" or \"none\"");
+      light.shadow_technique = t;
+    } else {
+      ctx.warn(w, "unknown Penumbra key; ignored");
+    }
+    if ((key == "penumbra_shadow_views" || key == "penumbra_shadow_resolution") && v.GetNumberAsDouble() != std::floor(v.GetNumberAsDouble()))
+      ctx.fail(w, "must be an integer");
+  }
+}
+
+}  // namespace
+
+// Every texture and material texture reference resolves, used or not.
+static void check_texture_refs(const ImportContext& ctx) {
+  const auto& m = ctx.model;
+  for (size_t t = 0; t < m.textures.size(); ++t) {
+    const std::string where = "textures[" + std::to_string(t) + "]";
+    if (m.textures[t].source < -1 || m.textures[t].source >= int(m.images.size()))
+      ctx.fail(where + ".source", "image " + std::to_string(m.textures[t].source) + " does not exist");
+    if (m.textures[t].sampler < -1 || m.textures[t].sampler >= int(m.samplers.size()))
+      ctx.fail(where + ".sampler", "sampler " + std::to_string(m.textures[t].sampler) + " does not exist");
+  }
+  for (size_t i = 0; i < m.materials.size(); ++i) {
+    const auto& mat = m.materials[i];
+    const std::pair<const char*, int> refs[] = {{"pbrMetallicRoughness.metallicRoughnessTexture", mat.pbrMetallicRoughness.metallicRoughnessTexture.index},
+                                                {"normalTexture", mat.normalTexture.index},
+                                                {"occlusionTexture", mat.occlusionTexture.index},
+                                                {"emissiveTexture", mat.emissiveTexture.index}};
+    for (const auto& [name, index] : refs)
+      if (index < -1 || index >= int(m.textures.size()))
+        ctx.fail("materials[" + std::to_string(i) + "]." + name + ".index", "texture " + std::to_string(index) + " does not exist");
+  }
+}
+
+void import_materials(const ImportContext& ctx, Asset& asset) {
+  check_texture_refs(ctx);
+  for (size_t i = 0; i < ctx.model.materials.size(); ++i) {
+    const auto& src = ctx.model.materials[i];
+    const std::string where = "materials[" + std::to_string(i) + "]";
+    Material m;
+    m.name = src.name;
+    const auto& f = src.pbrMetallicRoughness.baseColorFactor;
+    if (f.size() != 4) ctx.fail(where + ".pbrMetallicRoughness.baseColorFactor", "needs 4 numbers");
+    for (int c = 0; c < 4; ++c) m.base_color_factor[c] = finite(ctx, f[size_t(c)], where + ".pbrMetallicRoughness.baseColorFactor");
+    const int tex = src.pbrMetallicRoughness.baseColorTexture.index;
+    const std::string tw = where + ".pbrMetallicRoughness.baseColorTexture";
+    if (tex != -1) {
+      if (tex < 0 || size_t(tex) >= ctx.model.textures.size()) ctx.fail(tw + ".index", "texture " + std::to_string(tex) + " does not exist");
+      const int source = ctx.model.textures[size_t(tex)].source;
+      if (source != -1 && (source < 0 || size_t(source) >= ctx.model.images.size()))
+        ctx.fail("textures[" + std::to_string(tex) + "].source", "image " + std::to_string(source) + " does not exist");
+      m.base_color_texture = source;
+      const int texcoord = src.pbrMetallicRoughness.baseColorTexture.texCoord;
+      if (texcoord < 0) ctx.fail(tw + ".texCoord", "is negative");
+      m.base_color_texcoord = uint32_t(texcoord);
+    }
+    if (src.alphaMode.empty() || src.alphaMode == "OPAQUE") m.alpha_mode = AlphaMode::Opaque;
+    else if (src.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
+    else if (src.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
+    else ctx.fail(where + ".alphaMode", "'" + src.alphaMode + "' is not OPAQUE, MASK or BLEND");
+    m.alpha_cutoff = finite(ctx, src.alphaCutoff, where + ".alphaCutoff");
+    if (m.alpha_cutoff < 0.0f) ctx.fail(where + ".alphaCutoff", "is negative");
+    m.double_sided = src.doubleSided;
+    asset.materials.push_back(std::move(m));
+  }
+}
+
+void import_cameras_and_lights(const ImportContext& ctx, Asset& asset) {
+  for (size_t i = 0; i < ctx.model.cameras.size(); ++i) {
+    const auto& src = ctx.model.cameras[i];
+    const std::string where = "cameras[" + std::to_string(i) + "]";
+    Camera c;
+    c.name = src.name;
+    if (src.type == "perspective") {
+      const auto& p = src.perspective;
+      c.yfov = finite(ctx, p.yfov, where + ".perspective.yfov");
+      c.aspect = finite(ctx, p.aspectRatio, where + ".perspective.aspectRatio");
+      c.znear = finite(ctx, p.znear, where + ".perspective.znear");
+      c.zfar = finite(ctx, p.zfar, where + ".perspective.zfar");
+      if (c.yfov <= 0.0f || c.znear <= 0.0f || c.aspect < 0.0f || (c.zfar != 0.0f && c.zfar <= c.znear))
+        ctx.fail(where + ".perspective", "needs yfov > 0, znear > 0, aspectRatio >= 0 and zfar > znear");
+    } else if (src.type == "orthographic") {
+      const auto& o = src.orthographic;
+      c.perspective = false;
+      c.xmag = finite(ctx, o.xmag, where + ".orthographic.xmag");
+      c.ymag = finite(ctx, o.ymag, where + ".orthographic.ymag");
+      c.znear = finite(ctx, o.znear, where + ".orthographic.znear");
+      c.zfar = finite(ctx, o.zfar, where + ".orthographic.zfar");
+      if (c.xmag == 0.0f || c.ymag == 0.0f || c.znear < 0.0f || c.zfar <= c.znear)
+        ctx.fail(where + ".orthographic", "needs non-zero xmag/ymag, znear >= 0 and zfar > znear");
+    } else {
+      ctx.fail(where + ".type", "'" + src.type + "' is not perspective or orthographic");
+    }
+    asset.cameras.push_back(std::move(c));
+  }
+  for (size_t i = 0; i < ctx.model.lights.size(); ++i) {
+    const auto& src = ctx.model.lights[i];
+    const std::string where = "extensions.KHR_lights_punctual.lights[" + std::to_string(i) + "]";
+    PunctualLight l;
+    l.name = src.name;
+    if (src.type == "directional") l.type = PunctualLight::Type::Directional;
+    else if (src.type == "point") l.type = PunctualLight::Type::Point;
+    else if (src.type == "spot") l.type = PunctualLight::Type::Spot;
+    else ctx.fail(where + ".type", "'" + src.type + "' is not directional, point or spot");
+    l.color = colour(ctx, src.color, where + ".color");
+    l.intensity = finite(ctx, src.intensity, where + ".intensity");
+    l.range = finite(ctx, src.range, where + ".range");
+    if (l.intensity < 0.0f || l.range < 0.0f) ctx.fail(where, "intensity and range must be >= 0");
+    if (l.type == PunctualLight::Type::Spot) {
+      l.inner_cone = finite(ctx, src.spot.innerConeAngle, where + ".spot.innerConeAngle");
+      l.outer_cone = finite(ctx, src.spot.outerConeAngle, where + ".spot.outerConeAngle");
+      if (l.inner_cone < 0.0f || l.inner_cone >= l.outer_cone || l.outer_cone > 1.5707964f)
+        ctx.fail(where + ".spot", "needs 0 <= innerConeAngle < outerConeAngle <= pi/2");
+    }
+    asset.lights.push_back(std::move(l));
+  }
+  for (size_t n = 0; n < ctx.model.nodes.size(); ++n) {
+    const tinygltf::Value& extras = ctx.model.nodes[n].extras;
+    if (!extras.IsObject() || !extras.Has("penumbra_area_light")) continue;
+    const tinygltf::Value& marker = extras.Get("penumbra_area_light");
+    const bool on = (marker.IsBool() && marker.Get<bool>()) || (marker.IsNumber() && marker.GetNumberAsDouble() != 0.0);
+    if (!on) continue;
+    AreaLight light;
+    light.name = ctx.model.nodes[n].name;
+    read_area_light(ctx, extras, light, "nodes[" + std::to_string(n) + "].extras");
+    asset.nodes[n].area_light = int(asset.area_lights.size());
+    asset.area_lights.push_back(std::move(light));
+  }
+}
+
+}  // namespace penumbra::scene::detail

@@ -160,11 +160,14 @@ std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint3
   }
   FrameUploads& uploads = uploads_.at(slot);
   ensure_upload_capacity(uploads, palette_end, weight_end);
+  // (An empty span may have a null data pointer, which memcpy must not see.)
   for (size_t i = 0; i < jobs.size(); ++i) {
-    std::memcpy(static_cast<uint8_t*>(uploads.palettes.mapped) + ranges[i].palette_offset, jobs[i].palette.data(),
-                ranges[i].palette_bytes);
-    std::memcpy(static_cast<uint8_t*>(uploads.morph_weights.mapped) + ranges[i].weight_offset,
-                jobs[i].morph_weights.data(), ranges[i].weight_bytes);
+    if (ranges[i].palette_bytes)
+      std::memcpy(static_cast<uint8_t*>(uploads.palettes.mapped) + ranges[i].palette_offset, jobs[i].palette.data(),
+                  ranges[i].palette_bytes);
+    if (ranges[i].weight_bytes)
+      std::memcpy(static_cast<uint8_t*>(uploads.morph_weights.mapped) + ranges[i].weight_offset,
+                  jobs[i].morph_weights.data(), ranges[i].weight_bytes);
   }
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   if (arena) reset_descriptor_arena(device_, *arena);

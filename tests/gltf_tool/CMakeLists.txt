@@ -1,6 +1,7 @@
 add_executable(gltf_tool_tests dump_skinned_test.cpp)
 target_link_libraries(gltf_tool_tests PRIVATE penumbra_gltf_tool nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(gltf_tool_tests PRIVATE PENUMBRA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(gltf_tool_tests PRIVATE PENUMBRA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  PENUMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 penumbra_warnings(gltf_tool_tests)
 gtest_discover_tests(gltf_tool_tests PROPERTIES LABELS unit)
 

@@ -65,3 +65,28 @@ TEST(DumpSkinned, BadAnimationIndexIsAnError) {
 
 }  // namespace
 }  // namespace penumbra::tools
+
+namespace penumbra::tools {
+namespace {
+
+// The committed demo content (made by penumbra-contentgen) goes through the
+// importer: two skinned characters with clips, and the area light from extras.
+TEST(DemoContent, LoadsWithAreaLightSkinsAndClips) {
+  auto asset = scene::load_gltf(std::string(PENUMBRA_SOURCE_DIR) + "/content/scene_10k.gltf");
+  ASSERT_TRUE(asset.ok()) << asset.error().message;
+  const scene::Asset& a = asset.value();
+  EXPECT_TRUE(a.warnings.empty());
+  EXPECT_EQ(a.skins.size(), 2u);
+  EXPECT_EQ(a.animations.size(), 4u);
+  ASSERT_EQ(a.area_lights.size(), 1u);
+  EXPECT_GT(a.area_lights[0].width, 0.0f);
+  EXPECT_GT(a.area_lights[0].intensity, 0.0f);
+  int light_nodes = 0;
+  for (const scene::Node& node : a.nodes) light_nodes += node.area_light != scene::kNone;
+  EXPECT_EQ(light_nodes, 1);
+  auto dump = dump_skinned_json(a, {0, {0.0f, 0.5f}});
+  ASSERT_TRUE(dump.ok()) << dump.error().message;
+}
+
+}  // namespace
+}  // namespace penumbra::tools

@@ -1,4 +1,8 @@
 include(GoogleTest)
+# Helpers every test folder may use (tests/support/).
+add_library(penumbra_test_support INTERFACE)
+target_include_directories(penumbra_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(penumbra_test_support INTERFACE penumbra::core GTest::gtest)
 # Test labels: unit (no Vulkan), gpu (lavapipe under validation), window (Xvfb),
 # content (generated glTF through the Khronos validator; needs node).
 add_subdirectory(core)

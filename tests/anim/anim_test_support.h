@@ -13,6 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/assert.h"
+#include "support/assert_capture.h"
 #include "scene/asset.h"
 
 namespace penumbra::anim::test_support {
@@ -41,30 +42,7 @@ inline std::vector<float> z_rotation_xyzw(float degrees) {
     EXPECT_NEAR(a_.z, (ez), (tol)) << "z of " #actual;   \
   } while (false)
 
-struct AssertionFailure : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-class AnimTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    previous_ = set_assert_handler([](const std::string& message) { throw AssertionFailure(message); });
-  }
-  void TearDown() override { set_assert_handler(previous_); }
-
-  // The assertion message `f` raised, or "" if it raised none.
-  template <class F>
-  static std::string assert_message(F&& f) {
-    try {
-      f();
-    } catch (const AssertionFailure& e) {
-      return e.what();
-    }
-    return "";
-  }
-
- private:
-  AssertHandler previous_ = nullptr;
-};
+using ::penumbra::test_support::AssertionFailure;
+using AnimTest = ::penumbra::test_support::AssertCaptureTest;
 
 }  // namespace penumbra::anim::test_support

@@ -5,6 +5,6 @@ add_executable(ecs_tests
   schedule_test.cpp
   storage_test.cpp
   view_test.cpp)
-target_link_libraries(ecs_tests PRIVATE penumbra::ecs GTest::gtest_main)
+target_link_libraries(ecs_tests PRIVATE penumbra::ecs penumbra_test_support GTest::gtest_main)
 penumbra_warnings(ecs_tests)
 gtest_discover_tests(ecs_tests PROPERTIES LABELS unit)

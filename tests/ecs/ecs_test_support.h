@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/assert.h"
+#include "support/assert_capture.h"
 
 namespace penumbra::ecs::test_support {
 
@@ -23,31 +24,8 @@ struct Health {
 };
 struct Tag {};
 
-struct AssertionFailure : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-class EcsTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    previous_ = set_assert_handler([](const std::string& message) { throw AssertionFailure(message); });
-  }
-  void TearDown() override { set_assert_handler(previous_); }
-
-  // The assertion message `f` raised, or "" if it raised none.
-  template <class F>
-  static std::string assert_message(F&& f) {
-    try {
-      f();
-    } catch (const AssertionFailure& failure) {
-      return failure.what();
-    }
-    return {};
-  }
-
- private:
-  AssertHandler previous_ = nullptr;
-};
+using ::penumbra::test_support::AssertionFailure;
+using EcsTest = ::penumbra::test_support::AssertCaptureTest;
 
 inline std::string join_lines(const std::vector<std::string>& lines) {
   std::string out;

@@ -11,7 +11,7 @@ add_executable(fg_tests
   pool_test.cpp
   trace_test.cpp
   versioning_test.cpp)
-target_link_libraries(fg_tests PRIVATE penumbra::fg GTest::gtest_main)
+target_link_libraries(fg_tests PRIVATE penumbra::fg penumbra_test_support GTest::gtest_main)
 target_compile_definitions(fg_tests PRIVATE PENUMBRA_FG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 penumbra_warnings(fg_tests)
 gtest_discover_tests(fg_tests PROPERTIES LABELS unit)

@@ -8,25 +8,14 @@
 #include <string>
 
 #include "core/assert.h"
+#include "support/assert_capture.h"
 #include "fg/frame_graph.h"
 
 namespace penumbra::fg::testing {
 
-struct AssertFailure : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
+using AssertFailure = ::penumbra::test_support::AssertionFailure;
 // Installs a handler that throws AssertFailure for the lifetime of the test.
-class FgTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    previous_ = set_assert_handler([](const std::string& message) { throw AssertFailure(message); });
-  }
-  void TearDown() override { set_assert_handler(previous_); }
-
- private:
-  AssertHandler previous_ = nullptr;
-};
+using FgTest = ::penumbra::test_support::AssertCaptureTest;
 
 // Runs `body`, expecting an assertion whose message contains every one of `needles`.
 template <class Body>

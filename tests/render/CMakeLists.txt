@@ -1,4 +1,4 @@
-add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp image_compare.cpp
+add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp image_compare.cpp
   ${PROJECT_SOURCE_DIR}/tests/gpu/test_pipelines.cpp)
 target_link_libraries(render_tests PRIVATE penumbra::render penumbra::scene penumbra::anim penumbra::gpu_testing
   GTest::gtest_main PkgConfig::STB)

@@ -53,6 +53,11 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 run_demo() {
   configure build -DCMAKE_BUILD_TYPE=RelWithDebInfo
   cmake --build build --target penumbra -j "$jobs"
+  # Without a display the demo runs headless; unless told otherwise, keep its
+  # last frame as a picture next to the summary.
+  if [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [[ " $* " != *" --capture"* ]]; then
+    set -- "$@" --capture build/demo.png
+  fi
   exec build/bin/penumbra "$@"
 }
 

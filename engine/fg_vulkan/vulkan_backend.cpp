@@ -178,9 +178,13 @@ void VulkanBackend::submit_isolated(bool timed, uint32_t pass_index) {
   begin_commands(slot.cmd);
 }
 
+// Called for every pass: the scratch vectors keep their capacity across
+// passes and frames, so steady-state frames allocate nothing here.
 void VulkanBackend::record_batch(std::span<const fg::Barrier> batch) {
-  std::vector<VkImageMemoryBarrier2> images;
-  std::vector<VkBufferMemoryBarrier2> buffers;
+  std::vector<VkImageMemoryBarrier2>& images = scratch_image_barriers_;
+  std::vector<VkBufferMemoryBarrier2>& buffers = scratch_buffer_barriers_;
+  images.clear();
+  buffers.clear();
   for (const fg::Barrier& barrier : batch) {
     PENUMBRA_ASSERT(barrier.physical != 0, "barrier for '" + barrier.name + "' has no physical resource");
     if (barrier.is_image) {

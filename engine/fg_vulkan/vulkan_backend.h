@@ -130,6 +130,8 @@ class VulkanBackend final : public fg::Backend {
   // The latest resolved GPU times by pass name (frames in flight > 1 read
   // them one or more frames late).
   std::vector<std::pair<std::string, double>> latest_gpu_ms_;
+  std::vector<VkImageMemoryBarrier2> scratch_image_barriers_;  // record_batch's, reused
+  std::vector<VkBufferMemoryBarrier2> scratch_buffer_barriers_;
 };
 
 }  // namespace penumbra::fg_vulkan

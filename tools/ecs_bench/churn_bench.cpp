@@ -47,14 +47,20 @@ void churn(benchmark::State& state, ReplaceOne&& replace_one, auto&& after_batch
   state.SetItemsProcessed(state.iterations() * kChurn);
 }
 
-void BM_Churn_Ecs(benchmark::State& state) {
-  Registry registry;
+// The kLive entities with Position + Velocity both ECS variants start from.
+std::vector<Entity> populate(Registry& registry) {
   std::vector<Entity> live;
   for (int i = 0; i < kLive; ++i) {
     live.push_back(registry.create());
     registry.add(live.back(), Position{});
     registry.add(live.back(), velocity_for(i));
   }
+  return live;
+}
+
+void BM_Churn_Ecs(benchmark::State& state) {
+  Registry registry;
+  std::vector<Entity> live = populate(registry);
   churn(
       state,
       [&](int slot, int serial) {
@@ -71,12 +77,7 @@ void BM_Churn_Ecs(benchmark::State& state) {
 // batch, apply at the phase boundary.
 void BM_Churn_EcsCommandBuffer(benchmark::State& state) {
   Registry registry;
-  std::vector<Entity> live;
-  for (int i = 0; i < kLive; ++i) {
-    live.push_back(registry.create());
-    registry.add(live.back(), Position{});
-    registry.add(live.back(), velocity_for(i));
-  }
+  std::vector<Entity> live = populate(registry);
   CommandBuffer commands("churn");
   std::vector<int> replaced_slots;
   churn(

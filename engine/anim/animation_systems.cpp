@@ -1,10 +1,33 @@
 #include "anim/animation_systems.h"
 
+#include <set>
+
 #include "anim/skinning.h"
 
 namespace penumbra::anim {
 
 ecs::Entity instantiate_asset(ecs::Registry& registry, std::shared_ptr<const scene::Asset> asset, int animation) {
+  return instantiate_asset(registry, std::move(asset),
+                           animation == scene::kNone ? std::vector<int>{} : std::vector<int>{animation});
+}
+
+std::vector<int> default_clips(const scene::Asset& asset) {
+  std::vector<int> chosen;
+  std::set<int> taken;
+  for (int a = 0; a < static_cast<int>(asset.animations.size()); ++a) {
+    std::set<int> targets;
+    for (const scene::AnimationChannel& channel : asset.animations[a].channels) targets.insert(channel.node);
+    bool disjoint = true;
+    for (int node : targets) disjoint = disjoint && !taken.contains(node);
+    if (!disjoint || targets.empty()) continue;
+    chosen.push_back(a);
+    taken.insert(targets.begin(), targets.end());
+  }
+  return chosen;
+}
+
+ecs::Entity instantiate_asset(ecs::Registry& registry, std::shared_ptr<const scene::Asset> asset,
+                              const std::vector<int>& animations) {
   PENUMBRA_ASSERT(asset != nullptr, "instantiate_asset: no asset");
   AssetInstance instance;
   instance.order = make_hierarchy_order(*asset);
@@ -12,7 +35,11 @@ ecs::Entity instantiate_asset(ecs::Registry& registry, std::shared_ptr<const sce
   compute_world_matrices(instance.order, instance.poses, instance.world);
   instance.asset = asset;
   const ecs::Entity entity = registry.create();
-  if (animation != scene::kNone) registry.add(entity, AnimationPlayback{make_player(*asset, animation), true});
+  if (!animations.empty()) {
+    AnimationPlayback playback;
+    for (int animation : animations) playback.layers.push_back(make_player(*asset, animation));
+    registry.add(entity, std::move(playback));
+  }
   if (!asset->skins.empty()) {
     SkinPalettes palettes;
     palettes.by_skin.resize(asset->skins.size());
@@ -27,9 +54,12 @@ ecs::Entity instantiate_asset(ecs::Registry& registry, std::shared_ptr<const sce
 void animate_assets(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext& frame) {
   registry.view<AnimationPlayback, AssetInstance>().each(
       [&](ecs::Entity, AnimationPlayback& playback, AssetInstance& instance) {
-        if (!playback.playing) return;
-        advance(*instance.asset, playback.player, frame.dt_s);
-        sample_player(*instance.asset, playback.player, instance.poses);
+        if (!playback.playing || playback.layers.empty()) return;
+        reset_poses(*instance.asset, instance.poses);
+        for (ClipPlayer& layer : playback.layers) {
+          advance(*instance.asset, layer, frame.dt_s * playback.speed_scale);
+          apply_animation(*instance.asset, layer.animation, layer.time, instance.poses);
+        }
         ++instance.pose_version;
       });
 }

@@ -32,9 +32,13 @@ struct AssetInstance {
   uint64_t world_version = 0;     // the pose_version `world` was computed from
 };
 
+// Clips played together on one instance. Each layer writes only the nodes its
+// channels target (over the rest pose), so clips of different characters in
+// one file play side by side; where two layers target one node the later wins.
 struct AnimationPlayback {
-  ClipPlayer player;
+  std::vector<ClipPlayer> layers;
   bool playing = true;
+  float speed_scale = 1.0f;  // multiplies every layer's own speed (the demo's animation speed)
 };
 
 struct SkinPalettes {
@@ -46,6 +50,15 @@ struct SkinPalettes {
 // also plays that clip (looping). Skinned assets get their palettes.
 ecs::Entity instantiate_asset(ecs::Registry& registry, std::shared_ptr<const scene::Asset> asset,
                               int animation = scene::kNone);
+// The same, playing every clip of `animations` as a layer.
+ecs::Entity instantiate_asset(ecs::Registry& registry, std::shared_ptr<const scene::Asset> asset,
+                              const std::vector<int>& animations);
+
+// The clips a scene plays when nobody chose: in file order, each clip whose
+// target nodes are disjoint from those of the clips already chosen. A file
+// with one character and clips Walk/Run/Idle plays its first clip; a file with
+// two characters, each with its own clips, plays the first clip of each.
+std::vector<int> default_clips(const scene::Asset& asset);
 
 void animate_assets(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 void update_asset_hierarchy(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);

@@ -38,10 +38,10 @@ TEST(AnimationSystems, PlayingClipMatchesThePlainFunctionsAndPausedOneStays) {
   // 11 frames of 0.125 s: the clock stands at 1.375 s, between the 90-degree keys.
   for (uint64_t f = 0; f < 11; ++f) schedule.run(registry, {f, 0.125 * static_cast<double>(f + 1), 0.125f});
   const AnimationPlayback& playback = registry.get<AnimationPlayback>(playing);
-  EXPECT_NEAR(playback.player.time, 1.375f, 1e-5f);
+  EXPECT_NEAR(playback.layers.at(0).time, 1.375f, 1e-5f);
 
   std::vector<NodePose> poses;
-  sample_animation(*asset, 0, playback.player.time, poses);
+  sample_animation(*asset, 0, playback.layers.at(0).time, poses);
   std::vector<glm::mat4> world, expected;
   compute_world_matrices(make_hierarchy_order(*asset), poses, world);
   compute_joint_matrices(asset->skins[0], world, expected);
@@ -64,6 +64,42 @@ TEST(AnimationSystems, PlayingClipMatchesThePlainFunctionsAndPausedOneStays) {
   schedule.run(registry, {11, 1.5, 0.125f});
   EXPECT_EQ(registry.get<AssetInstance>(playing).pose_version, version) << "a paused clip changes no pose";
   EXPECT_EQ(registry.get<SkinPalettes>(playing).pose_version, version);
+}
+
+// Two characters in one file, each with its own walk and idle clips: by
+// default each plays its first clip, and both layers move their own nodes.
+TEST(AnimationSystems, DefaultClipsPlayOneClipPerCharacterAsLayers) {
+  auto loaded = scene::load_gltf(std::string(PENUMBRA_CONTENT_DIR) + "/scene_10k.gltf");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const auto asset = std::make_shared<const scene::Asset>(std::move(loaded).value());
+  const std::vector<int> clips = default_clips(*asset);
+  std::vector<std::string> names;
+  for (int c : clips) names.push_back(asset->animations[c].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"walker/walk", "bystander/walk"}));
+
+  ecs::Registry registry;
+  const ecs::Entity scene = instantiate_asset(registry, asset, clips);
+  ecs::Schedule schedule;
+  register_animation_systems(schedule);
+  schedule.run(registry, {0, 0.4, 0.4f});
+  std::vector<NodePose> expected;
+  reset_poses(*asset, expected);
+  apply_animation(*asset, clips[0], asset->animations[clips[0]].start_time + 0.4f, expected);
+  apply_animation(*asset, clips[1], asset->animations[clips[1]].start_time + 0.4f, expected);
+  const AssetInstance& instance = registry.get<AssetInstance>(scene);
+  int moved = 0;
+  for (size_t n = 0; n < expected.size(); ++n) {
+    EXPECT_NEAR(glm::length(instance.poses[n].translation - expected[n].translation), 0.0f, 1e-6f) << n;
+    EXPECT_NEAR(std::abs(glm::dot(instance.poses[n].rotation, expected[n].rotation)), 1.0f, 1e-6f) << n;
+    moved += glm::length(expected[n].translation - asset->nodes[n].translation) > 1e-4f;
+  }
+  EXPECT_GE(moved, 2) << "both characters' roots walk";
+}
+
+TEST(AnimationSystems, DefaultClipsOfOneCharacterIsItsFirstClip) {
+  auto loaded = scene::load_gltf(std::string(PENUMBRA_SHARED_DIR) + "/gltf-samples/CesiumMan/glTF-Binary/CesiumMan.glb");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(default_clips(loaded.value()), std::vector<int>{0});
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frame
   loop.shadows = options.shadows;
   loop.frames_in_flight = frames_in_flight;
   loop.timing = options.timing;
+  if (options.scene_path != "builtin") loop.scene_path = options.scene_path;
   return loop;
 }
 

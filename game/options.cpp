@@ -7,7 +7,11 @@
 namespace penumbra::game {
 
 std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
-  CLI::App app{"Penumbra demo: the built-in scene with a hard shadow, rendered through the frame graph"};
+  CLI::App app{"Penumbra demo: a glTF scene (animated, skinned characters among occluders) with a shadow, "
+               "rendered through the frame graph"};
+  app.add_option("--scene", options.scene_path,
+                 "glTF 2.0 file (.gltf or .glb) to play; \"builtin\" for the scene made in code")
+      ->capture_default_str();
   app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");
   app.add_option("--frames", options.frames, "Frames to render (headless default 60; windowed: until closed)")
       ->check(CLI::PositiveNumber);

@@ -22,6 +22,7 @@ struct DemoOptions {
   bool shadows = true;
   bool vsync = true;
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
+  std::string scene_path = PENUMBRA_DEFAULT_SCENE;  // glTF file; "builtin": the scene made in code
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

@@ -57,7 +57,8 @@ struct DirectionalLight {
 
 // One draw of the frame, in world space.
 struct DrawItem {
-  uint32_t mesh = 0;
+  uint32_t mesh = 0;                // index range in the renderer's tables
+  int32_t skinned_vertices = -1;    // GpuSkinning mesh whose output holds the vertices; -1: the static buffer
   glm::mat4 model{1.0f};
   glm::vec4 base_color{1.0f};
   Bounds world_bounds;

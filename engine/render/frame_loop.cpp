@@ -1,25 +1,72 @@
 #include "render/frame_loop.h"
 
+#include "anim/animation_systems.h"
 #include "fg/plan_dump.h"
+#include "render/asset_scene.h"
 #include "render/components.h"
+#include "render/skinning_system.h"
 #include "render/systems.h"
+#include "render/view_math.h"
+#include "scene/gltf_loader.h"
 
 namespace penumbra::render {
 
 Result<std::unique_ptr<FrameLoop>> FrameLoop::create(Device& device, const FrameLoopOptions& options) {
   std::unique_ptr<FrameLoop> loop(new FrameLoop(device, options));
-  auto renderer = Renderer::create(device, builtin_meshes(), options.frames_in_flight);
-  if (!renderer) return renderer.error();
-  loop->renderer_ = std::move(renderer).value();
   loop->backend_ = std::make_unique<fg_vulkan::VulkanBackend>(
       device, fg_vulkan::BackendOptions{.frames_in_flight = options.frames_in_flight, .timing = options.timing});
-  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
-  loop->scene_ = create_builtin_scene(loop->registry_, aspect);
+  if (options.scene_path.empty()) {
+    auto renderer = Renderer::create(device, builtin_meshes(), options.frames_in_flight);
+    if (!renderer) return renderer.error();
+    loop->renderer_ = std::move(renderer).value();
+    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+    const BuiltinSceneEntities builtin = create_builtin_scene(loop->registry_, aspect);
+    loop->scene_ = {builtin.camera, builtin.light, builtin.frame, ecs::kNullEntity};
+  } else if (Status loaded = loop->load_asset_scene(); !loaded) {
+    return loaded.error();
+  }
+  anim::register_animation_systems(loop->schedule_);
   register_render_systems(loop->schedule_);
   if (std::vector<std::string> problems = loop->schedule_.validate(); !problems.empty())
     return Error{"render schedule: " + problems.front()};
   loop->set_shadows(options.shadows);
   return loop;
+}
+
+// Everything is built before anything enters the registry's scene, so a file
+// that fails to load leaves nothing behind (the caller gets the loader's
+// one-line error).
+Status FrameLoop::load_asset_scene() {
+  auto loaded = scene::load_gltf(options_.scene_path);
+  if (!loaded) return loaded.error();
+  asset_ = std::make_shared<const scene::Asset>(std::move(loaded).value());
+  auto skinning = GpuSkinning::create(device_, options_.frames_in_flight);
+  if (!skinning) return skinning.error();
+  skinning_ = std::move(skinning).value();
+
+  const ecs::Entity instance = anim::instantiate_asset(registry_, asset_, anim::default_clips(*asset_));
+  upload_skinned_instance(registry_, instance, *skinning_);
+  AssetMeshes meshes = build_asset_meshes(registry_, instance, 0);
+  auto renderer = Renderer::create(device_, meshes.meshes, options_.frames_in_flight);
+  if (!renderer) return renderer.error();
+  renderer_ = std::move(renderer).value();
+  registry_.add(instance, std::move(meshes.draws));
+
+  std::vector<DrawItem> rest_pose;
+  append_asset_draws(registry_, rest_pose);
+  Bounds bounds;
+  for (size_t i = 0; i < rest_pose.size(); ++i)
+    bounds = i == 0 ? rest_pose[i].world_bounds : merge_bounds(bounds, rest_pose[i].world_bounds);
+  const std::vector<glm::mat4>& world = registry_.get<anim::AssetInstance>(instance).world;
+  const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
+  scene_.asset = instance;
+  scene_.camera = registry_.create();
+  registry_.add(scene_.camera, camera_for_asset(*asset_, world, bounds, aspect));
+  scene_.light = registry_.create();
+  registry_.add(scene_.light, light_for_asset(*asset_, world, bounds));
+  scene_.frame = registry_.create();
+  registry_.add(scene_.frame, FramePacket{});
+  return Ok{};
 }
 
 FrameLoop::~FrameLoop() {
@@ -61,10 +108,13 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
   schedule_.run(registry_, context);
 
   graph_.reset();
-  renderer_->add_passes(graph_, packet(), slot, output);
+  std::vector<fg::BufferHandle> skinned;
+  if (skinning_) skinned = add_skinning_for_changed_poses(registry_, *skinning_, graph_, slot);
+  renderer_->add_passes(graph_, packet(), slot, output, skinned);
   if (Status compiled = graph_.compile(); !compiled) return compiled;
   backend_->set_frame_semaphores(std::move(waits), std::move(signals));
   graph_.execute(*backend_);
+  if (skinning_) skinning_->end_frame(graph_);
   last_slot_ = slot;
   ++frame_;
   return Ok{};

@@ -1,8 +1,13 @@
 #pragma once
-// One frame of the built-in scene, end to end, shared by the demo and the GPU
-// tests: run the ECS schedule (spin → world matrices → extract), rebuild the
-// frame graph from the frame packet (the Render phase), compile, execute on
-// the Vulkan backend, and keep the plan and timings for the dumps.
+// One frame, end to end, shared by the demo and the GPU tests: run the ECS
+// schedule (animate → hierarchy → skin palettes, spin → world matrices →
+// extract), rebuild the frame graph from the frame packet (the Render phase:
+// GPU skinning for changed poses, then the drawing passes), compile, execute
+// on the Vulkan backend, and keep the plan and timings for the dumps.
+//
+// The scene is a glTF file (FrameLoopOptions::scene_path: every node drawn,
+// skinned and morphed meshes through GpuSkinning, the file's clips playing as
+// default_clips chooses) or, without one, the built-in scene made in code.
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +19,8 @@
 #include "gpu/commands.h"
 #include "gpu/device.h"
 #include "render/builtin_scene.h"
+#include "render/gpu_skinning.h"
+#include "scene/asset.h"
 #include "render/renderer.h"
 
 namespace penumbra::render {
@@ -25,6 +32,15 @@ struct FrameLoopOptions {
   uint32_t frames_in_flight = 1;  // 1: each frame's GPU times belong to that frame exactly
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
   double fixed_dt_s = 1.0 / 60.0;  // animation time step: the same frame index gives the same image
+  std::string scene_path;          // glTF to load; empty: the built-in scene
+};
+
+// The entities every scene has, whatever made it.
+struct SceneEntities {
+  ecs::Entity camera;
+  ecs::Entity light;
+  ecs::Entity frame;           // holds the FramePacket
+  ecs::Entity asset;           // the glTF instance (AssetInstance, AssetDraws); null for the built-in scene
 };
 
 class FrameLoop {
@@ -48,7 +64,9 @@ class FrameLoop {
 
   ecs::Registry& registry() { return registry_; }
   ecs::Schedule& schedule() { return schedule_; }
-  const BuiltinSceneEntities& scene() const { return scene_; }
+  const SceneEntities& scene() const { return scene_; }
+  // The loaded glTF, or null for the built-in scene.
+  const scene::Asset* asset() const { return asset_.get(); }
   const FramePacket& packet() const;
   Renderer& renderer() { return *renderer_; }
   fg::FrameGraph& graph() { return graph_; }
@@ -60,12 +78,15 @@ class FrameLoop {
  private:
   FrameLoop(Device& device, const FrameLoopOptions& options) : device_(device), options_(options) {}
   Status render(const FrameOutput& output, std::vector<SemaphoreSubmit> waits, std::vector<SemaphoreSubmit> signals);
+  Status load_asset_scene();
 
   Device& device_;
   FrameLoopOptions options_;
   ecs::Registry registry_;
   ecs::Schedule schedule_;
-  BuiltinSceneEntities scene_;
+  SceneEntities scene_;
+  std::shared_ptr<const scene::Asset> asset_;
+  std::unique_ptr<GpuSkinning> skinning_;  // only for a glTF scene
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<fg_vulkan::VulkanBackend> backend_;
   fg::FrameGraph graph_;

@@ -2,6 +2,7 @@
 // pass declares exactly what it touches; the graph derives the barriers and
 // culls the shadow map when shading does not sample it.
 #include <cstring>
+#include <string>
 
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
@@ -24,11 +25,20 @@ using fg_vulkan::VulkanBackend;
 // The geometry and per-frame uniforms every drawing pass reads.
 struct SceneInputs {
   BufferHandle vertices, indices, uniforms;
+  std::vector<BufferHandle> skinned;  // by GpuSkinning mesh id
 };
 
 SceneInputs read_scene(PassBuilder& builder, const SceneInputs& in, Stage uniform_stages) {
-  return {builder.read(in.vertices, Use::VertexBuffer), builder.read(in.indices, Use::IndexBuffer),
-          builder.read(in.uniforms, Use::UniformBuffer, uniform_stages)};
+  SceneInputs read{builder.read(in.vertices, Use::VertexBuffer), builder.read(in.indices, Use::IndexBuffer),
+                   builder.read(in.uniforms, Use::UniformBuffer, uniform_stages), {}};
+  for (BufferHandle skinned : in.skinned) read.skinned.push_back(builder.read(skinned, Use::VertexBuffer));
+  return read;
+}
+
+std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, PassContext& ctx) {
+  std::vector<VkBuffer> buffers;
+  for (BufferHandle h : scene.skinned) buffers.push_back(buffer_of(ctx.buffer(h).handle).buffer);
+  return buffers;
 }
 
 void set_viewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
@@ -64,14 +74,21 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t width, uint32_t height, const
 
 }  // namespace
 
-void Renderer::draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, const Buffer& uniforms,
+void Renderer::draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, std::span<const VkBuffer> skinned,
                            float view_index) const {
-  (void)uniforms;
   const VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.buffer, &offset);
+  VkBuffer bound = vertices_.buffer;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &bound, &offset);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   for (const DrawItem& draw : packet.draws) {
+    if (debug.skip_skinned_draws && draw.skinned_vertices >= 0) continue;
     const MeshRange& mesh = meshes_.at(draw.mesh);
+    const VkBuffer source =
+        draw.skinned_vertices < 0 ? vertices_.buffer : skinned[static_cast<size_t>(draw.skinned_vertices)];
+    if (source != bound) {
+      bound = source;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &bound, &offset);
+    }
     shader::DrawPushConstants push{draw.model, draw.base_color, glm::vec4(view_index, 0.0f, 0.0f, 0.0f)};
     vkCmdPushConstants(cmd, pipelines_.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(push), &push);
@@ -79,7 +96,8 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, const
   }
 }
 
-void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output) {
+void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output,
+                          std::span<const fg::BufferHandle> skinned_vertices) {
   PENUMBRA_ASSERT((output.swapchain_image != nullptr) != output.readback,
                   "FrameOutput: set exactly one of swapchain_image and readback");
   std::memcpy(uniforms_.at(slot).mapped, &packet.uniforms, sizeof(packet.uniforms));
@@ -97,7 +115,12 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
       graph.import_buffer("mesh_vertices", {vertices_.size}, physical_handle(vertices_), vertex_state, vertex_state),
       graph.import_buffer("mesh_indices", {indices_.size}, physical_handle(indices_), index_state, index_state),
       graph.import_buffer("frame_uniforms", {sizeof(shader::FrameUniforms)}, physical_handle(uniforms_.at(slot)),
-                          fg::ResourceState::undefined())};
+                          fg::ResourceState::undefined()),
+      {skinned_vertices.begin(), skinned_vertices.end()}};
+  for (const DrawItem& draw : packet.draws)
+    PENUMBRA_ASSERT(draw.skinned_vertices < static_cast<int32_t>(skinned_vertices.size()),
+                    "Renderer::add_passes: a draw names skinned mesh " + std::to_string(draw.skinned_vertices) +
+                        " but only " + std::to_string(skinned_vertices.size()) + " skinned buffers were given");
   const Buffer* uniforms = &uniforms_.at(slot);
   const uint32_t width = output.width, height = output.height;
 
@@ -116,7 +139,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
                          std::span(&ubo, 1), arena);
-        draw_meshes(cmd, packet, *uniforms, 0.0f);
+        draw_meshes(cmd, packet, skinned_buffers(d.scene, ctx), 0.0f);
         vkCmdEndRendering(cmd);
       });
 
@@ -142,7 +165,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
           const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
           bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
                            std::span(&ubo, 1), arena);
-          draw_meshes(cmd, packet, *uniforms, 1.0f);
+          draw_meshes(cmd, packet, skinned_buffers(d.scene, ctx), 1.0f);
         }
         vkCmdEndRendering(cmd);
       });
@@ -178,7 +201,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, shadow_sampler_));
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_, writes,
                          arena);
-        draw_meshes(cmd, packet, *uniforms, 0.0f);
+        draw_meshes(cmd, packet, skinned_buffers(d.scene, ctx), 0.0f);
         vkCmdEndRendering(cmd);
       });
 

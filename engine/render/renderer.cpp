@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -119,13 +120,18 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
   for (const MeshData& mesh : meshes) {
+    // Index-only meshes are drawn from their own skinned-vertex buffer, from vertex 0.
+    const int32_t vertex_offset = mesh.vertices.empty() ? 0 : static_cast<int32_t>(vertices.size());
     meshes_.push_back({static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(mesh.indices.size()),
-                       static_cast<int32_t>(vertices.size())});
+                       vertex_offset});
     vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
     indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
   }
-  const VkDeviceSize vertex_bytes = vertices.size() * sizeof(Vertex);
-  const VkDeviceSize index_bytes = indices.size() * sizeof(uint32_t);
+  // (A scene of skinned meshes only has no static vertices; Vulkan buffers cannot be empty.)
+  const VkDeviceSize vertex_bytes = std::max<VkDeviceSize>(vertices.size() * sizeof(Vertex), sizeof(Vertex));
+  const VkDeviceSize index_bytes = std::max<VkDeviceSize>(indices.size() * sizeof(uint32_t), sizeof(uint32_t));
+  vertices.resize(vertex_bytes / sizeof(Vertex));
+  indices.resize(index_bytes / sizeof(uint32_t));
   vertices_ = create_buffer(device_, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             false);
   indices_ = create_buffer(device_, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,

@@ -3,12 +3,14 @@
 // shading pipelines, and the Render-phase work of adding the frame's passes to
 // the frame graph:
 //
+//   (skin)         posed meshes              → skinned vertex buffers  (GpuSkinning, only when a pose changed)
 //   depth_prepass  meshes + camera          → depth
 //   shadow_map     meshes + light           → shadow_map   (culled when the shade pass does not read it)
 //   shade          depth (+ shadow_map)     → color
 //   present_blit   color                    → swapchain image (presented)      windowed
 //   readback       color                    → host buffer (read back)          headless / capture
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/result.h"
@@ -33,10 +35,14 @@ struct FrameOutput {
 // Test hooks: deliberately broken variants that image tests must catch.
 struct RenderDebug {
   bool shadow_pass_writes_nothing = false;  // the shadow pass clears but draws nothing
+  bool skip_skinned_draws = false;          // skinned meshes are not drawn by any pass
 };
 
 class Renderer {
  public:
+  // `meshes` is the mesh table DrawItem::mesh indexes. A mesh without
+  // vertices holds only indices: its vertices come from a skinned-vertex
+  // buffer named by DrawItem::skinned_vertices.
   static Result<std::unique_ptr<Renderer>> create(Device& device, const std::vector<MeshData>& meshes,
                                                   uint32_t frames_in_flight);
   ~Renderer();
@@ -45,7 +51,10 @@ class Renderer {
 
   // Writes the slot's uniforms and adds the frame's passes. `slot` comes from
   // VulkanBackend::acquire_frame_slot (its previous GPU use has finished).
-  void add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output);
+  // `skinned_vertices` are this frame's handles of GpuSkinning's outputs, by
+  // mesh id (GpuSkinning::add_pass); every drawing pass reads them.
+  void add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output,
+                  std::span<const fg::BufferHandle> skinned_vertices = {});
   // RGBA8 pixels of the last readback into `slot`, once that frame has finished.
   std::vector<uint8_t> readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const;
 
@@ -69,7 +78,8 @@ class Renderer {
   Status create_pipelines();
   void upload_meshes(const std::vector<MeshData>& meshes);
   void ensure_readback(uint32_t slot, VkDeviceSize size);
-  void draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, const Buffer& uniforms, float view_index) const;
+  void draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, std::span<const VkBuffer> skinned,
+                   float view_index) const;
 
   Device& device_;
   Buffer vertices_;

@@ -74,14 +74,16 @@ bool clearly_shadowed_and_visible(const FramePacket& packet, const glm::vec3& gr
 
 }  // namespace
 
-std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t width, uint32_t height) {
+std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t width, uint32_t height,
+                                             std::optional<size_t> caster) {
   const glm::vec3 to_light = glm::normalize(glm::vec3(packet.uniforms.light_direction));
   const glm::mat4& view_proj = packet.uniforms.camera_view_proj;
   if (to_light.y <= 0.05f) return std::nullopt;
   std::optional<glm::vec2> shadowed, lit;
   // Ground points straight below points inside each occluder, along the light.
-  for (const DrawItem& draw : packet.draws) {
-    if (!is_occluder(draw)) continue;
+  for (size_t d = 0; d < packet.draws.size(); ++d) {
+    const DrawItem& draw = packet.draws[d];
+    if (!is_occluder(draw) || (caster && *caster != d)) continue;
     const Bounds& b = draw.world_bounds;
     for (float fx : {0.5f, 0.25f, 0.75f}) {
       for (float fz : {0.5f, 0.25f, 0.75f}) {

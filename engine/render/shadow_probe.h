@@ -18,8 +18,11 @@ struct ShadowProbe {
   glm::vec2 lit_pixel{0.0f};
 };
 
-// Empty when the scene has no occluder above the ground or no lit ground in view.
-std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t width, uint32_t height);
+// Empty when the scene has no occluder above the ground or no lit ground in
+// view. With `caster`, the shadowed point must lie below that draw (for
+// example a skinned character, to check its shadow follows its animation).
+std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t width, uint32_t height,
+                                             std::optional<size_t> caster = std::nullopt);
 
 struct ShadowContrast {
   float shadowed_luminance = 0.0f;  // mean over a (2r+1)^2 window, 0..1

@@ -26,7 +26,8 @@ struct GpuSkinnedInstance {
   uint64_t dispatched_version = UINT64_MAX;  // AssetInstance pose version last skinned on the GPU
 };
 
-// Uploads every skinned primitive of the instance's asset and adds GpuSkinnedInstance.
+// Uploads every skinned or morphed primitive of the instance's asset and adds
+// GpuSkinnedInstance.
 void upload_skinned_instance(ecs::Registry& registry, ecs::Entity instance, GpuSkinning& skinning);
 
 // Adds the skinning pass for every instance whose pose changed (none: no

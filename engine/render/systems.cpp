@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "anim/animation_systems.h"
+#include "render/asset_scene.h"
 #include "render/components.h"
 #include "render/view_math.h"
 
@@ -29,10 +31,16 @@ void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ec
     registry.view<const WorldMatrix, const MeshInstance>().each(
         [&](ecs::Entity, const WorldMatrix& world, const MeshInstance& mesh) {
           const Bounds b = transform_bounds(mesh.local_bounds, world.value);
-          packet.draws.push_back({mesh.mesh, world.value, mesh.base_color, b});
+          packet.draws.push_back({mesh.mesh, -1, world.value, mesh.base_color, b});
           packet.scene_bounds = first ? b : merge_bounds(packet.scene_bounds, b);
           first = false;
         });
+    const size_t builtin = packet.draws.size();
+    append_asset_draws(registry, packet.draws);
+    for (size_t i = builtin; i < packet.draws.size(); ++i) {
+      packet.scene_bounds = first ? packet.draws[i].world_bounds : merge_bounds(packet.scene_bounds, packet.draws[i].world_bounds);
+      first = false;
+    }
     registry.view<const Camera>().each([&](ecs::Entity, const Camera& camera) {
       packet.uniforms.camera_view_proj = camera_view_projection(
           camera.position, camera.target, camera.vertical_fov_radians, camera.aspect, camera.near_plane,
@@ -66,7 +74,8 @@ void register_render_systems(ecs::Schedule& schedule) {
                        .run = &update_world_matrices});
   schedule.add_system({.name = "extract_frame_packet",
                        .phase = ecs::Phase::Extract,
-                       .reads = ecs::components<WorldMatrix, MeshInstance, Camera, DirectionalLight>(),
+                       .reads = ecs::components<WorldMatrix, MeshInstance, anim::AssetInstance, AssetDraws, anim::SkinPalettes,
+                                                   Camera, DirectionalLight>(),
                        .writes = ecs::components<FramePacket>(),
                        .run = &extract_frame_packet});
 }

@@ -14,8 +14,9 @@ layout(location = 1) out vec3 out_world_normal;
 void main() {
   precise vec4 world = draw.model * vec4(in_position, 1.0);  // as in depth.vert, bit for bit
   out_world_position = world.xyz;
-  // The built-in shapes use uniform scale, so the model matrix transforms normals.
-  out_world_normal = mat3(draw.model) * in_normal;
+  // The inverse transpose keeps normals perpendicular under non-uniform scale
+  // (imported nodes may have any); per vertex, which is cheap beside shading.
+  out_world_normal = transpose(inverse(mat3(draw.model))) * in_normal;
   precise vec4 clip = frame.camera_view_proj * world;
   gl_Position = clip;
 }

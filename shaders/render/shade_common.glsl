@@ -36,6 +36,10 @@ float shadow_visibility(vec3 world_position, vec3 normal) {
 
 void main() {
   vec3 normal = normalize(in_world_normal);
+  // Shade the side the camera sees: thin occluders (a fence, a blade) are
+  // single sheets drawn without culling, and glTF double-sided materials ask
+  // for exactly this.
+  if (dot(normal, frame.camera_position.xyz - in_world_position) < 0.0) normal = -normal;
   vec3 to_light = normalize(frame.light_direction.xyz);
   float lambert = max(dot(normal, to_light), 0.0);
   float visibility = shadow_visibility(in_world_position, normal);

@@ -1,9 +1,9 @@
-add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp image_compare.cpp
+add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp asset_scene_test.cpp image_compare.cpp
   ${PROJECT_SOURCE_DIR}/tests/gpu/test_pipelines.cpp)
 target_link_libraries(render_tests PRIVATE penumbra::render penumbra::scene penumbra::anim penumbra::gpu_testing
   GTest::gtest_main PkgConfig::STB)
 target_compile_definitions(render_tests PRIVATE PENUMBRA_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  PENUMBRA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  PENUMBRA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" PENUMBRA_CONTENT_DIR="${PROJECT_SOURCE_DIR}/content")
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 penumbra_warnings(render_tests)
 gtest_discover_tests(render_tests PROPERTIES LABELS gpu)

@@ -1,0 +1,205 @@
+#include "render/asset_scene.h"
+
+#include <algorithm>
+#include <map>
+
+#include "anim/animation_systems.h"
+#include "render/skinning_system.h"
+#include "render/view_math.h"
+
+namespace penumbra::render {
+namespace {
+
+// Positions of a primitive in draw order: non-indexed primitives get 0..n-1.
+std::vector<uint32_t> draw_indices(const scene::Primitive& primitive) {
+  if (!primitive.indices.empty()) return primitive.indices;
+  std::vector<uint32_t> indices(primitive.positions.size());
+  for (uint32_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  return indices;
+}
+
+Bounds include(Bounds b, const glm::vec3& p, bool& first) {
+  if (first) {
+    first = false;
+    return {p, p};
+  }
+  return {glm::min(b.min, p), glm::max(b.max, p)};
+}
+
+// Each vertex's box: its position plus every target's displacement, for
+// weights in [0, 1] (what animation tools write; weights outside that range
+// could leave the box, which only loosens shadow-map fitting).
+std::pair<glm::vec3, glm::vec3> vertex_extent(const scene::Primitive& primitive, size_t v) {
+  glm::vec3 lo = primitive.positions[v], hi = lo;
+  for (const scene::MorphTarget& target : primitive.targets) {
+    if (v >= target.positions.size()) continue;
+    lo += glm::min(target.positions[v], glm::vec3(0.0f));
+    hi += glm::max(target.positions[v], glm::vec3(0.0f));
+  }
+  return {lo, hi};
+}
+
+Bounds primitive_bounds(const scene::Primitive& primitive) {
+  Bounds b;
+  bool first = true;
+  for (size_t v = 0; v < primitive.positions.size(); ++v) {
+    const auto [lo, hi] = vertex_extent(primitive, v);
+    b = include(b, lo, first);
+    b = include(b, hi, first);
+  }
+  return b;
+}
+
+std::vector<std::pair<uint32_t, Bounds>> joint_bounds(const scene::Primitive& primitive) {
+  std::map<uint32_t, std::pair<Bounds, bool>> by_joint;  // bounds, "still empty"
+  for (size_t v = 0; v < primitive.positions.size(); ++v) {
+    const auto [lo, hi] = vertex_extent(primitive, v);
+    for (uint32_t k = 0; k < primitive.influence_count; ++k) {
+      if (primitive.weights[v][k] <= 0.0f) continue;
+      auto [it, inserted] = by_joint.try_emplace(primitive.joints[v][k], Bounds{}, true);
+      it->second.first = include(it->second.first, lo, it->second.second);
+      it->second.first = include(it->second.first, hi, it->second.second);
+    }
+  }
+  std::vector<std::pair<uint32_t, Bounds>> result;
+  for (const auto& [joint, bounds] : by_joint) result.emplace_back(joint, bounds.first);
+  return result;
+}
+
+glm::vec4 base_color(const scene::Asset& asset, const scene::Primitive& primitive) {
+  if (primitive.material == scene::kNone) return glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);  // glTF's default material is white; a little darker reads better
+  return asset.materials.at(static_cast<size_t>(primitive.material)).base_color_factor;
+}
+
+glm::vec3 bounds_center(const Bounds& b) { return 0.5f * (b.min + b.max); }
+
+}  // namespace
+
+AssetMeshes build_asset_meshes(ecs::Registry& registry, ecs::Entity instance, uint32_t first_mesh) {
+  const scene::Asset& asset = *registry.get<anim::AssetInstance>(instance).asset;
+  std::map<std::pair<int, int>, uint32_t> gpu_meshes;  // (node, primitive) -> GpuSkinning id
+  if (const auto* gpu = registry.try_get<const GpuSkinnedInstance>(instance))
+    for (const SkinnedPrimitiveRef& ref : gpu->primitives) gpu_meshes[{ref.node, ref.primitive}] = ref.gpu_mesh;
+
+  AssetMeshes out;
+  std::map<std::pair<int, int>, uint32_t> static_meshes;  // (mesh, primitive) -> renderer mesh, shared by nodes
+  for (int n = 0; n < static_cast<int>(asset.nodes.size()); ++n) {
+    const scene::Node& node = asset.nodes[n];
+    if (node.mesh == scene::kNone) continue;
+    const std::vector<scene::Primitive>& primitives = asset.meshes[static_cast<size_t>(node.mesh)].primitives;
+    for (int p = 0; p < static_cast<int>(primitives.size()); ++p) {
+      const scene::Primitive& primitive = primitives[static_cast<size_t>(p)];
+      if (primitive.positions.empty()) continue;
+      AssetPrimitiveDraw draw;
+      draw.node = n;
+      draw.primitive = p;
+      draw.base_color = base_color(asset, primitive);
+      draw.local_bounds = primitive_bounds(primitive);
+      const auto gpu = gpu_meshes.find({n, p});
+      if (gpu != gpu_meshes.end()) {
+        draw.skinned_mesh = static_cast<int32_t>(gpu->second);
+        draw.skin = node.skin;
+        if (node.skin != scene::kNone) draw.joint_bounds = joint_bounds(primitive);
+        draw.renderer_mesh = first_mesh + static_cast<uint32_t>(out.meshes.size());
+        out.meshes.push_back(MeshData{{}, draw_indices(primitive)});
+      } else {
+        auto [it, inserted] = static_meshes.try_emplace({node.mesh, p}, 0u);
+        if (inserted) {
+          it->second = first_mesh + static_cast<uint32_t>(out.meshes.size());
+          MeshData mesh;
+          mesh.vertices.reserve(primitive.positions.size());
+          for (size_t v = 0; v < primitive.positions.size(); ++v)
+            mesh.vertices.push_back({primitive.positions[v], primitive.normals[v]});
+          mesh.indices = draw_indices(primitive);
+          out.meshes.push_back(std::move(mesh));
+        }
+        draw.renderer_mesh = it->second;
+      }
+      out.draws.primitives.push_back(std::move(draw));
+    }
+  }
+  return out;
+}
+
+void append_asset_draws(ecs::Registry& registry, std::vector<DrawItem>& draws) {
+  registry.view<const anim::AssetInstance, const AssetDraws>().each(
+      [&](ecs::Entity entity, const anim::AssetInstance& instance, const AssetDraws& asset_draws) {
+        const auto* palettes = registry.try_get<const anim::SkinPalettes>(entity);
+        for (const AssetPrimitiveDraw& p : asset_draws.primitives) {
+          DrawItem item;
+          item.mesh = p.renderer_mesh;
+          item.skinned_vertices = p.skinned_mesh;
+          item.base_color = p.base_color;
+          if (p.skin == scene::kNone) {
+            item.model = instance.world.at(static_cast<size_t>(p.node));
+            item.world_bounds = transform_bounds(p.local_bounds, item.model);
+          } else {
+            // Skinned vertices are already in world space (glTF ignores the
+            // skinned mesh node's own transform).
+            item.model = glm::mat4(1.0f);
+            PENUMBRA_ASSERT(palettes != nullptr, "append_asset_draws: a skinned draw without SkinPalettes");
+            const std::vector<glm::mat4>& palette = palettes->by_skin.at(static_cast<size_t>(p.skin));
+            bool first = true;
+            for (const auto& [joint, bounds] : p.joint_bounds) {
+              const Bounds moved = transform_bounds(bounds, palette.at(joint));
+              item.world_bounds = first ? moved : merge_bounds(item.world_bounds, moved);
+              first = false;
+            }
+            if (first) item.world_bounds = p.local_bounds;  // no weights at all: the bind pose
+          }
+          draws.push_back(item);
+        }
+      });
+}
+
+Camera camera_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world, const Bounds& scene_bounds,
+                        float aspect) {
+  Camera camera;
+  camera.aspect = aspect;
+  const float radius = std::max(glm::length(scene_bounds.max - scene_bounds.min) * 0.5f, 1e-3f);
+  for (size_t n = 0; n < asset.nodes.size(); ++n) {
+    const scene::Node& node = asset.nodes[n];
+    if (node.camera == scene::kNone) continue;
+    const scene::Camera& source = asset.cameras.at(static_cast<size_t>(node.camera));
+    if (!source.perspective) continue;  // orthographic cameras: not yet, frame the scene instead
+    const glm::mat4& m = world.at(n);
+    camera.position = glm::vec3(m[3]);
+    // glTF cameras look down their local -Z.
+    const glm::vec3 forward = glm::normalize(glm::vec3(m * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
+    camera.target = camera.position + forward * radius;
+    camera.vertical_fov_radians = source.yfov;
+    camera.near_plane = source.znear;
+    camera.far_plane = source.zfar > 0.0f ? source.zfar : std::max(1000.0f, radius * 8.0f);
+    return camera;
+  }
+  camera.target = bounds_center(scene_bounds);
+  camera.position = camera.target + glm::normalize(glm::vec3(0.0f, 0.5f, 1.0f)) * radius * 2.2f;
+  camera.near_plane = radius * 0.01f;
+  camera.far_plane = radius * 10.0f;
+  return camera;
+}
+
+DirectionalLight light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
+                                 const Bounds& scene_bounds) {
+  DirectionalLight light;
+  for (size_t n = 0; n < asset.nodes.size(); ++n) {
+    const scene::Node& node = asset.nodes[n];
+    const glm::mat4& m = world.at(n);
+    if (node.area_light != scene::kNone) {
+      const glm::vec3 to_light = glm::vec3(m[3]) - bounds_center(scene_bounds);
+      // A light at the centre of the bounds: use its emitting axis (-Z) instead.
+      light.direction_to_light = glm::length(to_light) > 1e-4f
+                                     ? glm::normalize(to_light)
+                                     : -glm::normalize(glm::vec3(m * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
+      return light;
+    }
+    if (node.light != scene::kNone &&
+        asset.lights.at(static_cast<size_t>(node.light)).type == scene::PunctualLight::Type::Directional) {
+      light.direction_to_light = -glm::normalize(glm::vec3(m * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
+      return light;
+    }
+  }
+  return light;
+}
+
+}  // namespace penumbra::render

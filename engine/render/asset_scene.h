@@ -1,0 +1,69 @@
+#pragma once
+// An imported glTF asset as a drawable scene. Static primitives become
+// renderer meshes (one per mesh primitive, shared by every node that uses the
+// mesh); skinned and morphed primitives are drawn from GpuSkinning's output
+// buffers, one per node and primitive, with only their indices in the
+// renderer's tables. The instance entity carries the draw list (AssetDraws),
+// which the Extract phase turns into the frame packet's DrawItems.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ecs/ecs.h"
+#include "render/components.h"
+#include "render/mesh_shapes.h"
+#include "scene/asset.h"
+
+namespace penumbra::render {
+
+class GpuSkinning;
+
+struct AssetPrimitiveDraw {
+  int node = -1;
+  int primitive = -1;
+  uint32_t renderer_mesh = 0;     // index range in the Renderer's tables
+  int32_t skinned_mesh = -1;      // GpuSkinning mesh id, -1: static vertices in the renderer's buffer
+  int skin = -1;                  // skinned: vertices come out in world space (the node's transform is ignored)
+  glm::vec4 base_color{1.0f};
+  Bounds local_bounds;            // mesh space, widened by the morph targets' extents
+  // Skinned only: for each joint that moves any vertex, the bind-pose bounds of
+  // the vertices it moves. A skinned vertex is a convex combination of its
+  // joints' transforms of it, so the union of these boxes, each transformed by
+  // its joint matrix, bounds the skinned primitive conservatively.
+  std::vector<std::pair<uint32_t, Bounds>> joint_bounds;
+};
+
+// On an asset-instance entity: what to draw of it.
+struct AssetDraws {
+  std::vector<AssetPrimitiveDraw> primitives;
+};
+
+// Meshes for the renderer's table and the draw list, for an instance whose
+// skinned/morphed primitives were uploaded by upload_skinned_instance (their
+// GpuSkinning ids come from its GpuSkinnedInstance). `first_mesh` is the
+// renderer index the first returned mesh will get.
+struct AssetMeshes {
+  std::vector<MeshData> meshes;  // skinned ones hold indices only
+  AssetDraws draws;
+};
+AssetMeshes build_asset_meshes(ecs::Registry& registry, ecs::Entity instance, uint32_t first_mesh);
+
+// The instance's draws this frame, appended to `draws`, with world bounds.
+void append_asset_draws(ecs::Registry& registry, std::vector<DrawItem>& draws);
+
+// A camera for the asset: its first camera node if it has one, else a view
+// from the front and above that frames `scene_bounds`.
+Camera camera_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world, const Bounds& scene_bounds,
+                        float aspect);
+
+// The hard-shadow light until area-light shadows land: towards the asset's
+// first area light (or directional KHR light) from the scene centre, else the
+// default direction.
+DirectionalLight light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
+                                 const Bounds& scene_bounds);
+
+}  // namespace penumbra::render

@@ -2,3 +2,4 @@
 add_subdirectory(ecs_bench)
 add_subdirectory(contentgen)
 add_subdirectory(gltf_tool)
+add_subdirectory(bench)

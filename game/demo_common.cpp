@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "core/log.h"
+#include "render/asset_scene.h"
 
 namespace penumbra::game {
 
@@ -23,6 +24,9 @@ render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frame
   loop.frames_in_flight = frames_in_flight;
   loop.timing = options.timing;
   if (options.scene_path != "builtin") loop.scene_path = options.scene_path;
+  if (options.technique) loop.shadow_technique = render::parse_shadow_technique(*options.technique).value();
+  loop.shadow_views = options.views;
+  loop.shadow_resolution = options.resolution;
   return loop;
 }
 

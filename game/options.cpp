@@ -12,6 +12,13 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
   app.add_option("--scene", options.scene_path,
                  "glTF 2.0 file (.gltf or .glb) to play; \"builtin\" for the scene made in code")
       ->capture_default_str();
+  app.add_option("--technique", options.technique,
+                 "Area-light shadow: off, mvr, mvr_layered or pcss (default: the scene file's)")
+      ->check(CLI::IsMember({"off", "mvr", "mvr_layered", "pcss"}));
+  app.add_option("--views", options.views, "Light samples V for MVR (default: the scene file's)")
+      ->check(CLI::Range(1u, 2048u));
+  app.add_option("--res", options.resolution, "Shadow-map resolution R (default: the scene file's)")
+      ->check(CLI::Range(16u, 16384u));
   app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");
   app.add_option("--frames", options.frames, "Frames to render (headless default 60; windowed: until closed)")
       ->check(CLI::PositiveNumber);

@@ -22,7 +22,10 @@ struct DemoOptions {
   bool shadows = true;
   bool vsync = true;
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
-  std::string scene_path = PENUMBRA_DEFAULT_SCENE;  // glTF file; "builtin": the scene made in code
+  std::string scene_path = PENUMBRA_DEFAULT_SCENE;
+  std::optional<std::string> technique;  // off, mvr, mvr_layered, pcss; default: the file's
+  std::optional<uint32_t> views;         // V; default: the file's
+  std::optional<uint32_t> resolution;    // R; default: the file's  // glTF file; "builtin": the scene made in code
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

@@ -5,6 +5,12 @@ penumbra_shaders(penumbra_shaders SOURCES
   render/shade.vert
   render/shade_shadowed.frag
   render/shade_unshadowed.frag
+  render/shade_visibility.frag
+  shadow/shadow_view.vert
+  shadow/shadow_layered.vert
+  shadow/shadow_layered.geom
+  shadow/resolve_mvr.comp
+  shadow/resolve_pcss.comp
   test/fill.comp
   test/triangle.vert
   test/color.frag

@@ -32,6 +32,7 @@ struct ImageDesc {
   Format format = Format::RGBA8Unorm;
   uint32_t mip_levels = 1;
   uint32_t samples = 1;
+  bool array_view = false;  // view it as an array even with one layer (shaders that index layers)
   friend bool operator==(const ImageDesc&, const ImageDesc&) = default;
 };
 

@@ -85,6 +85,7 @@ uint64_t VulkanBackend::create_image(const fg::ImageDesc& desc, fg::UseMask usag
   info.layers = desc.layers;
   info.mip_levels = desc.mip_levels;
   info.usage = to_vk_image_usage(usage);
+  if (desc.array_view) info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
   auto image = std::make_unique<Image>(penumbra::create_image(device_, info));
   const std::string name(debug_name);
   name_object(device_, image->image, name.c_str());

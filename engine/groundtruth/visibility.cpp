@@ -294,4 +294,35 @@ float point_visibility(const EmbreeScene& scene, const glm::vec3& position, cons
   return static_cast<float>(static_cast<double>(lit_count) / static_cast<double>(light_samples.size()));
 }
 
+size_t exclude_silhouettes(Receivers& receivers, const glm::vec3& camera_position, float relative_jump) {
+  const uint32_t w = receivers.width, h = receivers.height;
+  std::vector<uint8_t> keep = receivers.mask;
+  size_t excluded = 0;
+  for (uint32_t y = 0; y < h; ++y) {
+    for (uint32_t x = 0; x < w; ++x) {
+      const size_t i = size_t{y} * w + x;
+      if (!receivers.mask[i]) continue;
+      const glm::vec3& p = receivers.positions[i];
+      const glm::vec3& n = receivers.normals[i];
+      const float limit = relative_jump * glm::length(p - camera_position);
+      bool edge = false;
+      const int offsets[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& o : offsets) {
+        const int nx = static_cast<int>(x) + o[0], ny = static_cast<int>(y) + o[1];
+        if (nx < 0 || ny < 0 || nx >= static_cast<int>(w) || ny >= static_cast<int>(h)) continue;
+        const size_t j = static_cast<size_t>(ny) * w + static_cast<size_t>(nx);
+        // Off this receiver's tangent plane: a plane seen at a grazing angle
+        // has far-apart neighbours but none off its plane.
+        edge = edge || !receivers.mask[j] || std::abs(glm::dot(n, receivers.positions[j] - p)) > limit;
+      }
+      if (edge) {
+        keep[i] = 0;
+        ++excluded;
+      }
+    }
+  }
+  receivers.mask = std::move(keep);
+  return excluded;
+}
+
 }  // namespace penumbra::groundtruth

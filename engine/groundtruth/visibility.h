@@ -102,6 +102,14 @@ struct GroundTruth {
 
 Receivers trace_receivers(const EmbreeScene& scene, const Camera& camera, uint32_t threads = 0);
 
+// Clears the mask of pixels on a depth discontinuity: where a 4-neighbour is
+// a non-receiver or its receiver lies off this receiver's tangent plane by
+// more than `relative_jump` times this receiver's distance to the camera. There a
+// rasterizer and a ray through the pixel centre may well pick different
+// surfaces, so a comparison would measure coverage, not shadows. Returns how
+// many pixels it excluded.
+size_t exclude_silhouettes(Receivers& receivers, const glm::vec3& camera_position, float relative_jump = 0.02f);
+
 // Converged mode: N x N stratified jittered samples per pixel. A point light
 // traces one ray per pixel (exact hard shadows, zero noise).
 GroundTruth render_converged(const EmbreeScene& scene, const Receivers& receivers, const RectLight& light,

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <map>
+#include <string>
 
 #include "anim/animation_systems.h"
+#include "anim/skinning.h"
 #include "render/skinning_system.h"
 #include "render/view_math.h"
 
@@ -89,7 +91,9 @@ AssetMeshes build_asset_meshes(ecs::Registry& registry, ecs::Entity instance, ui
     const std::vector<scene::Primitive>& primitives = asset.meshes[static_cast<size_t>(node.mesh)].primitives;
     for (int p = 0; p < static_cast<int>(primitives.size()); ++p) {
       const scene::Primitive& primitive = primitives[static_cast<size_t>(p)];
-      if (primitive.positions.empty()) continue;
+      // Points and lines cast no shadow and the passes draw triangles only (the
+      // importer has already turned strips and fans into lists).
+      if (primitive.positions.empty() || primitive.topology != scene::Topology::Triangles) continue;
       AssetPrimitiveDraw draw;
       draw.node = n;
       draw.primitive = p;
@@ -179,27 +183,83 @@ Camera camera_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>&
   return camera;
 }
 
-DirectionalLight light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
-                                 const Bounds& scene_bounds) {
-  DirectionalLight light;
-  for (size_t n = 0; n < asset.nodes.size(); ++n) {
-    const scene::Node& node = asset.nodes[n];
-    const glm::mat4& m = world.at(n);
-    if (node.area_light != scene::kNone) {
-      const glm::vec3 to_light = glm::vec3(m[3]) - bounds_center(scene_bounds);
-      // A light at the centre of the bounds: use its emitting axis (-Z) instead.
-      light.direction_to_light = glm::length(to_light) > 1e-4f
-                                     ? glm::normalize(to_light)
-                                     : -glm::normalize(glm::vec3(m * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
-      return light;
-    }
-    if (node.light != scene::kNone &&
-        asset.lights.at(static_cast<size_t>(node.light)).type == scene::PunctualLight::Type::Directional) {
-      light.direction_to_light = -glm::normalize(glm::vec3(m * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
-      return light;
+void collect_world_triangles(const anim::AssetInstance& instance, std::vector<glm::vec3>& positions,
+                             std::vector<uint32_t>& indices) {
+  const scene::Asset& asset = *instance.asset;
+  std::vector<glm::vec3> world_positions;
+  for (int n = 0; n < static_cast<int>(asset.nodes.size()); ++n) {
+    const scene::Node& node = asset.nodes[static_cast<size_t>(n)];
+    if (node.mesh == scene::kNone) continue;
+    const std::vector<scene::Primitive>& primitives = asset.meshes[static_cast<size_t>(node.mesh)].primitives;
+    for (int p = 0; p < static_cast<int>(primitives.size()); ++p) {
+      const scene::Primitive& primitive = primitives[static_cast<size_t>(p)];
+      if (primitive.positions.empty() || primitive.topology != scene::Topology::Triangles) continue;
+      anim::world_positions_of_primitive(asset, n, p, instance.poses, instance.world, world_positions);
+      const auto base = static_cast<uint32_t>(positions.size());
+      positions.insert(positions.end(), world_positions.begin(), world_positions.end());
+      for (uint32_t index : draw_indices(primitive)) indices.push_back(base + index);
     }
   }
-  return light;
+}
+
+Result<ShadowTechnique> parse_shadow_technique(std::string_view name) {
+  if (name == "off" || name == "none") return ShadowTechnique::Off;
+  if (name == "mvr") return ShadowTechnique::Mvr;
+  if (name == "mvr_layered") return ShadowTechnique::MvrLayered;
+  if (name == "pcss") return ShadowTechnique::Pcss;
+  return Error{"unknown shadow technique \"" + std::string(name) + "\" (off, mvr, mvr_layered, pcss)"};
+}
+
+std::string_view shadow_technique_name(ShadowTechnique technique) {
+  switch (technique) {
+    case ShadowTechnique::Off: return "off";
+    case ShadowTechnique::Mvr: return "mvr";
+    case ShadowTechnique::MvrLayered: return "mvr_layered";
+    case ShadowTechnique::Pcss: return "pcss";
+  }
+  return "?";
+}
+
+SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
+                                    const Bounds& scene_bounds) {
+  SceneAreaLight result;
+  for (size_t n = 0; n < asset.nodes.size(); ++n) {
+    const scene::Node& node = asset.nodes[n];
+    if (node.area_light == scene::kNone) continue;
+    const scene::AreaLight& source = asset.area_lights.at(static_cast<size_t>(node.area_light));
+    const glm::mat4& m = world.at(n);
+    const glm::vec3 x(m[0]), y(m[1]), z(m[2]);
+    // The node's scale sizes the rectangle; its rotation orients it.
+    const glm::mat3 rotation(glm::normalize(x), glm::normalize(y), glm::normalize(z));
+    result.light.shape = {glm::vec3(m[3]), glm::normalize(glm::quat_cast(rotation)), source.width * glm::length(x),
+                          source.height * glm::length(y)};
+    result.light.color = source.color;
+    ShadowSettings& settings = result.settings;
+    settings.views = source.shadow_views;
+    settings.resolution = source.shadow_resolution;
+    settings.depth_bias = source.shadow_constant_bias;
+    settings.slope_bias = source.shadow_slope_bias;
+    settings.normal_offset_texels = source.shadow_normal_offset;
+    if (source.shadow_technique == "vir") {
+      settings.technique = ShadowTechnique::Pcss;
+      result.notes.push_back(asset.source_name + ": area light \"" + source.name +
+                             "\" asks for VIR shadows, which are not built yet; using pcss");
+    } else {
+      auto technique = parse_shadow_technique(source.shadow_technique);
+      settings.technique = technique ? technique.value() : ShadowTechnique::Pcss;
+    }
+    result.from_file = true;
+    return result;
+  }
+  const glm::vec3 centre = bounds_center(scene_bounds);
+  const float size = std::max(glm::length(scene_bounds.max - scene_bounds.min), 1e-3f);
+  // Facing down: -90 degrees about X takes the light's local -Z to world -Y.
+  const glm::quat down = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+  result.light.shape = {glm::vec3(centre.x, scene_bounds.max.y + 0.5f * size, centre.z), down, 0.1f * size,
+                        0.1f * size};
+  result.settings.technique = ShadowTechnique::Pcss;
+  result.notes.push_back(asset.source_name + ": no area light; added one above the scene");
+  return result;
 }
 
 }  // namespace penumbra::render

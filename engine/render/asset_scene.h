@@ -8,11 +8,14 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "core/result.h"
+#include "anim/animation_systems.h"
 #include "ecs/ecs.h"
 #include "render/components.h"
 #include "render/mesh_shapes.h"
@@ -60,10 +63,27 @@ void append_asset_draws(ecs::Registry& registry, std::vector<DrawItem>& draws);
 Camera camera_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world, const Bounds& scene_bounds,
                         float aspect);
 
-// The hard-shadow light until area-light shadows land: towards the asset's
-// first area light (or directional KHR light) from the scene centre, else the
-// default direction.
-DirectionalLight light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
-                                 const Bounds& scene_bounds);
+// The scene's area light: the asset's first one (Penumbra's extras schema,
+// docs/CONTENT.md) placed by its node, or, when it has none, a default light
+// above the scene's centre, facing down, a tenth of the scene's size across.
+// Shadow technique "vir" (issue #5) plays as PCSS until VIR exists.
+struct SceneAreaLight {
+  AreaLight light;
+  ShadowSettings settings;
+  bool from_file = false;
+  std::vector<std::string> notes;  // what was substituted, for the log
+};
+SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
+                                    const Bounds& scene_bounds);
+
+// World-space triangles of every primitive the instance draws, in its current
+// pose: the CPU twin of the skinning pass (anim::world_positions_of_primitive),
+// for the ray-traced ground truth. Appends to both vectors.
+void collect_world_triangles(const anim::AssetInstance& instance, std::vector<glm::vec3>& positions,
+                             std::vector<uint32_t>& indices);
+
+// "off", "mvr", "mvr_layered", "pcss" (and the file schema's "none").
+Result<ShadowTechnique> parse_shadow_technique(std::string_view name);
+std::string_view shadow_technique_name(ShadowTechnique technique);
 
 }  // namespace penumbra::render

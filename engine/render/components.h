@@ -7,7 +7,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "lights/area_light.h"
 #include "render/mesh_shapes.h"
+#include "shared/shadow_types.h"
 #include "shared/shared_types.h"
 
 namespace penumbra::render {
@@ -55,6 +57,46 @@ struct DirectionalLight {
   float normal_offset = 0.03f;  // world units along the receiver normal
 };
 
+// How an area light's shadow is made (docs/ARCHITECTURE.md, "Area-light shadows").
+enum class ShadowTechnique : uint8_t {
+  Off,         // no shadow: nothing reads a shadow map, the graph culls every shadow pass
+  Mvr,         // V depth-only passes, one per light sample, averaged (the accurate baseline)
+  MvrLayered,  // the same V maps from one pass: a geometry shader routes each instance to its layer
+  Pcss,        // one map from the light's centre, blocker search and variable-radius PCF
+};
+
+// A rectangular light: lights::AreaLightShape (emits along its local -Z).
+struct AreaLight {
+  lights::AreaLightShape shape;
+  glm::vec3 color{1.0f, 0.97f, 0.9f};
+  float ambient = 0.18f;  // fraction of the light's colour every surface gets unshadowed
+};
+
+// On the light: how its shadow is made. Biases: `raster_constant_bias` and
+// `slope_bias` are the rasterizer's depth-bias factors when the maps are
+// drawn; `depth_bias` is subtracted from the receiver's shadow-map depth
+// (0..1) in the test; `normal_offset_texels` moves the receiver along its
+// normal by that many shadow-map texels (at the receiver's depth) first.
+struct ShadowSettings {
+  ShadowTechnique technique = ShadowTechnique::Mvr;
+  uint32_t views = 32;        // V, MVR; PCSS uses one view
+  uint32_t resolution = 1024; // R x R per view
+  float raster_constant_bias = 1.25f;
+  float slope_bias = 1.75f;
+  float depth_bias = 0.001f;
+  float normal_offset_texels = 1.0f;
+  bool pcf = true;            // MVR: bilinear PCF (one hardware 2x2 tap) per map
+  uint32_t pcss_blocker_samples = 16;
+  uint32_t pcss_filter_samples = 16;
+  uint64_t seed = 1;
+  bool rotate_per_frame = false;
+};
+
+// Written by the light-sampling system: this frame's sample positions.
+struct LightSamples {
+  std::vector<glm::vec3> positions;
+};
+
 // One draw of the frame, in world space.
 struct DrawItem {
   uint32_t mesh = 0;                // index range in the renderer's tables
@@ -67,12 +109,23 @@ struct DrawItem {
 // What the Extract phase hands to the Render phase: everything the GPU
 // passes need, packed, so rendering reads no other component. Lives on the
 // frame's singleton entity.
+// The area light's shadow for this frame, packed by Extract.
+struct AreaShadowPacket {
+  ShadowTechnique technique = ShadowTechnique::Off;
+  ShadowSettings settings;
+  lights::AreaLightShape shape;
+  std::vector<glm::vec3> samples;          // the V positions (PCSS: the centre)
+  std::vector<shader::ShadowView> views;   // one per sample, fitted to the scene bounds
+};
+
 struct FramePacket {
   std::vector<DrawItem> draws;
   shader::FrameUniforms uniforms{};
-  bool shadows = false;
+  bool shadows = false;  // the directional light's hard shadow (built-in scene)
   uint32_t shadow_resolution = 1024;
   Bounds scene_bounds;
+  bool area_light = false;  // lit by an AreaLight (then `area` holds its shadow)
+  AreaShadowPacket area;
 };
 
 }  // namespace penumbra::render

@@ -1,6 +1,7 @@
 #include "render/frame_loop.h"
 
 #include "anim/animation_systems.h"
+#include "core/log.h"
 #include "fg/plan_dump.h"
 #include "render/asset_scene.h"
 #include "render/components.h"
@@ -62,8 +63,17 @@ Status FrameLoop::load_asset_scene() {
   scene_.asset = instance;
   scene_.camera = registry_.create();
   registry_.add(scene_.camera, camera_for_asset(*asset_, world, bounds, aspect));
+  SceneAreaLight light = area_light_for_asset(*asset_, world, bounds);
+  for (const std::string& note : light.notes) PENUMBRA_INFO("%s", note.c_str());
+  if (options_.shadow_settings) light.settings = *options_.shadow_settings;
+  if (options_.shadow_technique) light.settings.technique = *options_.shadow_technique;
+  if (options_.shadow_views) light.settings.views = *options_.shadow_views;
+  if (options_.shadow_resolution) light.settings.resolution = *options_.shadow_resolution;
+  if (Status fits = renderer_->check_shadow_settings(light.settings); !fits) return fits;
   scene_.light = registry_.create();
-  registry_.add(scene_.light, light_for_asset(*asset_, world, bounds));
+  registry_.add(scene_.light, light.light);
+  registry_.add(scene_.light, light.settings);
+  registry_.add(scene_.light, LightSamples{});
   scene_.frame = registry_.create();
   registry_.add(scene_.frame, FramePacket{});
   return Ok{};
@@ -78,7 +88,24 @@ FrameLoop::~FrameLoop() {
 
 void FrameLoop::set_shadows(bool enabled) {
   options_.shadows = enabled;
-  registry_.get<DirectionalLight>(scene_.light).casts_shadow = enabled;
+  if (auto* light = registry_.try_get<DirectionalLight>(scene_.light)) light->casts_shadow = enabled;
+  if (auto* settings = registry_.try_get<ShadowSettings>(scene_.light)) {
+    if (!enabled && settings->technique != ShadowTechnique::Off) {
+      technique_before_off_ = settings->technique;
+      settings->technique = ShadowTechnique::Off;
+    } else if (enabled && technique_before_off_) {  // only what set_shadows(false) turned off
+      settings->technique = *technique_before_off_;
+      technique_before_off_.reset();
+    }
+  }
+}
+
+Status FrameLoop::set_shadow_settings(const ShadowSettings& settings) {
+  auto* current = registry_.try_get<ShadowSettings>(scene_.light);
+  if (current == nullptr) return Error{"this scene's light has no area-light shadow settings"};
+  if (Status fits = renderer_->check_shadow_settings(settings); !fits) return fits;
+  *current = settings;
+  return Ok{};
 }
 
 void FrameLoop::set_size(uint32_t width, uint32_t height) {
@@ -90,13 +117,13 @@ void FrameLoop::set_size(uint32_t width, uint32_t height) {
 const FramePacket& FrameLoop::packet() const { return registry_.get<FramePacket>(scene_.frame); }
 
 Status FrameLoop::render_offscreen() {
-  FrameOutput output{options_.width, options_.height, nullptr, true};
+  FrameOutput output{options_.width, options_.height, nullptr, true, options_.readback_visibility};
   return render(output, {}, {});
 }
 
 Status FrameLoop::render_to(const Image& target, std::vector<SemaphoreSubmit> waits,
                             std::vector<SemaphoreSubmit> signals) {
-  FrameOutput output{options_.width, options_.height, &target, false};
+  FrameOutput output{options_.width, options_.height, &target, false, false};
   return render(output, std::move(waits), std::move(signals));
 }
 
@@ -123,6 +150,11 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
 std::vector<uint8_t> FrameLoop::read_pixels() {
   backend_->wait_all();
   return renderer_->readback_pixels(last_slot_, options_.width, options_.height);
+}
+
+std::vector<float> FrameLoop::read_visibility() {
+  backend_->wait_all();
+  return renderer_->readback_visibility(last_slot_, options_.width, options_.height);
 }
 
 std::string FrameLoop::plan_text() const { return fg::plan_text(graph_); }

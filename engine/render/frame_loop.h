@@ -9,6 +9,7 @@
 // skinned and morphed meshes through GpuSkinning, the file's clips playing as
 // default_clips chooses) or, without one, the built-in scene made in code.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/commands.h"
 #include "gpu/device.h"
+#include "render/area_shadows.h"
 #include "render/builtin_scene.h"
 #include "render/gpu_skinning.h"
 #include "scene/asset.h"
@@ -33,6 +35,13 @@ struct FrameLoopOptions {
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
   double fixed_dt_s = 1.0 / 60.0;  // animation time step: the same frame index gives the same image
   std::string scene_path;          // glTF to load; empty: the built-in scene
+  // Replace the area light's shadow settings from the file (glTF scenes only):
+  // all of them, or the technique, V and R alone.
+  std::optional<ShadowSettings> shadow_settings;
+  std::optional<ShadowTechnique> shadow_technique;
+  std::optional<uint32_t> shadow_views;
+  std::optional<uint32_t> shadow_resolution;
+  bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
 };
 
 // The entities every scene has, whatever made it.
@@ -55,8 +64,14 @@ class FrameLoop {
   Status render_to(const Image& target, std::vector<SemaphoreSubmit> waits, std::vector<SemaphoreSubmit> signals);
   // Waits for the GPU, then the RGBA8 pixels of the last offscreen frame.
   std::vector<uint8_t> read_pixels();
+  // Waits for the GPU, then the last offscreen frame's area-light visibility,
+  // row 0 at the top (empty without readback_visibility or without an area shadow).
+  std::vector<float> read_visibility();
 
+  // Off and back on (the area light's technique returns to what it was).
   void set_shadows(bool enabled);
+  // The area light's shadow settings (glTF scenes); error when they exceed the device.
+  Status set_shadow_settings(const ShadowSettings& settings);
   void set_size(uint32_t width, uint32_t height);
   uint32_t width() const { return options_.width; }
   uint32_t height() const { return options_.height; }
@@ -91,6 +106,7 @@ class FrameLoop {
   std::unique_ptr<fg_vulkan::VulkanBackend> backend_;
   fg::FrameGraph graph_;
   uint64_t frame_ = 0;
+  std::optional<ShadowTechnique> technique_before_off_;  // set while set_shadows(false) holds it off
   uint32_t last_slot_ = 0;
 };
 

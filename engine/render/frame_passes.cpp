@@ -6,9 +6,25 @@
 
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
+#include "render/area_shadows.h"
 #include "render/renderer.h"
 
 namespace penumbra::render {
+
+SceneInputs read_scene(fg::PassBuilder& builder, const SceneInputs& in, fg::Stage uniform_stages) {
+  using fg::Use;
+  SceneInputs read{builder.read(in.vertices, Use::VertexBuffer), builder.read(in.indices, Use::IndexBuffer),
+                   builder.read(in.uniforms, Use::UniformBuffer, uniform_stages), {}};
+  for (fg::BufferHandle skinned : in.skinned) read.skinned.push_back(builder.read(skinned, Use::VertexBuffer));
+  return read;
+}
+
+std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, fg::PassContext& ctx) {
+  std::vector<VkBuffer> buffers;
+  for (fg::BufferHandle h : scene.skinned) buffers.push_back(fg_vulkan::buffer_of(ctx.buffer(h).handle).buffer);
+  return buffers;
+}
+
 namespace {
 
 using fg::ImageHandle;
@@ -21,25 +37,6 @@ using fg_vulkan::buffer_of;
 using fg_vulkan::image_of;
 using fg_vulkan::physical_handle;
 using fg_vulkan::VulkanBackend;
-
-// The geometry and per-frame uniforms every drawing pass reads.
-struct SceneInputs {
-  BufferHandle vertices, indices, uniforms;
-  std::vector<BufferHandle> skinned;  // by GpuSkinning mesh id
-};
-
-SceneInputs read_scene(PassBuilder& builder, const SceneInputs& in, Stage uniform_stages) {
-  SceneInputs read{builder.read(in.vertices, Use::VertexBuffer), builder.read(in.indices, Use::IndexBuffer),
-                   builder.read(in.uniforms, Use::UniformBuffer, uniform_stages), {}};
-  for (BufferHandle skinned : in.skinned) read.skinned.push_back(builder.read(skinned, Use::VertexBuffer));
-  return read;
-}
-
-std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, PassContext& ctx) {
-  std::vector<VkBuffer> buffers;
-  for (BufferHandle h : scene.skinned) buffers.push_back(buffer_of(ctx.buffer(h).handle).buffer);
-  return buffers;
-}
 
 void set_viewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
   const VkViewport viewport{0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height), 0.0f, 1.0f};
@@ -74,8 +71,8 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t width, uint32_t height, const
 
 }  // namespace
 
-void Renderer::draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, std::span<const VkBuffer> skinned,
-                           float view_index) const {
+void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
+                           std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances) const {
   const VkDeviceSize offset = 0;
   VkBuffer bound = vertices_.buffer;
   vkCmdBindVertexBuffers(cmd, 0, 1, &bound, &offset);
@@ -89,10 +86,9 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, std::
       bound = source;
       vkCmdBindVertexBuffers(cmd, 0, 1, &bound, &offset);
     }
-    shader::DrawPushConstants push{draw.model, draw.base_color, glm::vec4(view_index, 0.0f, 0.0f, 0.0f)};
-    vkCmdPushConstants(cmd, pipelines_.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(push), &push);
-    vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);
+    shader::DrawPushConstants push{draw.model, draw.base_color, draw_params};
+    vkCmdPushConstants(cmd, layout, kDrawPushStages, 0, sizeof(push), &push);
+    vkCmdDrawIndexed(cmd, mesh.index_count, instances, mesh.first_index, mesh.vertex_offset, 0);
   }
 }
 
@@ -139,46 +135,60 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
                          std::span(&ubo, 1), arena);
-        draw_meshes(cmd, packet, skinned_buffers(d.scene, ctx), 0.0f);
+        draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
         vkCmdEndRendering(cmd);
       });
 
-  // The shadow map exists in the graph whether or not the light casts a
-  // shadow; when nothing samples it, the graph culls the pass (and says so).
+  // The directional light's hard shadow map exists in the graph whether or
+  // not the light casts a shadow; when nothing samples it, the graph culls
+  // the pass (and says so). Area lights make their own (AreaShadows).
   struct ShadowPass { SceneInputs scene; ImageHandle shadow; };
-  const uint32_t shadow_res = packet.shadow_resolution;
-  const bool draw_nothing = debug.shadow_pass_writes_nothing;
-  const ShadowPass& shadow_pass = graph.add_pass<ShadowPass>(
-      "shadow_map",
-      [&](PassBuilder& b, ShadowPass& d) {
-        d.scene = read_scene(b, scene, Stage::Vertex);
-        d.shadow = b.write(b.create_image("shadow_map", {shadow_res, shadow_res, 1, fg::Format::D32F}),
-                           Use::DepthAttachmentWrite);
-      },
-      [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.shadow).handle), true);
-        begin_rendering(cmd, shadow_res, shadow_res, nullptr, &depth);
-        if (!draw_nothing) {
-          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
-          vkCmdSetDepthBias(cmd, 1.25f, 0.0f, 1.75f);  // constant and slope bias against acne
-          const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
-          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
-                           std::span(&ubo, 1), arena);
-          draw_meshes(cmd, packet, skinned_buffers(d.scene, ctx), 1.0f);
-        }
-        vkCmdEndRendering(cmd);
-      });
+  const ShadowPass* shadow_pass = nullptr;
+  ImageHandle visibility;
+  const bool area_shadow = packet.area_light && packet.area.technique != ShadowTechnique::Off;
+  if (packet.area_light) {  // with Off, its passes are added, culled and listed as skipped
+    const DrawScene draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout,
+                                           std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances) {
+      draw_meshes(cmd, layout, packet, skinned, params, instances);
+    };
+    visibility = area_->add_passes(graph, packet, slot, depth_pass.depth, scene, width, height, draw);
+  } else if (!packet.area_light) {
+    const uint32_t shadow_res = packet.shadow_resolution;
+    const bool draw_nothing = debug.shadow_pass_writes_nothing;
+    shadow_pass = &graph.add_pass<ShadowPass>(
+        "shadow_map",
+        [&](PassBuilder& b, ShadowPass& d) {
+          d.scene = read_scene(b, scene, Stage::Vertex);
+          d.shadow = b.write(b.create_image("shadow_map", {shadow_res, shadow_res, 1, fg::Format::D32F}),
+                             Use::DepthAttachmentWrite);
+        },
+        [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& ctx) {
+          VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+          const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.shadow).handle), true);
+          begin_rendering(cmd, shadow_res, shadow_res, nullptr, &depth);
+          if (!draw_nothing) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
+            vkCmdSetDepthBias(cmd, 1.25f, 0.0f, 1.75f);  // constant and slope bias against acne
+            const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
+            bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
+                             std::span(&ubo, 1), arena);
+            draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(1.0f, 0.0f, 0.0f, 0.0f), 1);
+          }
+          vkCmdEndRendering(cmd);
+        });
+  }
 
-  struct ShadePass { SceneInputs scene; ImageHandle depth, shadow, color; bool shadows; };
-  const bool shadows = packet.shadows;
+  struct ShadePass { SceneInputs scene; ImageHandle depth, shadow, visibility, color; bool shadows, area; };
+  const bool shadows = packet.shadows && shadow_pass != nullptr;
   const ShadePass& shade_pass = graph.add_pass<ShadePass>(
       "shade",
       [&](PassBuilder& b, ShadePass& d) {
         d.scene = read_scene(b, scene, Stage::Vertex | Stage::Fragment);
         d.depth = b.read(depth_pass.depth, Use::DepthAttachmentRead);
         d.shadows = shadows;
-        if (shadows) d.shadow = b.read(shadow_pass.shadow, Use::SampledRead, Stage::Fragment);
+        d.area = area_shadow;
+        if (shadows) d.shadow = b.read(shadow_pass->shadow, Use::SampledRead, Stage::Fragment);
+        if (area_shadow) d.visibility = b.read(visibility, Use::SampledRead, Stage::Fragment);
         d.color = b.write(b.create_image("color", {width, height, 1, fg::Format::RGBA8Unorm}), Use::ColorAttachment);
       },
       [this, &packet, uniforms, width, height, arena](const ShadePass& d, PassContext& ctx) {
@@ -192,18 +202,48 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.depth).handle), false);
         begin_rendering(cmd, width, height, &color, &depth);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          d.shadows ? pipelines_.shade_shadowed : pipelines_.shade_unshadowed);
+                          d.area      ? pipelines_.shade_visibility
+                          : d.shadows ? pipelines_.shade_shadowed
+                                      : pipelines_.shade_unshadowed);
         std::vector<DescriptorWrite> writes = {
             buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms)};
         if (d.shadows)
           writes.push_back(image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                             image_of(ctx.image(d.shadow).handle).view,
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, shadow_sampler_));
+        if (d.area)
+          writes.push_back(image_descriptor(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                            image_of(ctx.image(d.visibility).handle).view,
+                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, visibility_sampler_));
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_, writes,
                          arena);
-        draw_meshes(cmd, packet, skinned_buffers(d.scene, ctx), 0.0f);
+        draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
         vkCmdEndRendering(cmd);
       });
+
+  if (output.readback_visibility && area_shadow) {
+    const VkDeviceSize bytes = VkDeviceSize{width} * height * sizeof(float);
+    ensure_host_buffer(device_, visibility_readbacks_.at(slot), bytes, "visibility_readback");
+    BufferHandle host = graph.import_buffer("visibility_host", {bytes},
+                                            physical_handle(visibility_readbacks_.at(slot)),
+                                            fg::ResourceState::undefined());
+    struct VisibilityReadback { ImageHandle visibility; BufferHandle host; };
+    const VisibilityReadback& copy = graph.add_pass<VisibilityReadback>(
+        "visibility_readback",
+        [&](PassBuilder& b, VisibilityReadback& d) {
+          d.visibility = b.read(visibility, Use::TransferSrc);
+          d.host = b.write(host, Use::TransferDst);
+        },
+        [width, height](const VisibilityReadback& d, PassContext& ctx) {
+          VkBufferImageCopy region{};
+          region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+          region.imageExtent = {width, height, 1};
+          vkCmdCopyImageToBuffer(ctx.backend<VulkanBackend>().command_buffer(),
+                                 image_of(ctx.image(d.visibility).handle).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                 buffer_of(ctx.buffer(d.host).handle).buffer, 1, &region);
+        });
+    graph.read_back(copy.host);
+  }
 
   if (output.swapchain_image) {
     const Image& target = *output.swapchain_image;
@@ -240,7 +280,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
   }
 
   const VkDeviceSize bytes = VkDeviceSize{width} * height * 4;
-  ensure_readback(slot, bytes);
+  ensure_host_buffer(device_, readbacks_.at(slot), bytes, "readback");
   BufferHandle host = graph.import_buffer("readback", {bytes}, physical_handle(readbacks_.at(slot)),
                                           fg::ResourceState::undefined());
   struct Readback { ImageHandle color; BufferHandle host; };

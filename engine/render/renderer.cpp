@@ -8,6 +8,7 @@
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
 #include "gpu/vk_check.h"
+#include "render/area_shadows.h"
 
 namespace penumbra::render {
 namespace {
@@ -28,6 +29,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::ve
                                                    uint32_t frames_in_flight) {
   std::unique_ptr<Renderer> renderer(new Renderer(device));
   if (Status status = renderer->create_pipelines(); !status) return status.error();
+  auto area = AreaShadows::create(device, renderer->pipelines_.layout, renderer->descriptors_, frames_in_flight);
+  if (!area) return area.error();
+  renderer->area_ = std::move(area).value();
   renderer->upload_meshes(meshes);
   for (uint32_t i = 0; i < frames_in_flight; ++i) {
     renderer->uniforms_.push_back(
@@ -36,32 +40,39 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::ve
     if (!device.extensions.push_descriptor) renderer->arenas_.push_back(create_descriptor_arena(device, 16));
   }
   renderer->readbacks_.resize(frames_in_flight);
+  renderer->visibility_readbacks_.resize(frames_in_flight);
   return renderer;
 }
 
 Renderer::~Renderer() {
   vkDeviceWaitIdle(device_.device);
-  for (VkPipeline p : {pipelines_.depth, pipelines_.shadow, pipelines_.shade_shadowed, pipelines_.shade_unshadowed})
+  area_.reset();
+  for (VkPipeline p : {pipelines_.depth, pipelines_.shadow, pipelines_.shade_shadowed, pipelines_.shade_unshadowed,
+                       pipelines_.shade_visibility})
     vkDestroyPipeline(device_.device, p, nullptr);
   vkDestroyPipelineLayout(device_.device, pipelines_.layout, nullptr);
   vkDestroySampler(device_.device, shadow_sampler_, nullptr);
+  vkDestroySampler(device_.device, visibility_sampler_, nullptr);
   destroy_descriptor_layout(device_, descriptors_);
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (Buffer& b : uniforms_) destroy_buffer(device_, b);
   for (Buffer& b : readbacks_)
+    if (b.buffer) destroy_buffer(device_, b);
+  for (Buffer& b : visibility_readbacks_)
     if (b.buffer) destroy_buffer(device_, b);
   destroy_buffer(device_, vertices_);
   destroy_buffer(device_, indices_);
 }
 
 Status Renderer::create_pipelines() {
-  const std::array<DescriptorBinding, 2> bindings = {{
+  const std::array<DescriptorBinding, 4> bindings = {{
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 1},
-      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // hard shadow map
+      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT, 1},  // shadow views
+      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // area-light visibility
   }};
   descriptors_ = create_descriptor_layout(device_, bindings);
-  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                                 sizeof(shader::DrawPushConstants)};
+  const VkPushConstantRange push{kDrawPushStages, 0, sizeof(shader::DrawPushConstants)};
   pipelines_.layout = create_pipeline_layout(device_, std::span(&descriptors_.layout, 1), std::span(&push, 1));
 
   // Comparison sampler for the hard shadow test; nearest, the shader filters (3x3 PCF).
@@ -72,12 +83,15 @@ Status Renderer::create_pipelines() {
   sampler.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   sampler.maxLod = 0.0f;
   VK_CHECK(vkCreateSampler(device_.device, &sampler, nullptr, &shadow_sampler_));
+  sampler.compareEnable = VK_FALSE;  // the visibility image: fetched one texel per pixel
+  VK_CHECK(vkCreateSampler(device_.device, &sampler, nullptr, &visibility_sampler_));
 
   auto depth_vert = load_shader(device_, "depth.vert");
   auto shade_vert = load_shader(device_, "shade.vert");
   auto shadowed = load_shader(device_, "shade_shadowed.frag");
   auto unshadowed = load_shader(device_, "shade_unshadowed.frag");
-  for (auto* s : {&depth_vert, &shade_vert, &shadowed, &unshadowed})
+  auto visibility = load_shader(device_, "shade_visibility.frag");
+  for (auto* s : {&depth_vert, &shade_vert, &shadowed, &unshadowed, &visibility})
     if (!s->ok()) return s->error();
 
   GraphicsPipelineInfo depth;
@@ -110,8 +124,10 @@ Status Renderer::create_pipelines() {
   pipelines_.shade_shadowed = create_graphics_pipeline(device_, pipelines_.layout, shade);
   shade.fragment = unshadowed.value();
   pipelines_.shade_unshadowed = create_graphics_pipeline(device_, pipelines_.layout, shade);
+  shade.fragment = visibility.value();
+  pipelines_.shade_visibility = create_graphics_pipeline(device_, pipelines_.layout, shade);
 
-  for (auto* s : {&depth_vert, &shade_vert, &shadowed, &unshadowed})
+  for (auto* s : {&depth_vert, &shade_vert, &shadowed, &unshadowed, &visibility})
     vkDestroyShaderModule(device_.device, s->value(), nullptr);
   return Ok{};
 }
@@ -142,15 +158,23 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   name_object(device_, indices_.buffer, "mesh_indices");
 }
 
-void Renderer::ensure_readback(uint32_t slot, VkDeviceSize size) {
-  Buffer& buffer = readbacks_.at(slot);
+void Renderer::ensure_host_buffer(Device& device, Buffer& buffer, VkDeviceSize size, const char* name) {
   if (buffer.buffer && buffer.size == size) return;
   if (buffer.buffer) {
-    vkDeviceWaitIdle(device_.device);  // only on a size change
-    destroy_buffer(device_, buffer);
+    vkDeviceWaitIdle(device.device);  // only on a size change
+    destroy_buffer(device, buffer);
   }
-  buffer = create_buffer(device_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-  name_object(device_, buffer.buffer, "readback");
+  buffer = create_buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  name_object(device, buffer.buffer, name);
+}
+
+std::vector<float> Renderer::readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const {
+  const Buffer& buffer = visibility_readbacks_.at(slot);
+  const size_t count = size_t{width} * height;
+  if (buffer.mapped == nullptr || buffer.size != count * sizeof(float)) return {};
+  std::vector<float> values(count);
+  std::memcpy(values.data(), buffer.mapped, count * sizeof(float));
+  return values;
 }
 
 std::vector<uint8_t> Renderer::readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const {
@@ -161,5 +185,11 @@ std::vector<uint8_t> Renderer::readback_pixels(uint32_t slot, uint32_t width, ui
   std::memcpy(pixels.data(), buffer.mapped, size);
   return pixels;
 }
+
+}  // namespace penumbra::render
+
+namespace penumbra::render {
+
+Status Renderer::check_shadow_settings(const ShadowSettings& settings) const { return area_->check_settings(settings); }
 
 }  // namespace penumbra::render

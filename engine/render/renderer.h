@@ -21,8 +21,15 @@
 #include "gpu/image.h"
 #include "render/components.h"
 #include "render/mesh_shapes.h"
+#include "render/scene_inputs.h"
 
 namespace penumbra::render {
+
+class AreaShadows;
+
+// Every pipeline that takes DrawPushConstants declares them for these stages.
+inline constexpr VkShaderStageFlags kDrawPushStages =
+    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 // Where the frame ends. Exactly one of the two is set.
 struct FrameOutput {
@@ -30,6 +37,7 @@ struct FrameOutput {
   uint32_t height = 0;
   const Image* swapchain_image = nullptr;  // present into it (acquired this frame)
   bool readback = false;                   // copy the colour into the slot's host buffer
+  bool readback_visibility = false;        // also copy the area light's visibility image (when it has one)
 };
 
 // Test hooks: deliberately broken variants that image tests must catch.
@@ -55,8 +63,12 @@ class Renderer {
   // mesh id (GpuSkinning::add_pass); every drawing pass reads them.
   void add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output,
                   std::span<const fg::BufferHandle> skinned_vertices = {});
+  // Error when the settings exceed the device (shadow-map array size, missing features).
+  Status check_shadow_settings(const ShadowSettings& settings) const;
   // RGBA8 pixels of the last readback into `slot`, once that frame has finished.
   std::vector<uint8_t> readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const;
+  // The visibility image of the last frame in `slot` that read it back (empty if none).
+  std::vector<float> readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const;
 
   RenderDebug debug;
 
@@ -72,14 +84,15 @@ class Renderer {
     VkPipeline shadow = VK_NULL_HANDLE;
     VkPipeline shade_shadowed = VK_NULL_HANDLE;
     VkPipeline shade_unshadowed = VK_NULL_HANDLE;
+    VkPipeline shade_visibility = VK_NULL_HANDLE;  // area light: reads the resolve pass's visibility image
   };
 
   explicit Renderer(Device& device) : device_(device) {}
   Status create_pipelines();
   void upload_meshes(const std::vector<MeshData>& meshes);
-  void ensure_readback(uint32_t slot, VkDeviceSize size);
-  void draw_meshes(VkCommandBuffer cmd, const FramePacket& packet, std::span<const VkBuffer> skinned,
-                   float view_index) const;
+  static void ensure_host_buffer(Device& device, Buffer& buffer, VkDeviceSize size, const char* name);
+  void draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
+                   std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances) const;
 
   Device& device_;
   Buffer vertices_;
@@ -87,10 +100,13 @@ class Renderer {
   std::vector<MeshRange> meshes_;
   std::vector<Buffer> uniforms_;   // one per frame in flight, host visible
   std::vector<Buffer> readbacks_;  // one per frame in flight, host visible
+  std::vector<Buffer> visibility_readbacks_;
   DescriptorLayout descriptors_;
   std::vector<DescriptorArena> arenas_;  // used only without push descriptors
   VkSampler shadow_sampler_ = VK_NULL_HANDLE;
+  VkSampler visibility_sampler_ = VK_NULL_HANDLE;
   Pipelines pipelines_;
+  std::unique_ptr<AreaShadows> area_;
 };
 
 }  // namespace penumbra::render

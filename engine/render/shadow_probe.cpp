@@ -48,12 +48,35 @@ std::optional<glm::vec2> to_pixel(const glm::mat4& view_proj, const glm::vec3& p
   return pixel;
 }
 
+// A directional light (FrameUniforms::light_direction.w = 0) or a light at a
+// position (w = 1: the area light's centre).
+struct ProbeLight {
+  glm::vec4 source;
+  glm::vec3 direction_from(const glm::vec3& p) const {
+    return source.w > 0.5f ? glm::normalize(glm::vec3(source) - p) : glm::normalize(glm::vec3(source));
+  }
+  float distance_from(const glm::vec3& p) const { return source.w > 0.5f ? glm::length(glm::vec3(source) - p) : 1e30f; }
+  bool blocked(const FramePacket& packet, const glm::vec3& p) const {
+    return occluded(packet, p, direction_from(p), distance_from(p));
+  }
+  // Where the ray from the light through `inside` meets the ground (y = 0).
+  std::optional<glm::vec3> ground_below(const glm::vec3& inside) const {
+    if (source.w > 0.5f) {
+      const glm::vec3 l(source);
+      if (l.y <= inside.y + 1e-3f) return std::nullopt;
+      return l + (inside - l) * (l.y / (l.y - inside.y));
+    }
+    const glm::vec3 to_light = glm::normalize(glm::vec3(source));
+    if (to_light.y <= 0.05f) return std::nullopt;
+    return inside - to_light * (inside.y / to_light.y);
+  }
+};
+
 // Lit with a margin: the ground point and a ring of neighbours all see the light.
-bool clearly_lit(const FramePacket& packet, const glm::vec3& ground, const glm::vec3& to_light) {
+bool clearly_lit(const FramePacket& packet, const glm::vec3& ground, const ProbeLight& light) {
   for (float dx : {-0.4f, 0.0f, 0.4f}) {
     for (float dz : {-0.4f, 0.0f, 0.4f}) {
-      const glm::vec3 origin = ground + glm::vec3(dx, kGroundEpsilon, dz);
-      if (occluded(packet, origin, to_light)) return false;
+      if (light.blocked(packet, ground + glm::vec3(dx, kGroundEpsilon, dz))) return false;
     }
   }
   return true;
@@ -62,10 +85,10 @@ bool clearly_lit(const FramePacket& packet, const glm::vec3& ground, const glm::
 // Surely shadowed: the point and its near neighbours all have an occluder
 // between them and the light, and the camera sees the point (it is not behind
 // an occluder, where the pixel would show the occluder instead).
-bool clearly_shadowed_and_visible(const FramePacket& packet, const glm::vec3& ground, const glm::vec3& to_light) {
+bool clearly_shadowed_and_visible(const FramePacket& packet, const glm::vec3& ground, const ProbeLight& light) {
   for (float dx : {-0.1f, 0.0f, 0.1f})
     for (float dz : {-0.1f, 0.0f, 0.1f})
-      if (!occluded(packet, ground + glm::vec3(dx, kGroundEpsilon, dz), to_light)) return false;
+      if (!light.blocked(packet, ground + glm::vec3(dx, kGroundEpsilon, dz))) return false;
   const glm::vec3 eye = glm::vec3(packet.uniforms.camera_position);
   const glm::vec3 origin = ground + glm::vec3(0.0f, kGroundEpsilon, 0.0f);
   const float distance = glm::length(eye - origin);
@@ -76,9 +99,8 @@ bool clearly_shadowed_and_visible(const FramePacket& packet, const glm::vec3& gr
 
 std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t width, uint32_t height,
                                              std::optional<size_t> caster) {
-  const glm::vec3 to_light = glm::normalize(glm::vec3(packet.uniforms.light_direction));
+  const ProbeLight light{packet.uniforms.light_direction};
   const glm::mat4& view_proj = packet.uniforms.camera_view_proj;
-  if (to_light.y <= 0.05f) return std::nullopt;
   std::optional<glm::vec2> shadowed, lit;
   // Ground points straight below points inside each occluder, along the light.
   for (size_t d = 0; d < packet.draws.size(); ++d) {
@@ -90,9 +112,9 @@ std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t
         for (float fy : {0.5f, 0.25f, 0.75f}) {
           if (shadowed) break;
           const glm::vec3 inside = b.min + (b.max - b.min) * glm::vec3(fx, fy, fz);
-          const glm::vec3 ground = inside - to_light * (inside.y / to_light.y);
-          if (clearly_shadowed_and_visible(packet, ground, to_light))
-            shadowed = to_pixel(view_proj, ground, width, height);
+          const std::optional<glm::vec3> ground = light.ground_below(inside);
+          if (ground && clearly_shadowed_and_visible(packet, *ground, light))
+            shadowed = to_pixel(view_proj, *ground, width, height);
         }
       }
     }
@@ -106,7 +128,7 @@ std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t
       if (ground.x < packet.scene_bounds.min.x || ground.x > packet.scene_bounds.max.x ||
           ground.z < packet.scene_bounds.min.z || ground.z > packet.scene_bounds.max.z)
         continue;
-      if (clearly_lit(packet, ground, to_light)) lit = to_pixel(view_proj, ground, width, height);
+      if (clearly_lit(packet, ground, light)) lit = to_pixel(view_proj, ground, width, height);
     }
   }
   if (!shadowed || !lit) return std::nullopt;

@@ -1,10 +1,13 @@
 #include "render/systems.h"
 
+#include <algorithm>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "anim/animation_systems.h"
 #include "render/asset_scene.h"
 #include "render/components.h"
+#include "lights/light_view.h"
 #include "render/view_math.h"
 
 namespace penumbra::render {
@@ -23,6 +26,51 @@ void update_world_matrices(ecs::Registry& registry, ecs::CommandBuffer&, const e
                   glm::scale(glm::mat4(1.0f), t.scale);
   });
 }
+
+void sample_area_lights(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext& frame) {
+  registry.view<const AreaLight, const ShadowSettings, LightSamples>().each(
+      [&](ecs::Entity, const AreaLight& light, const ShadowSettings& settings, LightSamples& samples) {
+        if (settings.technique == ShadowTechnique::Pcss) {
+          samples.positions.assign(1, light.shape.center);
+          return;
+        }
+        samples.positions = lights::sample_light(
+            light.shape, {std::max(settings.views, 1u), settings.seed, settings.rotate_per_frame}, frame.frame_index);
+      });
+}
+
+namespace {
+
+// Every sample's view is fitted to the whole scene, so that any receiver the
+// camera sees is inside every map.
+void extract_area_light(const AreaLight& light, const ShadowSettings& settings, const LightSamples& samples,
+                        FramePacket& packet) {
+  AreaShadowPacket& area = packet.area;
+  area.technique = settings.technique;
+  area.settings = settings;
+  area.shape = light.shape;
+  area.samples = samples.positions;
+  area.views.clear();
+  const lights::Aabb receivers{packet.scene_bounds.min, packet.scene_bounds.max};
+  const float near_min = 1e-3f * std::max(glm::length(receivers.max - receivers.min), 1e-3f);
+  const glm::vec3 direction = light.shape.normal();
+  for (const glm::vec3& eye : samples.positions) {
+    const lights::LightView fit = lights::fit_light_view(eye, direction, receivers, near_min);
+    const float width_per_depth = fit.tan_half_max.x - fit.tan_half_min.x;
+    shader::ShadowView view;
+    view.view_proj = fit.view_proj;
+    view.eye = glm::vec4(eye, width_per_depth / static_cast<float>(settings.resolution));
+    view.axis = glm::vec4(direction, fit.near_plane);
+    view.range = glm::vec4(fit.near_plane, fit.far_plane, width_per_depth, 0.0f);
+    area.views.push_back(view);
+  }
+  packet.area_light = true;
+  // Shading: the direction to the light is per fragment (w = 1: a position).
+  packet.uniforms.light_direction = glm::vec4(light.shape.center, 1.0f);
+  packet.uniforms.light_color = glm::vec4(light.color, light.ambient);
+}
+
+}  // namespace
 
 void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext&) {
   registry.view<FramePacket>().each([&](ecs::Entity, FramePacket& packet) {
@@ -48,6 +96,12 @@ void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ec
       packet.uniforms.camera_position = glm::vec4(camera.position, 1.0f);
     });
     packet.shadows = false;
+    packet.area_light = false;
+    packet.area.technique = ShadowTechnique::Off;
+    registry.view<const AreaLight, const ShadowSettings, const LightSamples>().each(
+        [&](ecs::Entity, const AreaLight& light, const ShadowSettings& settings, const LightSamples& samples) {
+          extract_area_light(light, settings, samples, packet);
+        });
     registry.view<const DirectionalLight>().each([&](ecs::Entity, const DirectionalLight& light) {
       const glm::vec3 dir = glm::normalize(light.direction_to_light);
       packet.uniforms.light_direction = glm::vec4(dir, 0.0f);
@@ -72,10 +126,15 @@ void register_render_systems(ecs::Schedule& schedule) {
                        .reads = ecs::components<Transform>(),
                        .writes = ecs::components<WorldMatrix>(),
                        .run = &update_world_matrices});
+  schedule.add_system({.name = "sample_area_lights",
+                       .phase = ecs::Phase::LightSampling,
+                       .reads = ecs::components<AreaLight, ShadowSettings>(),
+                       .writes = ecs::components<LightSamples>(),
+                       .run = &sample_area_lights});
   schedule.add_system({.name = "extract_frame_packet",
                        .phase = ecs::Phase::Extract,
                        .reads = ecs::components<WorldMatrix, MeshInstance, anim::AssetInstance, AssetDraws, anim::SkinPalettes,
-                                                   Camera, DirectionalLight>(),
+                                                   Camera, DirectionalLight, AreaLight, ShadowSettings, LightSamples>(),
                        .writes = ecs::components<FramePacket>(),
                        .run = &extract_frame_packet});
 }

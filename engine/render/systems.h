@@ -9,6 +9,8 @@ namespace penumbra::render {
 
 void spin_entities(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 void update_world_matrices(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
+// LightSampling: each area light's V sample positions (PCSS: its centre).
+void sample_area_lights(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 
 void register_render_systems(ecs::Schedule& schedule);

@@ -9,6 +9,12 @@ layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 #if SHADOWS
 layout(set = 0, binding = 1) uniform sampler2DShadow shadow_map;
 #endif
+#ifndef VISIBILITY_IMAGE
+#define VISIBILITY_IMAGE 0
+#endif
+#if VISIBILITY_IMAGE
+layout(set = 0, binding = 3) uniform sampler2D visibility_image;  // one texel per pixel
+#endif
 layout(push_constant, std430) uniform Push { DrawPushConstants draw; };
 
 layout(location = 0) in vec3 in_world_position;
@@ -16,7 +22,9 @@ layout(location = 1) in vec3 in_world_normal;
 layout(location = 0) out vec4 out_color;
 
 float shadow_visibility(vec3 world_position, vec3 normal) {
-#if SHADOWS
+#if VISIBILITY_IMAGE
+  return texelFetch(visibility_image, ivec2(gl_FragCoord.xy), 0).r;
+#elif SHADOWS
   // Normal offset: move the lookup point off the surface to avoid acne.
   vec3 offset_position = world_position + normal * frame.shadow_params.z;
   vec4 clip = frame.light_view_proj * vec4(offset_position, 1.0);
@@ -40,7 +48,9 @@ void main() {
   // single sheets drawn without culling, and glTF double-sided materials ask
   // for exactly this.
   if (dot(normal, frame.camera_position.xyz - in_world_position) < 0.0) normal = -normal;
-  vec3 to_light = normalize(frame.light_direction.xyz);
+  // w = 1: an area light at that position (shaded towards its centre); w = 0: a direction.
+  vec3 to_light = frame.light_direction.w > 0.5 ? normalize(frame.light_direction.xyz - in_world_position)
+                                                : normalize(frame.light_direction.xyz);
   float lambert = max(dot(normal, to_light), 0.0);
   float visibility = shadow_visibility(in_world_position, normal);
   float ambient = frame.light_color.a;

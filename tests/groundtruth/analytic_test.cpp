@@ -156,3 +156,47 @@ TEST(Matched, VisibilityIsTheFractionOfUnblockedSamples) {
 
 }  // namespace
 }  // namespace penumbra::groundtruth
+
+namespace penumbra::groundtruth {
+namespace {
+
+// A plane seen at a grazing angle has no silhouette; a box standing on it has
+// one along its outline, and only there.
+TEST(ExcludeSilhouettes, OnlyDepthDiscontinuitiesAreLeftOut) {
+  EmbreeScene plane;
+  const test_scenes::Mesh g = test_scenes::ground();
+  plane.add_mesh(g.positions, g.indices);
+  plane.commit();
+  Camera grazing;
+  grazing.width = 64;
+  grazing.height = 36;
+  grazing.position = {0.0f, 0.3f, 6.0f};
+  grazing.view_projection = glm::perspectiveRH_ZO(0.8f, 16.0f / 9.0f, 0.1f, 100.0f) *
+                            glm::lookAtRH(grazing.position, glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(0, 1, 0));
+  Receivers receivers = trace_receivers(plane, grazing);
+  size_t ground_pixels = 0;
+  for (uint8_t m : receivers.mask) ground_pixels += m;
+  ASSERT_GT(ground_pixels, 500u);
+  // Pixels next to the horizon (the sky) are excluded; nothing else.
+  const size_t excluded = exclude_silhouettes(receivers, grazing.position);
+  EXPECT_LE(excluded, size_t{grazing.width} * 2) << "at most the row along the horizon and the plane's far edge";
+
+  EmbreeScene with_box;
+  with_box.add_mesh(g.positions, g.indices);
+  const test_scenes::Mesh lid = test_scenes::horizontal_quad(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f);
+  with_box.add_mesh(lid.positions, lid.indices);
+  with_box.commit();
+  Camera above = grazing;
+  above.position = {0.0f, 4.0f, 4.0f};
+  above.view_projection = glm::perspectiveRH_ZO(0.8f, 16.0f / 9.0f, 0.1f, 100.0f) *
+                          glm::lookAtRH(above.position, glm::vec3(0.0f), glm::vec3(0, 1, 0));
+  Receivers plain = trace_receivers(plane, above);
+  EXPECT_EQ(exclude_silhouettes(plain, above.position), 0u) << "the ground fills the view: no silhouette";
+  Receivers boxed = trace_receivers(with_box, above);
+  const size_t outline = exclude_silhouettes(boxed, above.position);
+  EXPECT_GT(outline, 20u);
+  EXPECT_LT(outline, 200u) << "the lid's outline, a ring a pixel or two wide";
+}
+
+}  // namespace
+}  // namespace penumbra::groundtruth

@@ -1,6 +1,7 @@
-add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp asset_scene_test.cpp image_compare.cpp
+add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp asset_scene_test.cpp area_shadow_test.cpp image_compare.cpp
   ${PROJECT_SOURCE_DIR}/tests/gpu/test_pipelines.cpp)
 target_link_libraries(render_tests PRIVATE penumbra::render penumbra::scene penumbra::anim penumbra::gpu_testing
+  penumbra::groundtruth penumbra::metrics
   GTest::gtest_main PkgConfig::STB)
 target_compile_definitions(render_tests PRIVATE PENUMBRA_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   PENUMBRA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" PENUMBRA_CONTENT_DIR="${PROJECT_SOURCE_DIR}/content")
@@ -21,6 +22,10 @@ set_tests_properties(demo_headless PROPERTIES LABELS gpu
 add_test(NAME demo_headless_no_shadow
   COMMAND penumbra --headless --frames 3 --validate --no-shadow --width 320 --height 180)
 set_tests_properties(demo_headless_no_shadow PROPERTIES LABELS gpu
+  PASS_REGULAR_EXPRESSION "culled: mvr_shadow_maps \\(3 frames\\)(.|\n)*culled: shadow_resolve \\(3 frames\\)")
+add_test(NAME demo_headless_builtin_no_shadow
+  COMMAND penumbra --headless --frames 3 --validate --scene builtin --no-shadow --width 320 --height 180)
+set_tests_properties(demo_headless_builtin_no_shadow PROPERTIES LABELS gpu
   PASS_REGULAR_EXPRESSION "culled: shadow_map \\(3 frames\\)")
 # Windowed under Xvfb: window, surface, swapchain, present; 0 validation errors.
 find_program(XVFB_RUN xvfb-run)

@@ -60,10 +60,16 @@ class AssetSceneTest : public GpuTest {
     return std::nullopt;
   }
 
-  // Light from the side, so that the character's shadow falls where the
-  // camera sees it rather than under its own feet.
+  // A small light off to the side, so that the character's hard shadow falls
+  // where the camera sees it rather than under its own feet.
   static void light_from_the_side(FrameLoop& loop) {
-    loop.registry().get<DirectionalLight>(loop.scene().light).direction_to_light = {-0.6f, 1.0f, -0.3f};
+    AreaLight& light = loop.registry().get<AreaLight>(loop.scene().light);
+    light.shape.center = {-6.0f, 10.0f, -3.0f};
+    light.shape.width = light.shape.height = 0.0f;
+    ShadowSettings settings = loop.registry().get<ShadowSettings>(loop.scene().light);
+    settings.technique = ShadowTechnique::Mvr;
+    settings.views = 1;
+    ASSERT_TRUE(loop.set_shadow_settings(settings).ok());
   }
 
   static ShadowContrast character_shadow(FrameLoop& loop) {
@@ -83,7 +89,7 @@ TEST_F(AssetSceneTest, SkinnedCharactersAreSkinnedOnTheGpuAndDrawnByEveryPass) {
   render(*loop, 1);
   ASSERT_TRUE(plan_has_skin_pass(*loop)) << loop->plan_text();
   const std::string plan = loop->plan_text();
-  for (const char* pass : {"depth_prepass", "shadow_map", "shade"}) {
+  for (const char* pass : {"depth_prepass", "pcss_shadow_map", "shade"}) {
     const size_t at = plan.find(std::string("] ") + pass + " (declared");
     ASSERT_NE(at, std::string::npos) << pass;
     const size_t end = plan.find("\n  [", at + 1);

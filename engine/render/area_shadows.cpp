@@ -1,0 +1,299 @@
+#include "render/area_shadows.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <string>
+
+#include "fg_vulkan/vulkan_backend.h"
+#include "gpu/debug_label.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader.h"
+#include "gpu/vk_check.h"
+#include "lights/poisson_disk.h"
+#include "render/mesh_shapes.h"
+
+namespace penumbra::render {
+namespace {
+
+using fg::PassBuilder;
+using fg::PassContext;
+using fg::Stage;
+using fg::Use;
+using fg_vulkan::buffer_of;
+using fg_vulkan::image_of;
+using fg_vulkan::VulkanBackend;
+
+constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
+
+VkSampler make_sampler(const Device& device, VkFilter filter, bool compare) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = info.minFilter = filter;
+  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  info.compareEnable = compare ? VK_TRUE : VK_FALSE;
+  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit when the receiver's depth <= the stored depth
+  info.maxLod = 0.0f;
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &sampler));
+  return sampler;
+}
+
+void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution, uint32_t layers) {
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  info.renderArea = {{0, 0}, {resolution, resolution}};
+  info.layerCount = layers;
+  info.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &info);
+  const VkViewport viewport{0.0f, 0.0f, static_cast<float>(resolution), static_cast<float>(resolution), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, {resolution, resolution}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+// The light's radius for PCSS's disk model of a rectangle: the radius of the
+// disk of the same area.
+float equal_area_radius(const lights::AreaLightShape& shape) {
+  return std::sqrt(std::max(shape.width * shape.height, 0.0f) / 3.14159265f);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<AreaShadows>> AreaShadows::create(Device& device, VkPipelineLayout draw_layout,
+                                                         const DescriptorLayout& draw_descriptors,
+                                                         uint32_t frames_in_flight) {
+  std::unique_ptr<AreaShadows> shadows(new AreaShadows(device, draw_layout, draw_descriptors));
+  if (Status status = shadows->create_pipelines(); !status) return status.error();
+  shadows->compare_linear_ = make_sampler(device, VK_FILTER_LINEAR, true);
+  shadows->compare_nearest_ = make_sampler(device, VK_FILTER_NEAREST, true);
+  shadows->nearest_ = make_sampler(device, VK_FILTER_NEAREST, false);
+  for (uint32_t i = 0; i < frames_in_flight; ++i) {
+    Slot slot;
+    slot.resolve = create_buffer(device, sizeof(shader::ResolveUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    name_object(device, slot.resolve.buffer, "shadow_resolve_uniforms");
+    shadows->slots_.push_back(slot);
+    if (!device.extensions.push_descriptor) shadows->arenas_.push_back(create_descriptor_arena(device, 16));
+  }
+  return shadows;
+}
+
+AreaShadows::~AreaShadows() {
+  vkDeviceWaitIdle(device_.device);
+  for (Slot& slot : slots_) {
+    release_layer_views(slot);
+    if (slot.views.buffer) destroy_buffer(device_, slot.views);
+    destroy_buffer(device_, slot.resolve);
+  }
+  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
+  for (VkSampler s : {compare_linear_, compare_nearest_, nearest_}) vkDestroySampler(device_.device, s, nullptr);
+  for (VkPipeline p : {serial_, layered_, resolve_mvr_, resolve_pcss_}) vkDestroyPipeline(device_.device, p, nullptr);
+  vkDestroyPipelineLayout(device_.device, resolve_layout_, nullptr);
+  destroy_descriptor_layout(device_, resolve_descriptors_);
+}
+
+Status AreaShadows::create_pipelines() {
+  auto view_vert = load_shader(device_, "shadow_view.vert");
+  auto layered_vert = load_shader(device_, "shadow_layered.vert");
+  auto layered_geom = load_shader(device_, "shadow_layered.geom");
+  auto resolve_mvr = load_shader(device_, "resolve_mvr.comp");
+  auto resolve_pcss = load_shader(device_, "resolve_pcss.comp");
+  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss})
+    if (!s->ok()) return s->error();
+
+  GraphicsPipelineInfo serial;
+  serial.vertex = view_vert.value();
+  serial.vertex_bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  serial.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)}};
+  serial.cull_mode = VK_CULL_MODE_NONE;  // thin occluders are single sheets
+  serial.depth_test = serial.depth_write = true;
+  serial.depth_bias = true;
+  serial.depth_format = kShadowFormat;
+  serial_ = create_graphics_pipeline(device_, draw_layout_, serial);
+  name_object(device_, serial_, "mvr_shadow_maps");
+  if (device_.features.core.geometryShader) {
+    GraphicsPipelineInfo layered = serial;
+    layered.vertex = layered_vert.value();
+    layered.geometry = layered_geom.value();
+    layered_ = create_graphics_pipeline(device_, draw_layout_, layered);
+    name_object(device_, layered_, "mvr_layered");
+  }
+
+  const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
+  const std::array<DescriptorBinding, 6> bindings = {{
+      {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
+      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
+      {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, compute, 1},
+      {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
+      {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
+  }};
+  resolve_descriptors_ = create_descriptor_layout(device_, bindings);
+  resolve_layout_ = create_pipeline_layout(device_, std::span(&resolve_descriptors_.layout, 1), {});
+  resolve_mvr_ = create_compute_pipeline(device_, resolve_layout_, resolve_mvr.value());
+  resolve_pcss_ = create_compute_pipeline(device_, resolve_layout_, resolve_pcss.value());
+  name_object(device_, resolve_mvr_, "shadow_resolve_mvr");
+  name_object(device_, resolve_pcss_, "shadow_resolve_pcss");
+  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss})
+    vkDestroyShaderModule(device_.device, s->value(), nullptr);
+  return Ok{};
+}
+
+Status AreaShadows::check_settings(const ShadowSettings& settings) const {
+  const uint32_t views = settings.technique == ShadowTechnique::Pcss ? 1u : std::max(settings.views, 1u);
+  if ((settings.technique == ShadowTechnique::MvrLayered) && layered_ == VK_NULL_HANDLE)
+    return Error{"shadow technique mvr_layered needs geometry shaders, which this device does not have"};
+  ImageCreateInfo info;
+  info.format = kShadowFormat;
+  info.extent = {settings.resolution, settings.resolution};
+  info.layers = views;
+  info.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+  return check_image_limits(device_, info);
+}
+
+void AreaShadows::release_layer_views(Slot& slot) {
+  for (VkImageView view : slot.layer_views) vkDestroyImageView(device_.device, view, nullptr);
+  slot.layer_views.clear();
+}
+
+void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uint32_t width, uint32_t height) {
+  Slot& slot = slots_.at(slot_index);
+  const AreaShadowPacket& area = packet.area;
+  const VkDeviceSize view_bytes = std::max<size_t>(area.views.size(), 1) * sizeof(shader::ShadowView);
+  if (!slot.views.buffer || slot.views.size < view_bytes) {
+    if (slot.views.buffer) destroy_buffer(device_, slot.views);  // the slot's previous frame has finished
+    slot.views = create_buffer(device_, view_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    name_object(device_, slot.views.buffer, "shadow_views");
+  }
+  std::memcpy(slot.views.mapped, area.views.data(), area.views.size() * sizeof(shader::ShadowView));
+
+  const ShadowSettings& s = area.settings;
+  shader::ResolveUniforms u{};
+  u.inverse_camera_view_proj = glm::inverse(packet.uniforms.camera_view_proj);
+  u.camera_position = packet.uniforms.camera_position;
+  u.counts = glm::vec4(static_cast<float>(area.views.size()), static_cast<float>(s.resolution),
+                       static_cast<float>(width), static_cast<float>(height));
+  u.bias = glm::vec4(s.normal_offset_texels, s.depth_bias, s.pcf ? 1.0f : 0.0f, 0.0f);
+  const uint32_t blockers = std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
+  const uint32_t filters = std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
+  u.pcss = glm::vec4(static_cast<float>(blockers), static_cast<float>(filters), equal_area_radius(area.shape), 0.0f);
+  if (area.technique == ShadowTechnique::Pcss) {
+    // Two independent disks, so blocker search and filter do not line up.
+    const std::vector<glm::vec2> blocker_disk = lights::poisson_disk(blockers, s.seed);
+    const std::vector<glm::vec2> filter_disk = lights::poisson_disk(filters, s.seed + 1);
+    for (uint32_t i = 0; i < PENUMBRA_MAX_POISSON_SAMPLES; ++i) {
+      const glm::vec2 b = i < blockers ? blocker_disk[i] : glm::vec2(0.0f);
+      const glm::vec2 f = i < filters ? filter_disk[i] : glm::vec2(0.0f);
+      u.poisson[i] = glm::vec4(b, f);
+    }
+  }
+  std::memcpy(slot.resolve.mapped, &u, sizeof(u));
+}
+
+fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                                 const SceneInputs& scene, const DrawScene& draw) {
+  const AreaShadowPacket& area = packet.area;
+  const auto views = static_cast<uint32_t>(area.views.size());
+  const uint32_t resolution = area.settings.resolution;
+  const bool layered = area.technique == ShadowTechnique::MvrLayered;
+  const char* name = area.technique == ShadowTechnique::Pcss ? "pcss_shadow_map"
+                     : layered                               ? "mvr_layered"
+                                                             : "mvr_shadow_maps";
+  struct MapPass { SceneInputs scene; fg::ImageHandle maps; };
+  const Buffer* view_buffer = &slots_.at(slot).views;
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  const ShadowSettings settings = area.settings;
+  const MapPass& pass = graph.add_pass<MapPass>(
+      name,
+      [&](PassBuilder& b, MapPass& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex);
+        fg::ImageDesc desc{resolution, resolution, views, fg::Format::D32F};
+        desc.array_view = true;  // the resolve indexes layers, also when there is one
+        d.maps = b.write(b.create_image("shadow_maps", desc), Use::DepthAttachmentWrite);
+      },
+      [this, slot_views = &slots_.at(slot).layer_views, view_buffer, arena, settings, views, resolution, layered,
+       draw](const MapPass& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const Image& maps = image_of(ctx.image(d.maps).handle);
+        const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layered ? layered_ : serial_);
+        vkCmdSetDepthBias(cmd, settings.raster_constant_bias, 0.0f, settings.slope_bias);
+        const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
+                         std::span(&write, 1), arena);
+        if (layered) {
+          // One render pass over every layer; instance v of each draw goes to layer v.
+          begin_depth_rendering(cmd, maps.view, resolution, views);
+          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), views);
+          vkCmdEndRendering(cmd);
+          return;
+        }
+        // MVR as the baseline defines it: one depth-only render pass per view.
+        for (uint32_t v = 0; v < views; ++v) {
+          // (The pool may hand out another image next frame, so layer views
+          // live for one frame; they are cheap beside the pass.)
+          slot_views->push_back(create_layer_view(device_, maps, v));
+          begin_depth_rendering(cmd, slot_views->back(), resolution, 1);
+          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f, static_cast<float>(v), 0.0f, 0.0f), 1);
+          vkCmdEndRendering(cmd);
+        }
+      });
+  return pass.maps;
+}
+
+fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                        fg::ImageHandle depth, const SceneInputs& scene, uint32_t width,
+                                        uint32_t height, const DrawScene& draw) {
+  PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_passes: no light-sample views");
+  PENUMBRA_ASSERT(packet.area.technique != ShadowTechnique::MvrLayered || layered_ != VK_NULL_HANDLE,
+                  "AreaShadows::add_passes: mvr_layered without geometry shaders (check_settings says so)");
+  // The slot's previous frame has finished: its descriptors and views can go.
+  if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
+  release_layer_views(slots_.at(slot));
+  write_slot(slot, packet, width, height);
+  const fg::ImageHandle maps = add_shadow_map_pass(graph, packet, slot, scene, draw);
+
+  struct Resolve { fg::ImageHandle depth, maps, visibility; };
+  const bool pcss = packet.area.technique == ShadowTechnique::Pcss;
+  const bool pcf = packet.area.settings.pcf;
+  const Slot* uniforms = &slots_.at(slot);
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  const Resolve& resolve = graph.add_pass<Resolve>(
+      "shadow_resolve",
+      [&](PassBuilder& b, Resolve& d) {
+        d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
+                               Stage::Compute);
+      },
+      [this, uniforms, arena, pcss, pcf, width, height](const Resolve& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
+        const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        // PCSS filters with its own disk, so each tap is one binary test; MVR's
+        // PCF is the hardware's bilinear comparison.
+        const VkSampler compare = (pcf && !pcss) ? compare_linear_ : compare_nearest_;
+        const std::array<DescriptorWrite, 6> writes = {
+            image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
+                             read, nearest_),
+            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, compare),
+            buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->views),
+            buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms->resolve),
+            image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
+                             VK_IMAGE_LAYOUT_GENERAL),
+            image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_)};
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pcss ? resolve_pcss_ : resolve_mvr_);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_layout_, 0, resolve_descriptors_,
+                         writes, arena);
+        vkCmdDispatch(cmd, (width + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE,
+                      (height + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE, 1);
+      });
+  return resolve.visibility;
+}
+
+}  // namespace penumbra::render

@@ -1,0 +1,83 @@
+#pragma once
+// The area light's shadow passes (docs/ARCHITECTURE.md, "Area-light shadows"):
+//
+//   mvr_shadow_maps   meshes + V views           → shadow_maps (V layers)   MVR: one depth-only render pass per view
+//   mvr_layered       meshes + V views           → shadow_maps (V layers)   one pass, geometry shader picks the layer
+//   pcss_shadow_map   meshes + the centre view   → shadow_maps (1 layer)
+//   shadow_resolve    depth + shadow_maps        → visibility (R32F, one texel per pixel)
+//
+// The shadow-map array (V x R x R depth texels, the large allocation) is a
+// transient of the graph, so it exists only in frames whose shadow passes
+// survive culling, and the pool reuses its memory from frame to frame.
+// `shade` reads the visibility image; when the technique is Off nobody does,
+// and the graph culls every pass here (the MVR ones are added, to show what
+// was skipped) and allocates nothing for them.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/result.h"
+#include "fg/frame_graph.h"
+#include "gpu/buffer.h"
+#include "gpu/descriptors.h"
+#include "gpu/device.h"
+#include "gpu/image.h"
+#include "render/components.h"
+#include "render/scene_inputs.h"
+
+namespace penumbra::render {
+
+class AreaShadows {
+ public:
+  // `draw_layout` is the renderer's pipeline layout (its set 0 has the views
+  // storage buffer at binding 2; push constants are DrawPushConstants).
+  static Result<std::unique_ptr<AreaShadows>> create(Device& device, VkPipelineLayout draw_layout,
+                                                     const DescriptorLayout& draw_descriptors,
+                                                     uint32_t frames_in_flight);
+  ~AreaShadows();
+  AreaShadows(const AreaShadows&) = delete;
+  AreaShadows& operator=(const AreaShadows&) = delete;
+
+  // Error when V x R x R does not fit the device (array layers, 2D size).
+  Status check_settings(const ShadowSettings& settings) const;
+
+  // Adds the technique's shadow-map pass and the resolve (MVR's for Off);
+  // returns the visibility image.
+  fg::ImageHandle add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, fg::ImageHandle depth,
+                             const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw);
+
+  // The views buffer of `slot` (the raster pipelines bind it at binding 2).
+  const Buffer& views_buffer(uint32_t slot) const { return slots_.at(slot).views; }
+
+ private:
+  struct Slot {  // rewritten when the slot's previous frame has finished
+    Buffer views;    // host-visible
+    Buffer resolve;  // host-visible
+    std::vector<VkImageView> layer_views;  // of this frame's shadow maps, destroyed when the slot comes round again
+  };
+
+  AreaShadows(Device& device, VkPipelineLayout draw_layout, const DescriptorLayout& draw_descriptors)
+      : device_(device), draw_layout_(draw_layout), draw_descriptors_(draw_descriptors) {}
+  Status create_pipelines();
+  void release_layer_views(Slot& slot);
+  void write_slot(uint32_t slot, const FramePacket& packet, uint32_t width, uint32_t height);
+  fg::ImageHandle add_shadow_map_pass(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                      const SceneInputs& scene, const DrawScene& draw);
+
+  Device& device_;
+  VkPipelineLayout draw_layout_ = VK_NULL_HANDLE;
+  DescriptorLayout draw_descriptors_;  // the renderer's; not owned
+  VkPipeline serial_ = VK_NULL_HANDLE;   // shadow_view.vert, one view per render pass
+  VkPipeline layered_ = VK_NULL_HANDLE;  // shadow_layered.vert + .geom; null without geometry shaders
+  DescriptorLayout resolve_descriptors_;
+  VkPipelineLayout resolve_layout_ = VK_NULL_HANDLE;
+  VkPipeline resolve_mvr_ = VK_NULL_HANDLE;
+  VkPipeline resolve_pcss_ = VK_NULL_HANDLE;
+  VkSampler compare_linear_ = VK_NULL_HANDLE;   // bilinear PCF
+  VkSampler compare_nearest_ = VK_NULL_HANDLE;  // one binary test
+  VkSampler nearest_ = VK_NULL_HANDLE;          // raw depths
+  std::vector<DescriptorArena> arenas_;         // without push descriptors only
+  std::vector<Slot> slots_;
+};
+
+}  // namespace penumbra::render

@@ -1,0 +1,33 @@
+#pragma once
+// The geometry and per-frame uniforms every drawing pass reads, as frame-graph
+// handles, and the draw loop they feed.
+#include <functional>
+#include <span>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+
+#include "fg/pass_builder.h"
+#include "fg/pass_context.h"
+
+namespace penumbra::render {
+
+struct SceneInputs {
+  fg::BufferHandle vertices, indices, uniforms;
+  std::vector<fg::BufferHandle> skinned;  // by GpuSkinning mesh id
+};
+
+// Declares the reads of one drawing pass and returns the handles it may use.
+SceneInputs read_scene(fg::PassBuilder& builder, const SceneInputs& in, fg::Stage uniform_stages);
+
+// The skinned-vertex buffers of a pass's declared reads, by mesh id.
+std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, fg::PassContext& ctx);
+
+// Records every draw of the frame with `layout`'s push constants
+// (DrawPushConstants, draw_params as given) and `instances` instances each.
+using DrawScene = std::function<void(VkCommandBuffer cmd, VkPipelineLayout layout, std::span<const VkBuffer> skinned,
+                                     glm::vec4 draw_params, uint32_t instances)>;
+
+}  // namespace penumbra::render

@@ -1,0 +1,69 @@
+// Shared by the resolve passes: the receiver point and normal of a camera
+// pixel, rebuilt from the depth buffer alone, and the normal offset.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/shadow_types.h"
+
+layout(local_size_x = PENUMBRA_RESOLVE_GROUP_SIZE, local_size_y = PENUMBRA_RESOLVE_GROUP_SIZE) in;
+
+layout(set = 0, binding = 0) uniform sampler2D camera_depth;
+layout(set = 0, binding = 1) uniform sampler2DArrayShadow shadow_maps;  // compare; linear filter = 2x2 PCF
+layout(set = 0, binding = 2, std430) readonly buffer Views { ShadowView views[]; };
+layout(set = 0, binding = 3, std140) uniform Resolve { ResolveUniforms u; };
+layout(set = 0, binding = 4, r32f) uniform writeonly image2D visibility;
+layout(set = 0, binding = 5) uniform sampler2DArray shadow_depths;      // raw depths (PCSS blocker search)
+
+ivec2 image_size() { return ivec2(u.counts.zw); }
+
+vec3 world_at(ivec2 px, float depth) {
+  vec2 ndc = (vec2(px) + 0.5) / vec2(image_size()) * 2.0 - 1.0;
+  vec4 p = u.inverse_camera_view_proj * vec4(ndc, depth, 1.0);
+  return p.xyz / p.w;
+}
+
+// The difference to the neighbour along `step` on the side whose depth is
+// closer, so the tangent does not cross a silhouette. Null when neither
+// neighbour is a receiver inside the image.
+vec3 tangent(ivec2 px, ivec2 step, float depth, vec3 p) {
+  ivec2 size = image_size();
+  ivec2 a = px + step, b = px - step;
+  bool a_ok = all(greaterThanEqual(a, ivec2(0))) && all(lessThan(a, size));
+  bool b_ok = all(greaterThanEqual(b, ivec2(0))) && all(lessThan(b, size));
+  float da = a_ok ? texelFetch(camera_depth, a, 0).r : 1.0;
+  float db = b_ok ? texelFetch(camera_depth, b, 0).r : 1.0;
+  a_ok = a_ok && da < 1.0;
+  b_ok = b_ok && db < 1.0;
+  if (a_ok && (!b_ok || abs(da - depth) <= abs(db - depth))) return world_at(a, da) - p;
+  if (b_ok) return p - world_at(b, db);
+  return vec3(0.0);
+}
+
+// False for sky (nothing drawn at that pixel).
+bool receiver(ivec2 px, out vec3 p, out vec3 n) {
+  float depth = texelFetch(camera_depth, px, 0).r;
+  p = vec3(0.0);
+  n = vec3(0.0, 1.0, 0.0);
+  if (depth >= 1.0) return false;
+  p = world_at(px, depth);
+  vec3 c = cross(tangent(px, ivec2(1, 0), depth, p), tangent(px, ivec2(0, 1), depth, p));
+  if (dot(c, c) > 0.0) n = normalize(c);
+  if (dot(n, u.camera_position.xyz - p) < 0.0) n = -n;
+  return true;
+}
+
+// The receiver moved along its normal by bias.x texels of `view` at its depth
+// (normal-offset biasing: the texel's world size grows with depth).
+vec3 offset_receiver(vec3 p, vec3 n, ShadowView view) {
+  float depth = max(dot(p - view.eye.xyz, view.axis.xyz), view.range.x);
+  return p + n * (u.bias.x * view.eye.w * depth);
+}
+
+// Shadow-map coordinates of q in `view`: xy in [0,1], z the NDC depth.
+// False when q lies outside the view, where nothing the view saw can shadow it.
+bool project(vec3 q, ShadowView view, out vec3 coords) {
+  vec4 clip = view.view_proj * vec4(q, 1.0);
+  coords = vec3(0.0);
+  if (!(clip.w > 0.0)) return false;
+  vec3 ndc = clip.xyz / clip.w;
+  coords = vec3(ndc.xy * 0.5 + 0.5, ndc.z);
+  return all(greaterThanEqual(coords.xy, vec2(0.0))) && all(lessThanEqual(coords.xy, vec2(1.0))) && coords.z <= 1.0;
+}

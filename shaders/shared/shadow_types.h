@@ -1,0 +1,39 @@
+// Layouts of the area-light shadow passes, shared by C++ and GLSL (see
+// shared_types.h for why only mat4 and vec4 members).
+#ifndef PENUMBRA_SHADOW_TYPES_H
+#define PENUMBRA_SHADOW_TYPES_H
+
+#include "shared/shared_types.h"
+
+#ifdef __cplusplus
+namespace penumbra::shader {
+#endif
+
+// One light-sample view (storage buffer, one per view).
+PENUMBRA_STRUCT(ShadowView) {
+  mat4 view_proj;
+  vec4 eye;    // xyz: the sample position; w: world size of one texel per unit of view depth
+  vec4 axis;   // xyz: the direction the view looks (unit); w: near plane
+  vec4 range;  // x: near, y: far, z: frustum width per unit depth (tan_max - tan_min, x), w: unused
+};
+
+// The resolve pass's parameters (uniform buffer).
+PENUMBRA_STRUCT(ResolveUniforms) {
+  mat4 inverse_camera_view_proj;
+  vec4 camera_position;  // xyz
+  vec4 counts;           // x: views, y: shadow-map resolution, z: visibility width, w: visibility height
+  vec4 bias;             // x: normal offset in texels, y: constant depth bias (NDC depth), z: 1 when PCF is on
+  vec4 pcss;             // x: blocker samples, y: filter samples, z: light radius (world), w: unused
+  vec4 poisson[64];      // xy: the blocker-search disk, zw: the filter disk (unit disk)
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(ShadowView) == 112, "ShadowView: one mat4 and three vec4");
+static_assert(sizeof(ResolveUniforms) == 64 + 4 * 16 + 64 * 16, "ResolveUniforms: std140 without padding");
+}  // namespace penumbra::shader
+#endif
+
+#define PENUMBRA_RESOLVE_GROUP_SIZE 8
+#define PENUMBRA_MAX_POISSON_SAMPLES 64
+
+#endif

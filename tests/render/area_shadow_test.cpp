@@ -1,0 +1,207 @@
+// Area-light shadows of the demo scene on lavapipe, under validation, measured
+// against the independent ground truth (Embree, engine/groundtruth) on the
+// same frame: MVR is close to the converged reference and to the reference
+// traced with its own light samples; a hard shadow (the broken
+// variant: a zero-size light where the scene has an area light) is not; PCSS
+// lands in between; the layered form of MVR gives exactly the serial form's
+// image; turning the shadow off culls the shadow passes; settings the device
+// cannot hold are refused.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "gpu/testing/gpu_test_fixture.h"
+#include "groundtruth/visibility.h"
+#include "metrics/error_stats.h"
+#include "metrics/png.h"
+#include "render/asset_scene.h"
+#include "render/frame_loop.h"
+
+namespace penumbra::render {
+namespace {
+
+constexpr uint32_t kWidth = 320, kHeight = 180;
+const std::string kScene = std::string(PENUMBRA_CONTENT_DIR) + "/scene_10k.gltf";
+
+// Tolerances, RMSE of visibility over receiver pixels away from silhouettes
+// (measured on lavapipe in the comments; the reference's own noise floor at
+// 16 x 16 strata is 0.002).
+// MVR, 32 views at 512^2: measured 0.061 against the converged reference and
+// 0.062 against the one traced from MVR's own 32 samples. Light sampling is
+// not what limits it here: the error sits in 1.9% of the pixels (|e| > 0.1,
+// half leaks, half over-shadowing) on thin and curved occluders where a 512^2
+// map over a 40 m ground has 8 cm texels; at 2048^2 it is 0.049.
+constexpr double kMvrRmse = 0.075;
+// A hard shadow from one sample misses every penumbra (measured 0.11): it must
+// fail the MVR bound.
+// PCSS (16 + 16 samples): measured 0.076.
+constexpr double kPcssRmse = 0.10;
+
+ShadowSettings settings_for(ShadowTechnique technique, uint32_t views = 32, uint32_t resolution = 512) {
+  ShadowSettings s;
+  s.technique = technique;
+  s.views = views;
+  s.resolution = resolution;
+  return s;
+}
+
+class AreaShadowTest : public GpuTest {
+ protected:
+  std::unique_ptr<FrameLoop> make_loop(const ShadowSettings& settings) {
+    FrameLoopOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.scene_path = kScene;
+    options.shadow_settings = settings;
+    options.readback_visibility = true;
+    auto loop = FrameLoop::create(device(), options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    return loop.ok() ? std::move(loop).value() : nullptr;
+  }
+
+  // Renders one frame and pauses the animation, so the ground truth sees the
+  // pose the GPU drew.
+  static metrics::VisibilityImage render_visibility(FrameLoop& loop) {
+    Status status = loop.render_offscreen();
+    EXPECT_TRUE(status.ok()) << status.error().message;
+    metrics::VisibilityImage image;
+    image.width = kWidth;
+    image.height = kHeight;
+    image.visibility = loop.read_visibility();
+    image.receiver_mask.assign(image.visibility.size(), 1);
+    EXPECT_EQ(image.visibility.size(), size_t{kWidth} * kHeight);
+    return image;
+  }
+
+  struct Reference {
+    groundtruth::EmbreeScene scene;
+    groundtruth::Camera camera;
+    groundtruth::RectLight light;
+  };
+
+  static void make_reference(FrameLoop& loop, Reference& ref) {
+    std::vector<glm::vec3> positions;
+    std::vector<uint32_t> indices;
+    collect_world_triangles(loop.registry().get<anim::AssetInstance>(loop.scene().asset), positions, indices);
+    ref.scene.add_mesh(positions, indices);
+    ref.scene.commit();
+    const FramePacket& packet = loop.packet();
+    ref.camera = {packet.uniforms.camera_view_proj, glm::vec3(packet.uniforms.camera_position), kWidth, kHeight};
+    const lights::AreaLightShape& shape = packet.area.shape;
+    ref.light = {shape.center, shape.axis_u(), shape.axis_v(), 0.5f * shape.width, 0.5f * shape.height};
+  }
+
+  static double rmse_against(const metrics::VisibilityImage& test, const metrics::VisibilityImage& reference) {
+    return metrics::compare_visibility(kWidth, kHeight, test.visibility, reference.visibility,
+                                       reference.receiver_mask)
+        .receivers.rmse;
+  }
+};
+
+TEST_F(AreaShadowTest, MvrMatchesTheRayTracedReferenceAndAHardShadowDoesNot) {
+  auto mvr = make_loop(settings_for(ShadowTechnique::Mvr));
+  ASSERT_TRUE(mvr);
+  const metrics::VisibilityImage mvr_image = render_visibility(*mvr);
+  Reference ref;
+  make_reference(*mvr, ref);
+  groundtruth::Receivers receivers = groundtruth::trace_receivers(ref.scene, ref.camera);
+  const size_t edges = groundtruth::exclude_silhouettes(receivers, ref.camera.position);
+  std::printf("%zu silhouette pixels left out of the comparison\n", edges);
+  const groundtruth::GroundTruth converged =
+      groundtruth::render_converged(ref.scene, receivers, ref.light, {.strata_per_axis = 16});
+  const groundtruth::GroundTruth matched = groundtruth::render_matched(ref.scene, receivers, mvr->packet().area.samples);
+  ASSERT_EQ(mvr->packet().area.samples.size(), 32u);
+
+  const double converged_rmse = rmse_against(mvr_image, converged.image);
+  const double matched_rmse = rmse_against(mvr_image, matched.image);
+  std::printf("MVR 32 x 512^2: rmse %.4f against converged (noise floor %.4f), %.4f against matched\n",
+              converged_rmse, converged.noise.full_estimate_error, matched_rmse);
+  const metrics::ErrorStats stats = metrics::compare_visibility(kWidth, kHeight, mvr_image.visibility,
+                                                                matched.image.visibility, matched.image.receiver_mask);
+  std::printf("  against matched: mae %.4f p99 %.3f max %.3f bad %.4f (leak %.4f, over %.4f) of %zu px; penumbra rmse "
+              "%.4f of %zu px\n",
+              stats.receivers.mae, stats.receivers.p99_abs, stats.receivers.max_abs, stats.receivers.bad_rate,
+              stats.receivers.light_leak_rate, stats.receivers.over_shadow_rate, stats.receivers.pixel_count,
+              stats.penumbra.rmse, stats.penumbra.pixel_count);
+  if (const char* dir = std::getenv("PENUMBRA_TEST_DUMP_DIR")) {  // for a look at a failure
+    const std::string d = dir;
+    (void)metrics::write_visibility_png(d + "/mvr.png", mvr_image);
+    (void)metrics::write_visibility_png(d + "/converged.png", converged.image);
+    (void)metrics::write_visibility_png(d + "/matched.png", matched.image);
+    (void)metrics::write_error_map_png(d + "/mvr_error.png", mvr_image, matched.image, 0.5f);
+  }
+  EXPECT_LT(converged_rmse, kMvrRmse);
+  EXPECT_LT(matched_rmse, kMvrRmse);
+
+  // The broken variant: a hard shadow where the scene has an area light.
+  ShadowSettings hard = settings_for(ShadowTechnique::Mvr, 1);
+  auto point = make_loop(hard);
+  ASSERT_TRUE(point);
+  // One view, from a light sample of the same rectangle: a hard shadow.
+  const metrics::VisibilityImage hard_image = render_visibility(*point);
+  const double hard_rmse = rmse_against(hard_image, converged.image);
+  std::printf("hard shadow: rmse %.4f against converged\n", hard_rmse);
+  EXPECT_GT(hard_rmse, kMvrRmse) << "the accuracy check must catch a hard shadow";
+
+  auto pcss = make_loop(settings_for(ShadowTechnique::Pcss));
+  ASSERT_TRUE(pcss);
+  const double pcss_rmse = rmse_against(render_visibility(*pcss), converged.image);
+  std::printf("PCSS 16+16: rmse %.4f against converged\n", pcss_rmse);
+  EXPECT_LT(pcss_rmse, kPcssRmse);
+}
+
+TEST_F(AreaShadowTest, LayeredMvrGivesTheSerialImageExactly) {
+  auto serial = make_loop(settings_for(ShadowTechnique::Mvr, 8, 256));
+  auto layered = make_loop(settings_for(ShadowTechnique::MvrLayered, 8, 256));
+  ASSERT_TRUE(serial && layered);
+  const metrics::VisibilityImage a = render_visibility(*serial);
+  const metrics::VisibilityImage b = render_visibility(*layered);
+  EXPECT_EQ(a.visibility, b.visibility);
+  EXPECT_NE(serial->plan_text().find("] mvr_shadow_maps (declared"), std::string::npos);
+  EXPECT_NE(layered->plan_text().find("] mvr_layered (declared"), std::string::npos);
+}
+
+// Off: the shadow passes are still declared, and the graph culls them (nothing
+// reads the visibility image), so the plan shows what was skipped and nothing
+// runs or is allocated for them.
+TEST_F(AreaShadowTest, ShadowsOffCullTheShadowPasses) {
+  auto loop = make_loop(settings_for(ShadowTechnique::Mvr, 4, 256));
+  ASSERT_TRUE(loop);
+  render_visibility(*loop);
+  EXPECT_NE(loop->plan_text().find("] shadow_resolve (declared"), std::string::npos);
+  loop->set_shadows(false);
+  ASSERT_TRUE(loop->render_offscreen().ok());
+  const std::string plan = loop->plan_text();
+  EXPECT_EQ(plan.find("] shadow_resolve (declared"), std::string::npos) << plan;
+  EXPECT_EQ(plan.find("] mvr_shadow_maps (declared"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("shadow_resolve (declared 3): nothing reads 'visibility' v1"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("mvr_shadow_maps (declared 2): 'shadow_maps' v1 is read only by culled passes"),
+            std::string::npos)
+      << plan;
+  loop->set_shadows(true);
+  render_visibility(*loop);
+  EXPECT_NE(loop->plan_text().find("] mvr_shadow_maps (declared"), std::string::npos) << "back to MVR";
+}
+
+TEST_F(AreaShadowTest, AZeroSizeLightHasOneView) {
+  auto loop = make_loop(settings_for(ShadowTechnique::Mvr, 16, 256));
+  ASSERT_TRUE(loop);
+  AreaLight& light = loop->registry().get<AreaLight>(loop->scene().light);
+  light.shape.width = light.shape.height = 0.0f;
+  render_visibility(*loop);
+  EXPECT_EQ(loop->packet().area.views.size(), 1u);
+}
+
+TEST_F(AreaShadowTest, SettingsBeyondTheDeviceAreRefused) {
+  auto loop = make_loop(settings_for(ShadowTechnique::Mvr, 4, 256));
+  ASSERT_TRUE(loop);
+  const Status refused = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, 100000, 256));
+  ASSERT_FALSE(refused.ok());
+  std::printf("refused: %s\n", refused.error().message.c_str());
+  EXPECT_TRUE(loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, 64, 512)).ok());
+}
+
+}  // namespace
+}  // namespace penumbra::render

@@ -7,3 +7,18 @@ target_link_libraries(bench_report_tests PRIVATE penumbra_bench_report penumbra_
   GTest::gtest_main)
 penumbra_warnings(bench_report_tests)
 gtest_discover_tests(bench_report_tests PROPERTIES LABELS unit)
+
+# The benchmark driver without a GPU: command line, sweep, and the loop with a fake Runner.
+add_executable(bench_driver_tests sweep_test.cpp driver_test.cpp)
+target_link_libraries(bench_driver_tests PRIVATE penumbra_bench_driver penumbra_test_support GTest::gtest_main)
+penumbra_warnings(bench_driver_tests)
+gtest_discover_tests(bench_driver_tests PROPERTIES LABELS unit)
+
+# The benchmark itself at CI size on lavapipe, under validation: every
+# configuration runs, is compared with the ray-traced reference and lands in
+# the CSV. Times are recorded, never asserted.
+add_test(NAME bench_quick
+  COMMAND penumbra-bench --quick --validate --techniques mvr,mvr_layered,pcss --out ${CMAKE_BINARY_DIR}/bench-quick)
+set_tests_properties(bench_quick PROPERTIES LABELS gpu
+  PASS_REGULAR_EXPRESSION "bench: configs=5 ok=5 failed=0"
+  FAIL_REGULAR_EXPRESSION "VUID-|validation errors")

@@ -1,0 +1,57 @@
+#pragma once
+// What the benchmark asks of a renderer: render one configuration, time it, and hand back its
+// visibility image plus everything the ground truth needs (the same camera, light, light samples
+// and world-space geometry the GPU saw).
+//
+// Contract the driver relies on (it checks these and fails the configuration, not the run):
+// - visibility is config.width x config.height, camera.width/height the same;
+// - visibility is 0 wherever receiver_mask is 0 (the VisibilityImage convention);
+// - positions/indices are a world-space triangle soup (indices.size() % 3 == 0, each index
+//   < positions.size()), posed at config.time_s exactly as the GPU drew it;
+// - light_samples is not empty: the V points the technique rendered its shadow maps from
+//   (PCSS: the one point of its single map, normally the light's centre);
+// - one entry in total_ms and in every PassTimes::ms per timed frame.
+// A configuration the device cannot run (too many views, too large a map) is an Error, not a crash.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+#include <glm/glm.hpp>
+#include "core/result.h"
+#include "groundtruth/visibility.h"
+#include "metrics/visibility_image.h"
+namespace penumbra::bench {
+struct BenchConfig {
+  std::string scene_path;
+  std::string technique;          // "mvr", "mvr_layered", "pcss", ...
+  uint32_t views = 32;            // V (PCSS: 1)
+  uint32_t res = 1024;            // shadow-map resolution R
+  uint32_t pcss_blocker_samples = 16;
+  uint32_t pcss_filter_samples = 16;
+  uint32_t width = 480, height = 270;   // visibility grid = render size
+  uint32_t warmup_frames = 3;
+  uint32_t timed_frames = 5;
+  double time_s = 0.5;            // animation time the scene is frozen at
+};
+struct PassTimes { std::string pass; std::vector<double> ms; };   // one entry per timed frame
+struct RunResult {
+  std::vector<PassTimes> passes;       // in execution order
+  std::vector<double> total_ms;        // per timed frame: sum of the frame's GPU pass times
+  metrics::VisibilityImage visibility; // GPU result, width x height, mask = pixels the GPU shaded (not sky)
+  groundtruth::Camera camera;          // the camera that made it
+  groundtruth::RectLight light;        // the area light
+  std::vector<glm::vec3> light_samples;// the V positions the technique used (matched ground truth)
+  std::vector<glm::vec3> positions;    // world-space triangles at time_s (CPU twin of skinning)
+  std::vector<uint32_t> indices;
+  uint64_t triangles = 0;
+  std::string clock;                   // which clock timed the passes ("gpu-timestamp", ...)
+};
+class Runner {
+ public:
+  virtual ~Runner() = default;
+  virtual Result<RunResult> run(const BenchConfig& config) = 0;
+};
+// Made by the GPU side (gpu_runner.cpp, not yours): nullptr + message on failure.
+Result<std::unique_ptr<Runner>> make_gpu_runner(const std::string& device_name, bool validate);
+}

@@ -1,0 +1,58 @@
+#pragma once
+// The benchmark's command line and the configurations it asks for: scenes x
+// techniques x views x shadow-map resolutions x PCSS sample counts.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bench/runner.h"
+#include "core/result.h"
+
+namespace penumbra::bench {
+
+struct SweepOptions {
+  std::vector<std::string> scenes;      // paths; `ladder` already expanded
+  std::vector<std::string> techniques;  // "mvr", "pcss", ...
+  std::vector<uint32_t> views;          // V, for the multi-view techniques
+  std::vector<uint32_t> res;            // shadow-map resolutions
+  std::vector<uint32_t> pcss_samples;   // blocker = filter sample count, for PCSS
+  uint32_t frames = 5;                  // timed frames per configuration
+  uint32_t warmup = 3;
+  uint32_t width = 480, height = 270;   // render size = visibility grid
+  uint32_t gt_strata = 64;              // converged ground truth: N x N samples per pixel
+  double time_s = 0.5;
+  std::filesystem::path out_dir = "bench-out";
+  std::filesystem::path cache_dir;      // ground-truth cache; <out_dir>/gt-cache unless --cache
+  std::string device;                   // empty: the runner's choice
+  bool validate = false;
+  bool ground_truth = true;             // false: --no-ground-truth, every error column NaN
+  bool quick = false;
+  // Non-empty when --help was asked for: print it and exit 0, run nothing.
+  std::string help;
+};
+
+// PCSS and its variants ("pcss", "pcss_*") render one view and take sample
+// counts; every other technique takes a view count and no sample counts.
+bool is_pcss(std::string_view technique);
+
+// Scene list as given, with `ladder` replaced by <ladder_dir>/scene_{10k,100k,500k,2m}.glb.
+// Error when a ladder file or a named scene does not exist.
+Result<std::vector<std::string>> expand_scene_list(const std::vector<std::string>& scenes,
+                                                   const std::filesystem::path& ladder_dir);
+
+// Parses and checks the command line (see README.md). Errors are one line,
+// for exit status 2. The ladder lives in PENUMBRA_LADDER_DIR unless given.
+Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv);
+Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, const std::filesystem::path& ladder_dir);
+
+// Every configuration, in a fixed order: scene, technique (as listed), then
+// views then res for multi-view techniques, res then samples for PCSS (whose
+// views is 1 and which appears once per res x samples whatever --views says).
+std::vector<BenchConfig> expand_sweep(const SweepOptions& options);
+
+// "scene_10k" for ".../scene_10k.glb": the name rows and image files use.
+std::string scene_name(const std::string& scene_path);
+
+}  // namespace penumbra::bench

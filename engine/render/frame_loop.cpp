@@ -16,7 +16,7 @@ Result<std::unique_ptr<FrameLoop>> FrameLoop::create(Device& device, const Frame
   std::unique_ptr<FrameLoop> loop(new FrameLoop(device, options));
   loop->backend_ = std::make_unique<fg_vulkan::VulkanBackend>(
       device, fg_vulkan::BackendOptions{.frames_in_flight = options.frames_in_flight, .timing = options.timing});
-  if (options.scene_path.empty()) {
+  if (options.scene_path.empty() && !options.scene_asset) {
     auto renderer = Renderer::create(device, builtin_meshes(), options.frames_in_flight);
     if (!renderer) return renderer.error();
     loop->renderer_ = std::move(renderer).value();
@@ -38,9 +38,13 @@ Result<std::unique_ptr<FrameLoop>> FrameLoop::create(Device& device, const Frame
 // that fails to load leaves nothing behind (the caller gets the loader's
 // one-line error).
 Status FrameLoop::load_asset_scene() {
-  auto loaded = scene::load_gltf(options_.scene_path);
-  if (!loaded) return loaded.error();
-  asset_ = std::make_shared<const scene::Asset>(std::move(loaded).value());
+  if (options_.scene_path.empty()) {
+    asset_ = options_.scene_asset;
+  } else {
+    auto loaded = scene::load_gltf(options_.scene_path);
+    if (!loaded) return loaded.error();
+    asset_ = std::make_shared<const scene::Asset>(std::move(loaded).value());
+  }
   auto skinning = GpuSkinning::create(device_, options_.frames_in_flight);
   if (!skinning) return skinning.error();
   skinning_ = std::move(skinning).value();
@@ -64,7 +68,9 @@ Status FrameLoop::load_asset_scene() {
   scene_.camera = registry_.create();
   registry_.add(scene_.camera, camera_for_asset(*asset_, world, bounds, aspect));
   SceneAreaLight light = area_light_for_asset(*asset_, world, bounds);
-  for (const std::string& note : light.notes) PENUMBRA_INFO("%s", note.c_str());
+  const bool overridden = options_.shadow_settings || options_.shadow_technique;
+  if (!overridden)
+    for (const std::string& note : light.notes) PENUMBRA_INFO("%s", note.c_str());
   if (options_.shadow_settings) light.settings = *options_.shadow_settings;
   if (options_.shadow_technique) light.settings.technique = *options_.shadow_technique;
   if (options_.shadow_views) light.settings.views = *options_.shadow_views;

@@ -34,7 +34,9 @@ struct FrameLoopOptions {
   uint32_t frames_in_flight = 1;  // 1: each frame's GPU times belong to that frame exactly
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
   double fixed_dt_s = 1.0 / 60.0;  // animation time step: the same frame index gives the same image
-  std::string scene_path;          // glTF to load; empty: the built-in scene
+  std::string scene_path;          // glTF to load; empty: the built-in scene (or scene_asset)
+  // An asset made in code (tests, tools); used when scene_path is empty.
+  std::shared_ptr<const scene::Asset> scene_asset;
   // Replace the area light's shadow settings from the file (glTF scenes only):
   // all of them, or the technique, V and R alone.
   std::optional<ShadowSettings> shadow_settings;

@@ -27,6 +27,9 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
   settings.resolution = config.res;
   settings.pcss_blocker_samples = config.pcss_blocker_samples;
   settings.pcss_filter_samples = config.pcss_filter_samples;
+  if (std::isfinite(config.normal_offset_texels)) settings.normal_offset_texels = static_cast<float>(config.normal_offset_texels);
+  if (std::isfinite(config.slope_bias)) settings.slope_bias = static_cast<float>(config.slope_bias);
+  if (std::isfinite(config.depth_bias)) settings.depth_bias = static_cast<float>(config.depth_bias);
   return settings;
 }
 

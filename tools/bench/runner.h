@@ -12,7 +12,9 @@
 //   (PCSS: the one point of its single map, normally the light's centre);
 // - one entry in total_ms and in every PassTimes::ms per timed frame.
 // A configuration the device cannot run (too many views, too large a map) is an Error, not a crash.
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -33,6 +35,10 @@ struct BenchConfig {
   uint32_t warmup_frames = 3;
   uint32_t timed_frames = 5;
   double time_s = 0.5;            // animation time the scene is frozen at
+  // Bias overrides; NaN keeps the engine's defaults (render::ShadowSettings).
+  double normal_offset_texels = std::numeric_limits<double>::quiet_NaN();
+  double slope_bias = std::numeric_limits<double>::quiet_NaN();
+  double depth_bias = std::numeric_limits<double>::quiet_NaN();
 };
 struct PassTimes { std::string pass; std::vector<double> ms; };   // one entry per timed frame
 struct RunResult {

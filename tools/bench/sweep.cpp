@@ -102,6 +102,9 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   auto* strata = app.add_option("--gt-strata", options.gt_strata, "converged ground truth: N x N light samples")
                      ->check(integer_at_least(1));
   app.add_option("--time", options.time_s, "animation time the scene is frozen at, seconds");
+  app.add_option("--normal-offset", options.normal_offset_texels, "receiver normal offset, shadow-map texels");
+  app.add_option("--slope-bias", options.slope_bias, "rasterizer slope-scaled depth bias factor");
+  app.add_option("--depth-bias", options.depth_bias, "constant bias on shadow-map depth (0..1) in the test");
   app.add_option("--out", out_dir, "output folder");
   app.add_option("--cache", cache_dir, "ground-truth cache folder (default <out>/gt-cache)");
   app.add_option("--device", options.device, "GPU name (substring) to run on");
@@ -152,6 +155,9 @@ std::vector<BenchConfig> expand_sweep(const SweepOptions& options) {
   base.warmup_frames = options.warmup;
   base.timed_frames = options.frames;
   base.time_s = options.time_s;
+  base.normal_offset_texels = options.normal_offset_texels;
+  base.slope_bias = options.slope_bias;
+  base.depth_bias = options.depth_bias;
   for (const std::string& scene : options.scenes) {
     base.scene_path = scene;
     for (const std::string& technique : options.techniques) {

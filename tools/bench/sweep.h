@@ -3,6 +3,7 @@
 // techniques x views x shadow-map resolutions x PCSS sample counts.
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,10 @@ struct SweepOptions {
   uint32_t width = 480, height = 270;   // render size = visibility grid
   uint32_t gt_strata = 64;              // converged ground truth: N x N samples per pixel
   double time_s = 0.5;
+  // Bias overrides (NaN: the engine's defaults, render::ShadowSettings).
+  double normal_offset_texels = std::numeric_limits<double>::quiet_NaN();
+  double slope_bias = std::numeric_limits<double>::quiet_NaN();
+  double depth_bias = std::numeric_limits<double>::quiet_NaN();
   std::filesystem::path out_dir = "bench-out";
   std::filesystem::path cache_dir;      // ground-truth cache; <out_dir>/gt-cache unless --cache
   std::string device;                   // empty: the runner's choice

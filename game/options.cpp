@@ -13,8 +13,9 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
                  "glTF 2.0 file (.gltf or .glb) to play; \"builtin\" for the scene made in code")
       ->capture_default_str();
   app.add_option("--technique", options.technique,
-                 "Area-light shadow: off, mvr, mvr_layered or pcss (default: the scene file's)")
-      ->check(CLI::IsMember({"off", "mvr", "mvr_layered", "pcss"}));
+                 "Area-light shadow: off, mvr, mvr_layered, mvr_multiview (V up to the device's multiview "
+                 "limit) or pcss (default: the scene file's)")
+      ->check(CLI::IsMember({"off", "mvr", "mvr_layered", "mvr_multiview", "pcss"}));
   app.add_option("--views", options.views, "Light samples V for MVR (default: the scene file's)")
       ->check(CLI::Range(1u, 2048u));
   app.add_option("--res", options.resolution, "Shadow-map resolution R (default: the scene file's)")

@@ -9,6 +9,7 @@ penumbra_shaders(penumbra_shaders SOURCES
   shadow/shadow_view.vert
   shadow/shadow_layered.vert
   shadow/shadow_layered.geom
+  shadow/shadow_multiview.vert
   shadow/resolve_mvr.comp
   shadow/resolve_pcss.comp
   test/fill.comp

@@ -38,7 +38,8 @@ VkSampler make_sampler(const Device& device, VkFilter filter, bool compare) {
   return sampler;
 }
 
-void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution, uint32_t layers) {
+void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution, uint32_t layers,
+                           uint32_t view_mask = 0) {
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = view;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -47,7 +48,8 @@ void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resol
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
   info.renderArea = {{0, 0}, {resolution, resolution}};
-  info.layerCount = layers;
+  info.layerCount = view_mask ? 0 : layers;  // multiview: the view mask names the layers
+  info.viewMask = view_mask;
   info.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &info);
   const VkViewport viewport{0.0f, 0.0f, static_cast<float>(resolution), static_cast<float>(resolution), 0.0f, 1.0f};
@@ -92,6 +94,8 @@ AreaShadows::~AreaShadows() {
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkSampler s : {compare_linear_, compare_nearest_, nearest_}) vkDestroySampler(device_.device, s, nullptr);
   for (VkPipeline p : {serial_, layered_, resolve_mvr_, resolve_pcss_}) vkDestroyPipeline(device_.device, p, nullptr);
+  for (VkPipeline p : multiview_) vkDestroyPipeline(device_.device, p, nullptr);
+  if (multiview_vert_) vkDestroyShaderModule(device_.device, multiview_vert_, nullptr);
   vkDestroyPipelineLayout(device_.device, resolve_layout_, nullptr);
   destroy_descriptor_layout(device_, resolve_descriptors_);
 }
@@ -140,13 +144,42 @@ Status AreaShadows::create_pipelines() {
   name_object(device_, resolve_pcss_, "shadow_resolve_pcss");
   for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss})
     vkDestroyShaderModule(device_.device, s->value(), nullptr);
+  if (device_.features.vulkan11.multiview) {
+    auto multiview_vert = load_shader(device_, "shadow_multiview.vert");
+    if (!multiview_vert) return multiview_vert.error();
+    multiview_vert_ = multiview_vert.value();
+  }
   return Ok{};
+}
+
+VkPipeline AreaShadows::multiview_pipeline(uint32_t views) {
+  if (multiview_.size() <= views) multiview_.resize(views + 1, VK_NULL_HANDLE);
+  if (multiview_[views]) return multiview_[views];
+  GraphicsPipelineInfo info;
+  info.vertex = multiview_vert_;
+  info.vertex_bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  info.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)}};
+  info.cull_mode = VK_CULL_MODE_NONE;
+  info.depth_test = info.depth_write = true;
+  info.depth_bias = true;
+  info.depth_format = kShadowFormat;
+  info.view_mask = views >= 32 ? ~0u : (1u << views) - 1u;
+  multiview_[views] = create_graphics_pipeline(device_, draw_layout_, info);
+  name_object(device_, multiview_[views], "mvr_multiview");
+  return multiview_[views];
 }
 
 Status AreaShadows::check_settings(const ShadowSettings& settings) const {
   const uint32_t views = settings.technique == ShadowTechnique::Pcss ? 1u : std::max(settings.views, 1u);
   if ((settings.technique == ShadowTechnique::MvrLayered) && layered_ == VK_NULL_HANDLE)
     return Error{"shadow technique mvr_layered needs geometry shaders, which this device does not have"};
+  if (settings.technique == ShadowTechnique::MvrMultiview) {
+    if (multiview_vert_ == VK_NULL_HANDLE)
+      return Error{"shadow technique mvr_multiview needs multiview, which this device does not have"};
+    if (views > device_.limits.maxMultiviewViewCount)
+      return Error{"shadow technique mvr_multiview: " + std::to_string(views) + " views, but this device renders at most " +
+                   std::to_string(device_.limits.maxMultiviewViewCount) + " in one multiview pass (use mvr or mvr_layered)"};
+  }
   ImageCreateInfo info;
   info.format = kShadowFormat;
   info.extent = {settings.resolution, settings.resolution};
@@ -201,9 +234,12 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
   const auto views = static_cast<uint32_t>(area.views.size());
   const uint32_t resolution = area.settings.resolution;
   const bool layered = area.technique == ShadowTechnique::MvrLayered;
+  const bool multiview = area.technique == ShadowTechnique::MvrMultiview;
   const char* name = area.technique == ShadowTechnique::Pcss ? "pcss_shadow_map"
                      : layered                               ? "mvr_layered"
+                     : multiview                             ? "mvr_multiview"
                                                              : "mvr_shadow_maps";
+  const VkPipeline pipeline = multiview ? multiview_pipeline(views) : layered ? layered_ : serial_;
   struct MapPass { SceneInputs scene; fg::ImageHandle maps; };
   const Buffer* view_buffer = &slots_.at(slot).views;
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
@@ -217,15 +253,22 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
         d.maps = b.write(b.create_image("shadow_maps", desc), Use::DepthAttachmentWrite);
       },
       [this, slot_views = &slots_.at(slot).layer_views, view_buffer, arena, settings, views, resolution, layered,
-       draw](const MapPass& d, PassContext& ctx) {
+       multiview, pipeline, draw](const MapPass& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const Image& maps = image_of(ctx.image(d.maps).handle);
         const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layered ? layered_ : serial_);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdSetDepthBias(cmd, settings.raster_constant_bias, 0.0f, settings.slope_bias);
         const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
                          std::span(&write, 1), arena);
+        if (multiview) {
+          // One render pass, each draw broadcast to views 0..V-1 by the driver.
+          begin_depth_rendering(cmd, maps.view, resolution, views, (1u << views) - 1u);
+          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), 1);
+          vkCmdEndRendering(cmd);
+          return;
+        }
         if (layered) {
           // One render pass over every layer; instance v of each draw goes to layer v.
           begin_depth_rendering(cmd, maps.view, resolution, views);
@@ -252,6 +295,9 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_passes: no light-sample views");
   PENUMBRA_ASSERT(packet.area.technique != ShadowTechnique::MvrLayered || layered_ != VK_NULL_HANDLE,
                   "AreaShadows::add_passes: mvr_layered without geometry shaders (check_settings says so)");
+  PENUMBRA_ASSERT(packet.area.technique != ShadowTechnique::MvrMultiview ||
+                      packet.area.views.size() <= device_.limits.maxMultiviewViewCount,
+                  "AreaShadows::add_passes: more views than one multiview pass holds (check_settings says so)");
   // The slot's previous frame has finished: its descriptors and views can go.
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   release_layer_views(slots_.at(slot));

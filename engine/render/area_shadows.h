@@ -3,6 +3,7 @@
 //
 //   mvr_shadow_maps   meshes + V views           → shadow_maps (V layers)   MVR: one depth-only render pass per view
 //   mvr_layered       meshes + V views           → shadow_maps (V layers)   one pass, geometry shader picks the layer
+//   mvr_multiview     meshes + V views           → shadow_maps (V layers)   one multiview pass (V <= the device's limit)
 //   pcss_shadow_map   meshes + the centre view   → shadow_maps (1 layer)
 //   shadow_resolve    depth + shadow_maps        → visibility (R32F, one texel per pixel)
 //
@@ -69,6 +70,11 @@ class AreaShadows {
   DescriptorLayout draw_descriptors_;  // the renderer's; not owned
   VkPipeline serial_ = VK_NULL_HANDLE;   // shadow_view.vert, one view per render pass
   VkPipeline layered_ = VK_NULL_HANDLE;  // shadow_layered.vert + .geom; null without geometry shaders
+  // shadow_multiview.vert, one pipeline per view count (the view mask is part
+  // of the pipeline), made on first use.
+  VkPipeline multiview_pipeline(uint32_t views);
+  VkShaderModule multiview_vert_ = VK_NULL_HANDLE;
+  std::vector<VkPipeline> multiview_;  // by view count
   DescriptorLayout resolve_descriptors_;
   VkPipelineLayout resolve_layout_ = VK_NULL_HANDLE;
   VkPipeline resolve_mvr_ = VK_NULL_HANDLE;

@@ -206,8 +206,9 @@ Result<ShadowTechnique> parse_shadow_technique(std::string_view name) {
   if (name == "off" || name == "none") return ShadowTechnique::Off;
   if (name == "mvr") return ShadowTechnique::Mvr;
   if (name == "mvr_layered") return ShadowTechnique::MvrLayered;
+  if (name == "mvr_multiview") return ShadowTechnique::MvrMultiview;
   if (name == "pcss") return ShadowTechnique::Pcss;
-  return Error{"unknown shadow technique \"" + std::string(name) + "\" (off, mvr, mvr_layered, pcss)"};
+  return Error{"unknown shadow technique \"" + std::string(name) + "\" (off, mvr, mvr_layered, mvr_multiview, pcss)"};
 }
 
 std::string_view shadow_technique_name(ShadowTechnique technique) {
@@ -215,6 +216,7 @@ std::string_view shadow_technique_name(ShadowTechnique technique) {
     case ShadowTechnique::Off: return "off";
     case ShadowTechnique::Mvr: return "mvr";
     case ShadowTechnique::MvrLayered: return "mvr_layered";
+    case ShadowTechnique::MvrMultiview: return "mvr_multiview";
     case ShadowTechnique::Pcss: return "pcss";
   }
   return "?";

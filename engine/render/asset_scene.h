@@ -82,7 +82,7 @@ SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector
 void collect_world_triangles(const anim::AssetInstance& instance, std::vector<glm::vec3>& positions,
                              std::vector<uint32_t>& indices);
 
-// "off", "mvr", "mvr_layered", "pcss" (and the file schema's "none").
+// "off", "mvr", "mvr_layered", "mvr_multiview", "pcss" (and the file schema's "none").
 Result<ShadowTechnique> parse_shadow_technique(std::string_view name);
 std::string_view shadow_technique_name(ShadowTechnique technique);
 

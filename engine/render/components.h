@@ -62,6 +62,7 @@ enum class ShadowTechnique : uint8_t {
   Off,         // no shadow: nothing reads a shadow map, the graph culls every shadow pass
   Mvr,         // V depth-only passes, one per light sample, averaged (the accurate baseline)
   MvrLayered,  // the same V maps from one pass: a geometry shader routes each instance to its layer
+  MvrMultiview,  // the same V maps from one multiview render pass (V <= maxMultiviewViewCount)
   Pcss,        // one map from the light's centre, blocker search and variable-radius PCF
 };
 

@@ -14,9 +14,27 @@ layout(set = 0, binding = 5) uniform sampler2DArray shadow_depths;      // raw d
 
 ivec2 image_size() { return ivec2(u.counts.zw); }
 
-vec3 world_at(ivec2 px, float depth) {
+// Positions here are relative to the camera, never absolute: the inverse
+// view-projection of a camera far from the origin carries its translation in
+// entries of size |camera| / near, and applying it per pixel cancels those to
+// a few metres, leaving float noise of |camera| * 1e-7 / near per pixel (4 mm
+// at 1e3 m), which turns into normal noise and acne on lit faces. Taking the
+// translation out once (Q = T(-c) M^-1, the same matrix for every pixel)
+// leaves only a smooth error; nothing below ever forms c + relative.
+vec3 camera_position() { return u.camera_position.xyz; }
+
+// Row i of M^-1 minus c_i times row 3: M^-1 = T(c) Q, with Q the inverse
+// view-projection of the camera at the origin.
+mat4 camera_relative_inverse() {
+  mat4 m = u.inverse_camera_view_proj;
+  vec3 c = camera_position();
+  for (int col = 0; col < 4; ++col) m[col].xyz -= c * m[col].w;
+  return m;
+}
+
+vec3 relative_at(ivec2 px, float depth) {
   vec2 ndc = (vec2(px) + 0.5) / vec2(image_size()) * 2.0 - 1.0;
-  vec4 p = u.inverse_camera_view_proj * vec4(ndc, depth, 1.0);
+  vec4 p = camera_relative_inverse() * vec4(ndc, depth, 1.0);
   return p.xyz / p.w;
 }
 
@@ -32,35 +50,41 @@ vec3 tangent(ivec2 px, ivec2 step, float depth, vec3 p) {
   float db = b_ok ? texelFetch(camera_depth, b, 0).r : 1.0;
   a_ok = a_ok && da < 1.0;
   b_ok = b_ok && db < 1.0;
-  if (a_ok && (!b_ok || abs(da - depth) <= abs(db - depth))) return world_at(a, da) - p;
-  if (b_ok) return p - world_at(b, db);
+  if (a_ok && (!b_ok || abs(da - depth) <= abs(db - depth))) return relative_at(a, da) - p;
+  if (b_ok) return p - relative_at(b, db);
   return vec3(0.0);
 }
 
-// False for sky (nothing drawn at that pixel).
+// False for sky (nothing drawn at that pixel). p is relative to the camera.
 bool receiver(ivec2 px, out vec3 p, out vec3 n) {
   float depth = texelFetch(camera_depth, px, 0).r;
   p = vec3(0.0);
   n = vec3(0.0, 1.0, 0.0);
   if (depth >= 1.0) return false;
-  p = world_at(px, depth);
+  p = relative_at(px, depth);
   vec3 c = cross(tangent(px, ivec2(1, 0), depth, p), tangent(px, ivec2(0, 1), depth, p));
   if (dot(c, c) > 0.0) n = normalize(c);
-  if (dot(n, u.camera_position.xyz - p) < 0.0) n = -n;
+  if (dot(n, -p) < 0.0) n = -n;  // towards the camera, which is the origin here
   return true;
 }
+
+// The view's eye relative to the camera (a difference of two floats: exact
+// when they are close, and one rounding otherwise, the same for every pixel).
+vec3 relative_eye(ShadowView view) { return view.eye.xyz - camera_position(); }
 
 // The receiver moved along its normal by bias.x texels of `view` at its depth
 // (normal-offset biasing: the texel's world size grows with depth).
 vec3 offset_receiver(vec3 p, vec3 n, ShadowView view) {
-  float depth = max(dot(p - view.eye.xyz, view.axis.xyz), view.range.x);
+  float depth = max(dot(p - relative_eye(view), view.axis.xyz), view.range.x);
   return p + n * (u.bias.x * view.eye.w * depth);
 }
 
-// Shadow-map coordinates of q in `view`: xy in [0,1], z the NDC depth.
+// Shadow-map coordinates of q (camera-relative) in `view`: xy in [0,1], z the
+// NDC depth. The projection is applied to q - eye (small) plus the image of
+// the eye (one rounding per view), not to an absolute position.
 // False when q lies outside the view, where nothing the view saw can shadow it.
 bool project(vec3 q, ShadowView view, out vec3 coords) {
-  vec4 clip = view.view_proj * vec4(q, 1.0);
+  vec4 clip = view.view_proj * vec4(view.eye.xyz, 1.0) + view.view_proj * vec4(q - relative_eye(view), 0.0);
   coords = vec3(0.0);
   if (!(clip.w > 0.0)) return false;
   vec3 ndc = clip.xyz / clip.w;

@@ -18,7 +18,7 @@ void main() {
     // A sample below the receiver's tangent plane is hidden by the receiver
     // itself (as the ray-traced reference sees it); depth bias would let it
     // through on surfaces the light grazes.
-    if (dot(n, views[v].eye.xyz - p) <= 0.0) continue;
+    if (dot(n, relative_eye(views[v]) - p) <= 0.0) continue;
     vec3 coords;
     if (!project(offset_receiver(p, n, views[v]), views[v], coords)) {
       lit += 1.0;

@@ -23,7 +23,7 @@ void main() {
     imageStore(visibility, px, vec4(1.0));
     return;
   }
-  if (dot(n, view.eye.xyz - p) <= 0.0) {  // the light's centre is below the receiver's tangent plane
+  if (dot(n, relative_eye(view) - p) <= 0.0) {  // the light's centre is below the receiver's tangent plane
     imageStore(visibility, px, vec4(0.0));
     return;
   }

@@ -8,6 +8,7 @@
 // cannot hold are refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -150,6 +151,19 @@ TEST_F(AreaShadowTest, MvrMatchesTheRayTracedReferenceAndAHardShadowDoesNot) {
   const double pcss_rmse = rmse_against(render_visibility(*pcss), converged.image);
   std::printf("PCSS 16+16: rmse %.4f against converged\n", pcss_rmse);
   EXPECT_LT(pcss_rmse, kPcssRmse);
+}
+
+TEST_F(AreaShadowTest, MultiviewMvrGivesTheSerialImageExactly) {
+  const uint32_t views = std::min(4u, device().limits.maxMultiviewViewCount);
+  auto serial = make_loop(settings_for(ShadowTechnique::Mvr, views, 256));
+  auto multiview = make_loop(settings_for(ShadowTechnique::MvrMultiview, views, 256));
+  ASSERT_TRUE(serial && multiview);
+  EXPECT_EQ(render_visibility(*serial).visibility, render_visibility(*multiview).visibility);
+  EXPECT_NE(multiview->plan_text().find("] mvr_multiview (declared"), std::string::npos);
+  const Status refused = multiview->set_shadow_settings(
+      settings_for(ShadowTechnique::MvrMultiview, device().limits.maxMultiviewViewCount + 1, 256));
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("multiview"), std::string::npos) << refused.error().message;
 }
 
 TEST_F(AreaShadowTest, LayeredMvrGivesTheSerialImageExactly) {

@@ -140,16 +140,19 @@ Receivers trace_receivers(const EmbreeScene& scene, const Camera& camera, uint32
   out.positions.assign(count, glm::vec3(0.0f));
   out.normals.assign(count, glm::vec3(0.0f));
   out.mask.assign(count, 0);
-  const glm::mat4 clip_to_world = glm::inverse(camera.view_projection);
+  // In double: far from the origin a float inverse is off by centimetres,
+  // and the directions below would carry that into the receivers.
+  const glm::dmat4 clip_to_world = glm::inverse(glm::dmat4(camera.view_projection));
+  const glm::dvec3 eye(camera.position);
 
   for_each_row(camera.height, threads, [&](uint32_t py) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     for (uint32_t px = 0; px < camera.width; ++px) {
-      const float ndc_x = (static_cast<float>(px) + 0.5f) / static_cast<float>(camera.width) * 2.0f - 1.0f;
-      const float ndc_y = (static_cast<float>(py) + 0.5f) / static_cast<float>(camera.height) * 2.0f - 1.0f;
-      const glm::vec4 world = clip_to_world * glm::vec4(ndc_x, ndc_y, 0.5f, 1.0f);
-      const glm::vec3 dir = glm::normalize(glm::vec3(world) / world.w - camera.position);
+      const double ndc_x = (px + 0.5) / camera.width * 2.0 - 1.0;
+      const double ndc_y = (py + 0.5) / camera.height * 2.0 - 1.0;
+      const glm::dvec4 world = clip_to_world * glm::dvec4(ndc_x, ndc_y, 0.5, 1.0);
+      const glm::vec3 dir(glm::normalize(glm::dvec3(world) / world.w - eye));
 
       RTCRayHit hit{};
       hit.ray.org_x = camera.position.x;

@@ -89,6 +89,17 @@ LightView fit_light_view(glm::vec3 eye, glm::vec3 light_direction, const Aabb& r
     tan_min = glm::min(tan_min, t);
     tan_max = glm::max(tan_max, t);
   }
+  // Receivers beside the eye (a box around or behind the light: corners
+  // behind the near plane, edges crossing it at x / near_min) would stretch
+  // the frustum to thousands of tangent units, and then R texels cover the
+  // whole receiver box with a handful (a light shut in a 1 m box over a 10 m
+  // floor: 2.7 tangent units per texel at R = 256, and the floor lit through
+  // the walls). Past 85 degrees off the axis a map resolves little anyway,
+  // and those receivers get under cos(85) = 0.09 of the light; they fall
+  // outside the view instead.
+  constexpr float kMaxTangent = 11.43f;  // tan(85 degrees)
+  tan_min = glm::clamp(tan_min, glm::vec2(-kMaxTangent), glm::vec2(kMaxTangent));
+  tan_max = glm::clamp(tan_max, glm::vec2(-kMaxTangent), glm::vec2(kMaxTangent));
   // A flat box seen edge-on would give a zero-width frustum; keep it invertible.
   const glm::vec2 pad = glm::max(glm::vec2(1e-6f), 1e-6f * (tan_max - tan_min));
   for (int axis = 0; axis < 2; ++axis) {

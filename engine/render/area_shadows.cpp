@@ -207,7 +207,8 @@ void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uin
 
   const ShadowSettings& s = area.settings;
   shader::ResolveUniforms u{};
-  u.inverse_camera_view_proj = glm::inverse(packet.uniforms.camera_view_proj);
+  // Inverted in double; the camera-relative matrix has no large entries to lose.
+  u.inverse_camera_view_proj = glm::mat4(glm::inverse(glm::dmat4(packet.uniforms.camera_view_proj)));
   u.camera_position = packet.uniforms.camera_position;
   u.counts = glm::vec4(static_cast<float>(area.views.size()), static_cast<float>(s.resolution),
                        static_cast<float>(width), static_cast<float>(height));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <map>
+
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
 #include "anim/animation_systems.h"
@@ -184,9 +186,10 @@ Camera camera_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>&
 }
 
 void collect_world_triangles(const anim::AssetInstance& instance, std::vector<glm::vec3>& positions,
-                             std::vector<uint32_t>& indices) {
+                             std::vector<uint32_t>& indices, const glm::dvec3& origin) {
   const scene::Asset& asset = *instance.asset;
   std::vector<glm::vec3> world_positions;
+  anim::SkinnedVertices morphed;
   for (int n = 0; n < static_cast<int>(asset.nodes.size()); ++n) {
     const scene::Node& node = asset.nodes[static_cast<size_t>(n)];
     if (node.mesh == scene::kNone) continue;
@@ -194,12 +197,35 @@ void collect_world_triangles(const anim::AssetInstance& instance, std::vector<gl
     for (int p = 0; p < static_cast<int>(primitives.size()); ++p) {
       const scene::Primitive& primitive = primitives[static_cast<size_t>(p)];
       if (primitive.positions.empty() || primitive.topology != scene::Topology::Triangles) continue;
-      anim::world_positions_of_primitive(asset, n, p, instance.poses, instance.world, world_positions);
       const auto base = static_cast<uint32_t>(positions.size());
-      positions.insert(positions.end(), world_positions.begin(), world_positions.end());
+      if (node.skin != scene::kNone && primitive.influence_count > 0) {
+        // Skinned vertices come out in world space (float, as the GPU's do).
+        anim::world_positions_of_primitive(asset, n, p, instance.poses, instance.world, world_positions);
+        for (const glm::vec3& w : world_positions) positions.push_back(glm::vec3(glm::dvec3(w) - origin));
+      } else {
+        anim::morph_primitive(primitive, instance.poses[static_cast<size_t>(n)].weights, morphed);
+        const glm::dmat4 placed = glm::translate(glm::dmat4(1.0), -origin) * glm::dmat4(instance.world[static_cast<size_t>(n)]);
+        for (const glm::vec3& local : morphed.positions)
+          positions.push_back(glm::vec3(placed * glm::dvec4(glm::dvec3(local), 1.0)));
+      }
       for (uint32_t index : draw_indices(primitive)) indices.push_back(base + index);
     }
   }
+}
+
+RayTracingFrame ray_tracing_frame(ecs::Registry& registry, ecs::Entity instance, const FramePacket& packet) {
+  RayTracingFrame frame;
+  const glm::dvec3 camera(packet.world.camera_position);
+  collect_world_triangles(registry.get<anim::AssetInstance>(instance), frame.positions, frame.indices, camera);
+  frame.view_proj = packet.uniforms.camera_view_proj;
+  const lights::AreaLightShape& shape = packet.area.shape;
+  frame.light_center = glm::vec3(glm::dvec3(shape.center) - camera);
+  frame.light_axis_u = shape.axis_u();
+  frame.light_axis_v = shape.axis_v();
+  frame.light_half_width = 0.5f * shape.width;
+  frame.light_half_height = 0.5f * shape.height;
+  for (const glm::vec3& s : packet.area.samples) frame.light_samples.push_back(glm::vec3(glm::dvec3(s) - camera));
+  return frame;
 }
 
 Result<ShadowTechnique> parse_shadow_technique(std::string_view name) {

@@ -76,11 +76,26 @@ struct SceneAreaLight {
 SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
                                     const Bounds& scene_bounds);
 
-// World-space triangles of every primitive the instance draws, in its current
-// pose: the CPU twin of the skinning pass (anim::world_positions_of_primitive),
-// for the ray-traced ground truth. Appends to both vectors.
+// Triangles of every primitive the instance draws, in its current pose, minus
+// `origin`: the CPU twin of the skinning pass (anim::world_positions_of_primitive),
+// for the ray-traced ground truth. Unskinned primitives are placed in double
+// precision, so with the camera as the origin a scene far from the world's
+// origin keeps its detail. Appends to both vectors.
 void collect_world_triangles(const anim::AssetInstance& instance, std::vector<glm::vec3>& positions,
-                             std::vector<uint32_t>& indices);
+                             std::vector<uint32_t>& indices, const glm::dvec3& origin = glm::dvec3(0.0));
+
+// Everything a ray tracer needs to reproduce the last frame's area-light
+// visibility, relative to the camera like the GPU's own data: triangles,
+// the camera (at the origin), the light's rectangle and its samples.
+struct RayTracingFrame {
+  std::vector<glm::vec3> positions;
+  std::vector<uint32_t> indices;
+  glm::mat4 view_proj{1.0f};  // camera-relative: world minus camera position in, Vulkan clip out
+  glm::vec3 light_center{0.0f}, light_axis_u{1.0f, 0.0f, 0.0f}, light_axis_v{0.0f, 1.0f, 0.0f};
+  float light_half_width = 0.0f, light_half_height = 0.0f;
+  std::vector<glm::vec3> light_samples;
+};
+RayTracingFrame ray_tracing_frame(ecs::Registry& registry, ecs::Entity instance, const FramePacket& packet);
 
 // "off", "mvr", "mvr_layered", "mvr_multiview", "pcss" (and the file schema's "none").
 Result<ShadowTechnique> parse_shadow_technique(std::string_view name);

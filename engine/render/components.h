@@ -119,9 +119,24 @@ struct AreaShadowPacket {
   std::vector<shader::ShadowView> views;   // one per sample, fitted to the scene bounds
 };
 
+// The frame's camera and light in world coordinates, for CPU users (image
+// checks, the ground truth). What the GPU gets is relative to the camera.
+struct WorldFrame {
+  glm::mat4 camera_view_proj{1.0f};
+  glm::vec3 camera_position{0.0f};
+  glm::vec4 light{0.0f, 1.0f, 0.0f, 0.0f};  // as FrameUniforms::light_direction: w = 1 a position, 0 a direction
+};
+
+// Draws, bounds, light samples and the light's shape are in world
+// coordinates. `uniforms`, the shadow views and (when drawn) the model
+// matrices are relative to the camera: the GPU works with world minus the
+// camera position, formed in double on the CPU, so a scene far from the
+// origin keeps its precision (float matrices carrying a 1 km translation put
+// edges and receivers centimetres off).
 struct FramePacket {
   std::vector<DrawItem> draws;
   shader::FrameUniforms uniforms{};
+  WorldFrame world;
   bool shadows = false;  // the directional light's hard shadow (built-in scene)
   uint32_t shadow_resolution = 1024;
   Bounds scene_bounds;

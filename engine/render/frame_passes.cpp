@@ -4,6 +4,8 @@
 #include <cstring>
 #include <string>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
 #include "render/area_shadows.h"
@@ -74,6 +76,8 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t width, uint32_t height, const
 void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
                            std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances) const {
   const VkDeviceSize offset = 0;
+  // Model matrices relative to the camera (see FramePacket), formed in double.
+  const glm::dmat4 to_relative = glm::translate(glm::dmat4(1.0), -glm::dvec3(packet.world.camera_position));
   VkBuffer bound = vertices_.buffer;
   vkCmdBindVertexBuffers(cmd, 0, 1, &bound, &offset);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -86,7 +90,7 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const F
       bound = source;
       vkCmdBindVertexBuffers(cmd, 0, 1, &bound, &offset);
     }
-    shader::DrawPushConstants push{draw.model, draw.base_color, draw_params};
+    shader::DrawPushConstants push{glm::mat4(to_relative * glm::dmat4(draw.model)), draw.base_color, draw_params};
     vkCmdPushConstants(cmd, layout, kDrawPushStages, 0, sizeof(push), &push);
     vkCmdDrawIndexed(cmd, mesh.index_count, instances, mesh.first_index, mesh.vertex_offset, 0);
   }

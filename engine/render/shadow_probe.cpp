@@ -89,7 +89,7 @@ bool clearly_shadowed_and_visible(const FramePacket& packet, const glm::vec3& gr
   for (float dx : {-0.1f, 0.0f, 0.1f})
     for (float dz : {-0.1f, 0.0f, 0.1f})
       if (!light.blocked(packet, ground + glm::vec3(dx, kGroundEpsilon, dz))) return false;
-  const glm::vec3 eye = glm::vec3(packet.uniforms.camera_position);
+  const glm::vec3 eye = packet.world.camera_position;
   const glm::vec3 origin = ground + glm::vec3(0.0f, kGroundEpsilon, 0.0f);
   const float distance = glm::length(eye - origin);
   return !occluded(packet, origin, (eye - origin) / distance, distance);
@@ -99,8 +99,8 @@ bool clearly_shadowed_and_visible(const FramePacket& packet, const glm::vec3& gr
 
 std::optional<ShadowProbe> find_shadow_probe(const FramePacket& packet, uint32_t width, uint32_t height,
                                              std::optional<size_t> caster) {
-  const ProbeLight light{packet.uniforms.light_direction};
-  const glm::mat4& view_proj = packet.uniforms.camera_view_proj;
+  const ProbeLight light{packet.world.light};
+  const glm::mat4& view_proj = packet.world.camera_view_proj;
   std::optional<glm::vec2> shadowed, lit;
   // Ground points straight below points inside each occluder, along the light.
   for (size_t d = 0; d < packet.draws.size(); ++d) {

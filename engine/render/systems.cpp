@@ -70,6 +70,19 @@ void extract_area_light(const AreaLight& light, const ShadowSettings& settings, 
   packet.uniforms.light_color = glm::vec4(light.color, light.ambient);
 }
 
+// World to camera-relative for everything the GPU reads, in double: M' = M T(c).
+void make_camera_relative(FramePacket& packet) {
+  const glm::dvec3 c(packet.world.camera_position);
+  const glm::dmat4 from_relative = glm::translate(glm::dmat4(1.0), c);
+  glm::vec4& light = packet.uniforms.light_direction;
+  if (light.w > 0.5f) light = glm::vec4(glm::vec3(glm::dvec3(light) - c), 1.0f);
+  packet.uniforms.light_view_proj = glm::mat4(glm::dmat4(packet.uniforms.light_view_proj) * from_relative);
+  for (shader::ShadowView& view : packet.area.views) {
+    view.view_proj = glm::mat4(glm::dmat4(view.view_proj) * from_relative);
+    view.eye = glm::vec4(glm::vec3(glm::dvec3(view.eye) - c), view.eye.w);
+  }
+}
+
 }  // namespace
 
 void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext&) {
@@ -90,10 +103,15 @@ void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ec
       first = false;
     }
     registry.view<const Camera>().each([&](ecs::Entity, const Camera& camera) {
-      packet.uniforms.camera_view_proj = camera_view_projection(
+      packet.world.camera_view_proj = camera_view_projection(
           camera.position, camera.target, camera.vertical_fov_radians, camera.aspect, camera.near_plane,
           camera.far_plane);
-      packet.uniforms.camera_position = glm::vec4(camera.position, 1.0f);
+      packet.world.camera_position = camera.position;
+      // The same camera standing at the origin: what the GPU uses.
+      packet.uniforms.camera_view_proj =
+          camera_view_projection(glm::vec3(0.0f), camera.target - camera.position, camera.vertical_fov_radians,
+                                 camera.aspect, camera.near_plane, camera.far_plane);
+      packet.uniforms.camera_position = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     });
     packet.shadows = false;
     packet.area_light = false;
@@ -112,6 +130,8 @@ void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ec
       packet.shadows = light.casts_shadow;
       packet.shadow_resolution = light.shadow_resolution;
     });
+    packet.world.light = packet.uniforms.light_direction;
+    make_camera_relative(packet);
   });
 }
 

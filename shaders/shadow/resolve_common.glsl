@@ -14,23 +14,12 @@ layout(set = 0, binding = 5) uniform sampler2DArray shadow_depths;      // raw d
 
 ivec2 image_size() { return ivec2(u.counts.zw); }
 
-// Positions here are relative to the camera, never absolute: the inverse
-// view-projection of a camera far from the origin carries its translation in
-// entries of size |camera| / near, and applying it per pixel cancels those to
-// a few metres, leaving float noise of |camera| * 1e-7 / near per pixel (4 mm
-// at 1e3 m), which turns into normal noise and acne on lit faces. Taking the
-// translation out once (Q = T(-c) M^-1, the same matrix for every pixel)
-// leaves only a smooth error; nothing below ever forms c + relative.
-vec3 camera_position() { return u.camera_position.xyz; }
-
-// Row i of M^-1 minus c_i times row 3: M^-1 = T(c) Q, with Q the inverse
-// view-projection of the camera at the origin.
-mat4 camera_relative_inverse() {
-  mat4 m = u.inverse_camera_view_proj;
-  vec3 c = camera_position();
-  for (int col = 0; col < 4; ++col) m[col].xyz -= c * m[col].w;
-  return m;
-}
+// Positions here are relative to the camera (world minus camera position),
+// like everything the CPU hands over (FramePacket): the inverse view-
+// projection is that of the camera standing at the origin, inverted in
+// double, and the views' matrices and eyes are relative too. A scene far from
+// the origin then loses no precision here.
+mat4 camera_relative_inverse() { return u.inverse_camera_view_proj; }
 
 vec3 relative_at(ivec2 px, float depth) {
   vec2 ndc = (vec2(px) + 0.5) / vec2(image_size()) * 2.0 - 1.0;
@@ -68,9 +57,8 @@ bool receiver(ivec2 px, out vec3 p, out vec3 n) {
   return true;
 }
 
-// The view's eye relative to the camera (a difference of two floats: exact
-// when they are close, and one rounding otherwise, the same for every pixel).
-vec3 relative_eye(ShadowView view) { return view.eye.xyz - camera_position(); }
+// The view's eye, relative to the camera like everything else.
+vec3 relative_eye(ShadowView view) { return view.eye.xyz; }
 
 // The receiver moved along its normal by bias.x texels of `view` at its depth
 // (normal-offset biasing: the texel's world size grows with depth).
@@ -80,11 +68,10 @@ vec3 offset_receiver(vec3 p, vec3 n, ShadowView view) {
 }
 
 // Shadow-map coordinates of q (camera-relative) in `view`: xy in [0,1], z the
-// NDC depth. The projection is applied to q - eye (small) plus the image of
-// the eye (one rounding per view), not to an absolute position.
-// False when q lies outside the view, where nothing the view saw can shadow it.
+// NDC depth. False when q lies outside the view, where nothing the view saw
+// can shadow it.
 bool project(vec3 q, ShadowView view, out vec3 coords) {
-  vec4 clip = view.view_proj * vec4(view.eye.xyz, 1.0) + view.view_proj * vec4(q - relative_eye(view), 0.0);
+  vec4 clip = view.view_proj * vec4(q, 1.0);
   coords = vec3(0.0);
   if (!(clip.w > 0.0)) return false;
   vec3 ndc = clip.xyz / clip.w;

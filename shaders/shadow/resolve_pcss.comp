@@ -19,12 +19,19 @@ void main() {
   vec3 p, n;
   vec3 coords;
   ShadowView view = views[0];
-  if (!receiver(px, p, n) || !project(offset_receiver(p, n, view), view, coords)) {
+  if (!receiver(px, p, n)) {
     imageStore(visibility, px, vec4(1.0));
     return;
   }
+  // Before the view test: a receiver behind the light's plane is outside the
+  // view, yet one that faces away from the light (the top of a box the light
+  // is shut in) is dark, not lit.
   if (dot(n, relative_eye(view) - p) <= 0.0) {  // the light's centre is below the receiver's tangent plane
     imageStore(visibility, px, vec4(0.0));
+    return;
+  }
+  if (!project(offset_receiver(p, n, view), view, coords)) {
+    imageStore(visibility, px, vec4(1.0));
     return;
   }
   float reference = coords.z - u.bias.y;

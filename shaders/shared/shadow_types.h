@@ -19,7 +19,7 @@ PENUMBRA_STRUCT(ShadowView) {
 
 // The resolve pass's parameters (uniform buffer).
 PENUMBRA_STRUCT(ResolveUniforms) {
-  mat4 inverse_camera_view_proj;
+  mat4 inverse_camera_view_proj;  // of the camera at the origin: clip to world-minus-camera
   vec4 camera_position;  // xyz
   vec4 counts;           // x: views, y: shadow-map resolution, z: visibility width, w: visibility height
   vec4 bias;             // x: normal offset in texels, y: constant depth bias (NDC depth), z: 1 when PCF is on

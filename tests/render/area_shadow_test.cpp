@@ -80,18 +80,17 @@ class AreaShadowTest : public GpuTest {
     groundtruth::EmbreeScene scene;
     groundtruth::Camera camera;
     groundtruth::RectLight light;
+    std::vector<glm::vec3> samples;  // the frame's light samples, camera-relative
   };
 
   static void make_reference(FrameLoop& loop, Reference& ref) {
-    std::vector<glm::vec3> positions;
-    std::vector<uint32_t> indices;
-    collect_world_triangles(loop.registry().get<anim::AssetInstance>(loop.scene().asset), positions, indices);
-    ref.scene.add_mesh(positions, indices);
+    const RayTracingFrame frame = ray_tracing_frame(loop.registry(), loop.scene().asset, loop.packet());
+    ref.scene.add_mesh(frame.positions, frame.indices);
     ref.scene.commit();
-    const FramePacket& packet = loop.packet();
-    ref.camera = {packet.uniforms.camera_view_proj, glm::vec3(packet.uniforms.camera_position), kWidth, kHeight};
-    const lights::AreaLightShape& shape = packet.area.shape;
-    ref.light = {shape.center, shape.axis_u(), shape.axis_v(), 0.5f * shape.width, 0.5f * shape.height};
+    ref.camera = {frame.view_proj, glm::vec3(0.0f), kWidth, kHeight};
+    ref.light = {frame.light_center, frame.light_axis_u, frame.light_axis_v, frame.light_half_width,
+                 frame.light_half_height};
+    ref.samples = frame.light_samples;
   }
 
   static double rmse_against(const metrics::VisibilityImage& test, const metrics::VisibilityImage& reference) {
@@ -112,7 +111,7 @@ TEST_F(AreaShadowTest, MvrMatchesTheRayTracedReferenceAndAHardShadowDoesNot) {
   std::printf("%zu silhouette pixels left out of the comparison\n", edges);
   const groundtruth::GroundTruth converged =
       groundtruth::render_converged(ref.scene, receivers, ref.light, {.strata_per_axis = 16});
-  const groundtruth::GroundTruth matched = groundtruth::render_matched(ref.scene, receivers, mvr->packet().area.samples);
+  const groundtruth::GroundTruth matched = groundtruth::render_matched(ref.scene, receivers, ref.samples);
   ASSERT_EQ(mvr->packet().area.samples.size(), 32u);
 
   const double converged_rmse = rmse_against(mvr_image, converged.image);

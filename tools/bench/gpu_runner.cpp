@@ -96,14 +96,14 @@ class GpuRunner : public Runner {
       if (!result.visibility.receiver_mask[i]) result.visibility.visibility[i] = 0.0f;
     }
 
-    const render::FramePacket& packet = loop.packet();
-    result.camera = {packet.uniforms.camera_view_proj, glm::vec3(packet.uniforms.camera_position), config.width,
-                     config.height};
-    const lights::AreaLightShape& shape = packet.area.shape;
-    result.light = {shape.center, shape.axis_u(), shape.axis_v(), 0.5f * shape.width, 0.5f * shape.height};
-    result.light_samples = packet.area.samples;
-    render::collect_world_triangles(loop.registry().get<anim::AssetInstance>(loop.scene().asset), result.positions,
-                                    result.indices);
+    // Camera-relative, like the GPU's own data (render::RayTracingFrame).
+    render::RayTracingFrame traced = render::ray_tracing_frame(loop.registry(), loop.scene().asset, loop.packet());
+    result.camera = {traced.view_proj, glm::vec3(0.0f), config.width, config.height};
+    result.light = {traced.light_center, traced.light_axis_u, traced.light_axis_v, traced.light_half_width,
+                    traced.light_half_height};
+    result.light_samples = std::move(traced.light_samples);
+    result.positions = std::move(traced.positions);
+    result.indices = std::move(traced.indices);
     result.triangles = result.indices.size() / 3;
     return result;
   }

@@ -1,12 +1,13 @@
 #pragma once
 // What the benchmark asks of a renderer: render one configuration, time it, and hand back its
 // visibility image plus everything the ground truth needs (the same camera, light, light samples
-// and world-space geometry the GPU saw).
+// and geometry the GPU saw). All positions are relative to the camera (world minus the camera
+// position), as the GPU's own data are, so that scenes far from the origin keep their precision.
 //
 // Contract the driver relies on (it checks these and fails the configuration, not the run):
 // - visibility is config.width x config.height, camera.width/height the same;
 // - visibility is 0 wherever receiver_mask is 0 (the VisibilityImage convention);
-// - positions/indices are a world-space triangle soup (indices.size() % 3 == 0, each index
+// - positions/indices are a camera-relative triangle soup (indices.size() % 3 == 0, each index
 //   < positions.size()), posed at config.time_s exactly as the GPU drew it;
 // - light_samples is not empty: the V points the technique rendered its shadow maps from
 //   (PCSS: the one point of its single map, normally the light's centre);
@@ -48,7 +49,7 @@ struct RunResult {
   groundtruth::Camera camera;          // the camera that made it
   groundtruth::RectLight light;        // the area light
   std::vector<glm::vec3> light_samples;// the V positions the technique used (matched ground truth)
-  std::vector<glm::vec3> positions;    // world-space triangles at time_s (CPU twin of skinning)
+  std::vector<glm::vec3> positions;    // camera-relative triangles at time_s (CPU twin of skinning)
   std::vector<uint32_t> indices;
   uint64_t triangles = 0;
   std::string clock;                   // which clock timed the passes ("gpu-timestamp", ...)

@@ -1,0 +1,706 @@
+// Numerical-stability stress cases of the area-light shadow techniques (MVR,
+// PCSS) on lavapipe, under validation: scenes built in code that push one
+// thing to its limit each (an empty scene, a zero-size light, a light shut in
+// a box, receivers behind the light's plane, a contact shadow, a grazing
+// light, a one-sided sheet, degenerate triangles, a far-away or tiny or huge
+// scene, V at its limits, determinism), measured against the Embree ground
+// truth of the same frame where there is one. Every tolerance quotes the
+// value measured on lavapipe when it was set.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "gpu/testing/gpu_test_fixture.h"
+#include "groundtruth/visibility.h"
+#include "metrics/error_stats.h"
+#include "metrics/png.h"
+#include "render/asset_scene.h"
+#include "render/frame_loop.h"
+
+namespace penumbra::render {
+namespace {
+
+constexpr uint32_t kWidth = 160, kHeight = 90;
+
+// ---------------------------------------------------------------------------
+// Scene builder. Every node hangs under one root whose TRS is the whole-scene
+// transform, so camera, light and geometry move and scale together (case 9);
+// the builder takes its coordinates in the untransformed frame.
+
+// The rotation whose local -Z (the way lights shine and cameras look) points
+// along `direction`.
+glm::quat facing(glm::vec3 direction) {
+  const glm::vec3 d = glm::normalize(direction);
+  if (d.y < -0.999f) return glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f));  // straight down
+  const glm::vec3 up = std::abs(d.y) > 0.999f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  return glm::quatLookAtRH(d, up);
+}
+
+const glm::quat kDown = facing(glm::vec3(0.0f, -1.0f, 0.0f));
+
+// A single-sided quad (one primitive, two triangles): corners c -/+ u -/+ v,
+// normal along u x v, wound counter-clockwise seen from that side.
+void append_quad(scene::Primitive& p, glm::vec3 c, glm::vec3 u, glm::vec3 v) {
+  const auto base = static_cast<uint32_t>(p.positions.size());
+  const glm::vec3 n = glm::normalize(glm::cross(u, v));
+  for (const glm::vec3& corner : {c - u - v, c + u - v, c + u + v, c - u + v}) {
+    p.positions.push_back(corner);
+    p.normals.push_back(n);
+  }
+  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) p.indices.push_back(base + i);
+}
+
+class SceneBuilder {
+ public:
+  explicit SceneBuilder(glm::vec3 translation = glm::vec3(0.0f), float scale = 1.0f) : scale_(scale) {
+    asset_.source_name = "shadow_stress (in code)";
+    scene::Node root;
+    root.name = "root";
+    root.translation = translation;
+    root.scale = glm::vec3(scale);
+    asset_.nodes.push_back(root);
+    asset_.scene_roots = {0};
+  }
+
+  // The floor: a square of half size `half` in the plane y = `y`, facing up.
+  SceneBuilder& ground(float half, float y = 0.0f) {
+    return quad(glm::vec3(0.0f, y, 0.0f), glm::vec3(half, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, -half));
+  }
+  SceneBuilder& quad(glm::vec3 c, glm::vec3 u, glm::vec3 v) {
+    scene::Primitive p;
+    append_quad(p, c, u, v);
+    return primitive(std::move(p));
+  }
+  // A closed box, faces pointing out.
+  SceneBuilder& box(glm::vec3 c, glm::vec3 half) {
+    scene::Primitive p;
+    for (int a = 0; a < 3; ++a) {
+      const int b = (a + 1) % 3, d = (a + 2) % 3;
+      glm::vec3 ea(0.0f), eb(0.0f), ed(0.0f);
+      ea[a] = half[a];
+      eb[b] = half[b];
+      ed[d] = half[d];
+      append_quad(p, c + ea, eb, ed);  // cross(e_b, e_d) = +e_a
+      append_quad(p, c - ea, ed, eb);  // and -e_a
+    }
+    return primitive(std::move(p));
+  }
+  SceneBuilder& primitive(scene::Primitive p) {
+    p.topology = scene::Topology::Triangles;
+    scene::Mesh mesh;
+    mesh.name = "mesh" + std::to_string(asset_.meshes.size());
+    mesh.primitives.push_back(std::move(p));
+    asset_.meshes.push_back(std::move(mesh));
+    scene::Node node;
+    node.name = asset_.meshes.back().name;
+    node.mesh = static_cast<int>(asset_.meshes.size() - 1);
+    return child(std::move(node));
+  }
+  SceneBuilder& light(glm::vec3 position, glm::quat orientation, float width, float height) {
+    scene::AreaLight light;
+    light.name = "area";
+    light.width = width;
+    light.height = height;
+    asset_.area_lights.push_back(light);
+    scene::Node node;
+    node.name = "light";
+    node.translation = position;
+    node.rotation = orientation;
+    node.area_light = static_cast<int>(asset_.area_lights.size() - 1);
+    return child(std::move(node));
+  }
+  // Near and far are in the untransformed frame: the root's scale does not
+  // reach a glTF camera's clip planes, so they are scaled here.
+  SceneBuilder& camera(glm::vec3 position, glm::vec3 target, float znear = 0.1f, float zfar = 100.0f) {
+    scene::Camera camera;
+    camera.yfov = 0.8f;
+    camera.znear = znear * scale_;
+    camera.zfar = zfar * scale_;
+    asset_.cameras.push_back(camera);
+    scene::Node node;
+    node.name = "camera";
+    node.translation = position;
+    node.rotation = facing(target - position);
+    node.camera = static_cast<int>(asset_.cameras.size() - 1);
+    return child(std::move(node));
+  }
+  std::shared_ptr<const scene::Asset> build() const { return std::make_shared<const scene::Asset>(asset_); }
+
+ private:
+  SceneBuilder& child(scene::Node node) {
+    node.parent = 0;
+    asset_.nodes[0].children.push_back(static_cast<int>(asset_.nodes.size()));
+    asset_.nodes.push_back(std::move(node));
+    return *this;
+  }
+  scene::Asset asset_;
+  float scale_;
+};
+
+// The common stage: a 10 m floor, a 1 m box resting on it, a 1 m light up and
+// to the side (the box's shadow falls towards -x, where the camera sees it).
+// Not at z = 0.5: a light in the plane of the box's +z face makes that face an
+// ill-posed receiver (the reference's rays run along it), which no tolerance
+// should have to absorb.
+SceneBuilder box_on_ground(glm::vec3 translation = glm::vec3(0.0f), float scale = 1.0f, float light_size = 1.0f) {
+  SceneBuilder b(translation, scale);
+  b.ground(5.0f)
+      .box(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.5f))
+      .light(glm::vec3(1.5f, 4.0f, 1.2f), kDown, light_size, light_size)
+      .camera(glm::vec3(-3.0f, 4.0f, 6.0f), glm::vec3(-0.5f, 0.3f, 0.0f));
+  return b;
+}
+
+ShadowSettings settings_for(ShadowTechnique technique, uint32_t views = 16, uint32_t resolution = 512) {
+  ShadowSettings s;
+  s.technique = technique;
+  s.views = views;
+  s.resolution = resolution;
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// Image checks.
+
+size_t count_non_finite(const std::vector<float>& v) {
+  size_t n = 0;
+  for (float x : v) n += std::isfinite(x) ? 0 : 1;
+  return n;
+}
+
+size_t count_outside_unit(const std::vector<float>& v) {
+  size_t n = 0;
+  for (float x : v) n += (x >= 0.0f && x <= 1.0f) ? 0 : 1;  // NaN counts too
+  return n;
+}
+
+// FNV-1a over the bytes: bit-identical images, identical hashes.
+uint64_t hash_of(const std::vector<float>& v) {
+  uint64_t h = 14695981039346656037ull;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(v.data());
+  for (size_t i = 0; i < v.size() * sizeof(float); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  return h;
+}
+
+// With PENUMBRA_TEST_DUMP_DIR set, writes `v` (and its reference, if given)
+// as PNGs there: for a look at a failure.
+void dump(const std::string& name, const std::vector<float>& v, uint32_t width, uint32_t height,
+          const metrics::VisibilityImage* reference = nullptr) {
+  const char* dir = std::getenv("PENUMBRA_TEST_DUMP_DIR");
+  if (dir == nullptr) return;
+  metrics::VisibilityImage image{width, height, v, std::vector<uint8_t>(v.size(), 1)};
+  (void)metrics::write_visibility_png(std::string(dir) + "/" + name + ".png", image);
+  std::ofstream(std::string(dir) + "/" + name + ".f32", std::ios::binary)
+      .write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(float)));
+  if (reference == nullptr) return;
+  std::ofstream(std::string(dir) + "/" + name + "_ref.f32", std::ios::binary)
+      .write(reinterpret_cast<const char*>(reference->visibility.data()),
+             static_cast<std::streamsize>(reference->visibility.size() * sizeof(float)));
+  std::ofstream(std::string(dir) + "/" + name + "_mask.u8", std::ios::binary)
+      .write(reinterpret_cast<const char*>(reference->receiver_mask.data()),
+             static_cast<std::streamsize>(reference->receiver_mask.size()));
+  (void)metrics::write_visibility_png(std::string(dir) + "/" + name + "_ref.png", *reference);
+  (void)metrics::write_error_map_png(std::string(dir) + "/" + name + "_err.png", image, *reference, 0.5f);
+}
+
+double rms_difference(const std::vector<float>& a, const std::vector<float>& b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) sum += (double{a[i]} - b[i]) * (double{a[i]} - b[i]);
+  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+// ---------------------------------------------------------------------------
+// The fixture: a frame loop over a scene made in code, its visibility, and the
+// ground truth of the same frame.
+
+struct Reference {
+  groundtruth::EmbreeScene scene;
+  groundtruth::Camera camera;
+  groundtruth::RectLight light;
+  groundtruth::Receivers receivers;  // every receiver (silhouettes still in)
+  groundtruth::Receivers compared;   // without silhouettes: what the error statistics use
+  std::vector<glm::vec3> samples;    // the frame's light samples
+};
+
+class ShadowStress : public GpuTest {
+ protected:
+  std::unique_ptr<FrameLoop> make_loop(std::shared_ptr<const scene::Asset> asset, const ShadowSettings& settings,
+                                       uint32_t width = kWidth, uint32_t height = kHeight) {
+    FrameLoopOptions options;
+    options.width = width;
+    options.height = height;
+    options.scene_asset = std::move(asset);
+    options.shadow_settings = settings;
+    options.readback_visibility = true;
+    auto loop = FrameLoop::create(device(), options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    return loop.ok() ? std::move(loop).value() : nullptr;
+  }
+
+  static std::vector<float> render(FrameLoop& loop) {
+    const Status status = loop.render_offscreen();
+    EXPECT_TRUE(status.ok()) << status.error().message;
+    std::vector<float> v = loop.read_visibility();
+    EXPECT_EQ(v.size(), size_t{loop.width()} * loop.height());
+    return v;
+  }
+
+  // The ground truth for the frame `loop` drew last.
+  static std::unique_ptr<Reference> make_reference(FrameLoop& loop) {
+    auto ref = std::make_unique<Reference>();
+    // Camera-relative, like the GPU's data: a scene far from the origin keeps its detail.
+    const RayTracingFrame frame = ray_tracing_frame(loop.registry(), loop.scene().asset, loop.packet());
+    ref->scene.add_mesh(frame.positions, frame.indices);
+    ref->scene.commit();
+    ref->camera = {frame.view_proj, glm::vec3(0.0f), loop.width(), loop.height()};
+    ref->light = {frame.light_center, frame.light_axis_u, frame.light_axis_v, frame.light_half_width,
+                  frame.light_half_height};
+    ref->samples = frame.light_samples;
+    ref->receivers = groundtruth::trace_receivers(ref->scene, ref->camera);
+    ref->compared = ref->receivers;
+    groundtruth::exclude_silhouettes(ref->compared, ref->camera.position);
+    return ref;
+  }
+
+  // Traced from exactly the light samples the GPU used this frame.
+  static metrics::VisibilityImage matched(const Reference& ref, const FrameLoop& loop) {
+    (void)loop;
+    return groundtruth::render_matched(ref.scene, ref.compared, ref.samples).image;
+  }
+  static metrics::VisibilityImage converged(const Reference& ref, uint32_t strata = 16) {
+    return groundtruth::render_converged(ref.scene, ref.compared, ref.light, {.strata_per_axis = strata}).image;
+  }
+
+  static metrics::RegionStats compare(const std::vector<float>& gpu, const metrics::VisibilityImage& reference,
+                                      float bad_threshold = 0.1f) {
+    return metrics::compare_visibility(reference.width, reference.height, gpu, reference.visibility,
+                                       reference.receiver_mask, {.bad_threshold = bad_threshold})
+        .receivers;
+  }
+};
+
+// 1. Nothing to draw but a light: no zero-size buffer or image (the validation
+// layer would report it), and every pixel is sky, visibility 1.
+// With and without a camera node (without one, the camera frames the empty
+// bounds).
+TEST_F(ShadowStress, EmptySceneRendersAllLit) {
+  SceneBuilder with_camera, without_camera;
+  with_camera.light(glm::vec3(0.0f, 3.0f, 0.0f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(0.0f, 2.0f, 5.0f), glm::vec3(0.0f));
+  without_camera.light(glm::vec3(0.0f, 3.0f, 0.0f), kDown, 1.0f, 1.0f);
+  for (const SceneBuilder* b : {&with_camera, &without_camera}) {
+    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+      auto loop = make_loop(b->build(), settings_for(technique, 4, 64));
+      ASSERT_TRUE(loop);
+      const std::vector<float> v = render(*loop);
+      size_t not_one = 0;
+      for (float x : v) not_one += x == 1.0f ? 0 : 1;
+      std::printf("empty scene (%s camera), %s: %zu of %zu pixels not 1\n", b == &with_camera ? "a" : "no",
+                  shadow_technique_name(technique).data(), not_one, v.size());
+      EXPECT_EQ(not_one, 0u);
+    }
+  }
+}
+
+// 2. A zero-size light is a point light: both techniques give the one-ray
+// hard shadow from its centre.
+TEST_F(ShadowStress, ZeroSizeLightIsAOneRayHardShadow) {
+  const SceneBuilder b = box_on_ground(glm::vec3(0.0f), 1.0f, 0.0f);
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    auto loop = make_loop(b.build(), settings_for(technique, 16, 512), 320, 180);
+    ASSERT_TRUE(loop);
+    const std::vector<float> v = render(*loop);
+    ASSERT_EQ(loop->packet().area.samples.size(), 1u);
+    auto ref = make_reference(*loop);
+    const metrics::VisibilityImage truth = matched(*ref, *loop);
+    dump(std::string("zero_size_") + shadow_technique_name(technique).data(), v, 320, 180, &truth);
+    const metrics::RegionStats s = compare(v, truth, 0.5f);
+    std::printf("zero-size light, %s: rmse %.4f, |e| > 0.5 at %.4f of %zu receivers\n",
+                shadow_technique_name(technique).data(), s.rmse, s.bad_rate, s.pixel_count);
+    // Measured 0.0004 for both (14 px; rmse 0.019); the bound is the 1%.
+    EXPECT_LE(s.bad_rate, 0.01);
+  }
+}
+
+// 3. A light shut in a closed box: nothing outside gets any of it.
+TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
+  SceneBuilder b;
+  b.ground(5.0f)
+      .box(glm::vec3(0.0f, 2.0f, 0.0f), glm::vec3(0.5f))
+      .light(glm::vec3(0.0f, 2.0f, 0.0f), kDown, 0.4f, 0.4f)
+      .camera(glm::vec3(0.0f, 4.0f, 6.0f), glm::vec3(0.0f));
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    auto loop = make_loop(b.build(), settings_for(technique, 16, 256));
+    ASSERT_TRUE(loop);
+    const std::vector<float> v = render(*loop);
+    auto ref = make_reference(*loop);
+    dump(std::string("in_box_") + shadow_technique_name(technique).data(), v, kWidth, kHeight);
+    float brightest = 0.0f;
+    double sum = 0.0;
+    size_t receivers = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (!ref->receivers.mask[i]) continue;
+      ++receivers;
+      sum += v[i];
+      brightest = std::max(brightest, v[i]);
+    }
+    std::printf("light in a box, %s: mean %.4f, brightest %.4f of %zu receivers, %zu non-finite\n",
+                shadow_technique_name(technique).data(), sum / static_cast<double>(receivers), brightest, receivers,
+                count_non_finite(v));
+    EXPECT_EQ(count_non_finite(v), 0u);
+    // Measured 0 for both. Before the fixes: 1 on the whole floor (MVR and
+    // PCSS: a view 700 tangent units wide, see light_view.cpp) and on the
+    // box's top (PCSS: lit as outside the view before the tangent-plane test).
+    EXPECT_LE(brightest, 0.02f);
+  }
+}
+
+// 4. Receivers behind or on the light's plane: a wall through it, a light
+// shining sideways over a floor that runs on behind it, a light lying in the
+// floor's plane. Whatever the techniques make of those, no NaN or Inf, and
+// every value in [0, 1].
+TEST_F(ShadowStress, ReceiversBehindOrOnTheLightPlaneStayFinite) {
+  SceneBuilder wall;
+  wall.ground(5.0f)
+      .quad(glm::vec3(-1.5f, 2.0f, 0.0f), glm::vec3(0.0f, 2.0f, 0.0f), glm::vec3(0.0f, 0.0f, 2.0f))
+      .light(glm::vec3(0.0f, 2.0f, 0.0f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(3.0f, 3.0f, 6.0f), glm::vec3(-1.0f, 1.5f, 0.0f));
+  SceneBuilder sideways;
+  sideways.ground(5.0f)
+      .box(glm::vec3(1.5f, 0.5f, 0.0f), glm::vec3(0.3f))
+      .light(glm::vec3(0.0f, 1.0f, 0.0f), facing(glm::vec3(1.0f, 0.0f, 0.0f)), 1.0f, 1.0f)
+      .camera(glm::vec3(0.0f, 5.0f, 7.0f), glm::vec3(0.0f));
+  SceneBuilder in_plane;
+  in_plane.ground(5.0f)
+      .box(glm::vec3(1.5f, 0.5f, 0.0f), glm::vec3(0.3f))
+      .light(glm::vec3(0.0f, 0.0f, 0.0f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(0.0f, 5.0f, 7.0f), glm::vec3(0.0f));
+  const std::pair<const char*, SceneBuilder*> scenes[] = {
+      {"wall through the light plane", &wall}, {"light shining sideways", &sideways}, {"light in the floor", &in_plane}};
+  for (const auto& [name, builder] : scenes) {
+    auto loop = make_loop(builder->build(), settings_for(ShadowTechnique::Mvr, 16, 256));
+    ASSERT_TRUE(loop);
+    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+      ASSERT_TRUE(loop->set_shadow_settings(settings_for(technique, 16, 256)).ok());
+      const std::vector<float> v = render(*loop);
+      std::printf("%s, %s: %zu non-finite, %zu outside [0,1]\n", name, shadow_technique_name(technique).data(),
+                  count_non_finite(v), count_outside_unit(v));
+      EXPECT_EQ(count_non_finite(v), 0u) << name;
+      EXPECT_EQ(count_outside_unit(v), 0u) << name;
+    }
+  }
+}
+
+// The ground pixels that touch the box in the image (a 3x3 neighbour on the
+// box) and that the reference has fully dark: where a contact shadow leaks.
+// Not those that also touch a lit pixel: there a rasterizer and a ray through
+// the pixel centre may pick different surfaces (the lit face next door), which
+// measures coverage, not the shadow.
+// Receivers are camera-relative: the floor is at y = ground_y.
+std::vector<size_t> contact_ring(const groundtruth::Receivers& r, const metrics::VisibilityImage& reference,
+                                 float ground_y) {
+  const auto on_ground = [&](size_t i) { return r.mask[i] && std::abs(r.positions[i].y - ground_y) < 1e-3f; };
+  const auto on_box = [&](size_t i) { return r.mask[i] && r.positions[i].y > ground_y + 1e-3f; };
+  std::vector<size_t> ring;
+  for (uint32_t y = 1; y + 1 < r.height; ++y)
+    for (uint32_t x = 1; x + 1 < r.width; ++x) {
+      const size_t i = size_t{y} * r.width + x;
+      if (!on_ground(i) || reference.visibility[i] > 0.0f) continue;
+      bool touches_box = false, touches_light = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto j = static_cast<size_t>(static_cast<int>(i) + dy * static_cast<int>(r.width) + dx);
+          touches_box = touches_box || on_box(j);
+          touches_light = touches_light || (r.mask[j] && reference.visibility[j] > 0.1f);
+        }
+      if (touches_box && !touches_light) ring.push_back(i);
+    }
+  return ring;
+}
+
+// 5. A box resting on the floor: its shadow reaches right up to its foot, no
+// light leaks in under the edge (the classic peter-panning of depth biases).
+TEST_F(ShadowStress, ContactShadowDoesNotLeakAtTheFootOfABox) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    // The stage seen from close by, so that the box's shadowed foot (its -x
+    // side) runs across a hundred pixels.
+    SceneBuilder b;
+    b.ground(5.0f)
+        .box(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.5f))
+        .light(glm::vec3(1.5f, 4.0f, 1.2f), kDown, 1.0f, 1.0f)
+        .camera(glm::vec3(-2.2f, 1.6f, 2.2f), glm::vec3(0.0f, 0.3f, 0.0f));
+    // R = 1024 for MVR: at 512 (2.6 cm texels on the floor) 2 of the 76 ring
+    // pixels, both within 6 cm of the box's near corner where the lit face's
+    // foot meets the shadowed one, leak by 0.4-0.5 (silhouette aliasing in the
+    // light's map); at 1024 none do.
+    const uint32_t resolution = technique == ShadowTechnique::Mvr ? 1024 : 512;
+    auto loop = make_loop(b.build(), settings_for(technique, 16, resolution), 320, 180);
+    ASSERT_TRUE(loop);
+    const std::vector<float> v = render(*loop);
+    auto ref = make_reference(*loop);
+    // Every receiver, silhouettes included: the ring lies on the silhouette.
+    const metrics::VisibilityImage truth =
+        technique == ShadowTechnique::Pcss
+            ? groundtruth::render_converged(ref->scene, ref->receivers, ref->light, {.strata_per_axis = 16}).image
+            : groundtruth::render_matched(ref->scene, ref->receivers, ref->samples).image;
+    const std::vector<size_t> ring = contact_ring(ref->receivers, truth, -loop->packet().world.camera_position.y);
+    dump(std::string("contact_") + shadow_technique_name(technique).data(), v, 320, 180, &truth);
+    size_t leaks = 0;
+    float worst = 0.0f;
+    for (size_t i : ring) {
+      if (v[i] > truth.visibility[i] + 0.1f && leaks < 8) {  // where, for a look at a failure
+        const glm::vec3 q = ref->receivers.positions[i] + loop->packet().world.camera_position;
+        std::printf("  leak at (%zu, %zu): %.3f, ground point (%.3f, %.3f)\n", i % loop->width(), i / loop->width(),
+                    static_cast<double>(v[i]), static_cast<double>(q.x), static_cast<double>(q.z));
+      }
+      leaks += v[i] > truth.visibility[i] + 0.1f ? 1 : 0;
+      worst = std::max(worst, v[i]);
+    }
+    const double leak_rate = ring.empty() ? 0.0 : static_cast<double>(leaks) / static_cast<double>(ring.size());
+    std::printf("contact ring, %s: %zu px, leaks %.4f, brightest %.3f\n", shadow_technique_name(technique).data(),
+                ring.size(), leak_rate, worst);
+    ASSERT_GT(ring.size(), 50u) << "the camera must see the shadowed foot of the box";
+    // MVR: the 1% (measured 0 of 76). PCSS: measured 7 of 76 (0.092)
+    // at any R (512 to 2048), all within 12 cm of the near corner: its one
+    // mean blocker depth comes from the whole search disk (the box's top face
+    // a metre up), so it widens the filter to ~6 texels right at the contact
+    // and reaches the lit floor past the corner. PCSS's planar-blocker model,
+    // not a bias; bounded here so it cannot spread along the foot.
+    EXPECT_LE(leak_rate, technique == ShadowTechnique::Mvr ? 0.01 : 0.12);
+  }
+}
+
+// 6. A light low over a bare floor: nothing but the floor itself could shadow
+// it, and with the whole rectangle above the floor the reference is 1 there.
+TEST_F(ShadowStress, GrazingLightOnABareFloorHasNoAcne) {
+  for (float degrees : {5.0f, 7.0f, 10.0f}) {
+    const float elevation = glm::radians(degrees), distance = 40.0f;
+    const glm::vec3 light(0.0f, distance * std::sin(elevation), -distance * std::cos(elevation));
+    SceneBuilder b;
+    b.ground(20.0f).light(light, facing(-light), 2.0f, 2.0f).camera(glm::vec3(0.0f, 12.0f, 22.0f), glm::vec3(0.0f));
+    auto loop = make_loop(b.build(), settings_for(ShadowTechnique::Mvr, 16, 512));
+    ASSERT_TRUE(loop);
+    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+      ASSERT_TRUE(loop->set_shadow_settings(settings_for(technique, 16, 512)).ok());
+      const std::vector<float> v = render(*loop);
+      auto ref = make_reference(*loop);
+      const metrics::VisibilityImage truth = converged(*ref, 4);
+      float darkest_truth = 1.0f;
+      for (size_t i = 0; i < v.size(); ++i)
+        if (truth.receiver_mask[i]) darkest_truth = std::min(darkest_truth, truth.visibility[i]);
+      const metrics::RegionStats s = compare(v, truth);
+      std::printf("grazing light (%.0f deg), %s: over-shadowed %.5f of %zu receivers, rmse %.5f, reference >= %.3f\n",
+                  static_cast<double>(degrees), shadow_technique_name(technique).data(), s.over_shadow_rate,
+                  s.pixel_count, s.rmse, static_cast<double>(darkest_truth));
+      ASSERT_EQ(darkest_truth, 1.0f) << "the whole light must be above the floor";
+      // Measured 0 at 5, 7 and 10 degrees for both: the tangent-plane test
+      // and the normal offset keep the floor off its own map. The 0.1%.
+      EXPECT_LE(s.over_shadow_rate, 0.001);
+    }
+  }
+}
+
+// 7. A one-sided sheet facing away from the light still casts its shadow
+// (the shadow passes cull nothing).
+TEST_F(ShadowStress, ThinOneSidedOccluderCastsItsShadow) {
+  SceneBuilder b;
+  b.ground(5.0f)
+      .quad(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.6f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 0.6f))  // x cross z = -y
+      .light(glm::vec3(0.5f, 4.0f, 0.0f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(-3.0f, 4.0f, 6.0f), glm::vec3(0.0f, 0.5f, 0.0f));
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    auto loop = make_loop(b.build(), settings_for(technique, 16, 512));
+    ASSERT_TRUE(loop);
+    const std::vector<float> v = render(*loop);
+    auto ref = make_reference(*loop);
+    const metrics::VisibilityImage truth = converged(*ref);
+    const metrics::RegionStats s = compare(v, truth);
+    // What a sheet that cast nothing would score: every pixel lit.
+    const double unshadowed_rmse = compare(std::vector<float>(v.size(), 1.0f), truth).rmse;
+    std::printf("one-sided sheet, %s: rmse %.4f (no shadow at all would be %.4f)\n",
+                shadow_technique_name(technique).data(), s.rmse, unshadowed_rmse);
+    ASSERT_GT(unshadowed_rmse, 0.1);
+    // Measured 0.012 (MVR) and 0.010 (PCSS), against 0.19 for no shadow.
+    EXPECT_LT(s.rmse, 0.03);
+  }
+}
+
+// Zero-area triangles (a repeated index, three equal points, collinear
+// points) and slivers 1e-6 m wide, in the air over the floor and inside the
+// scene's bounds (so that they cannot move the light views' fit).
+scene::Primitive degenerate_triangles() {
+  scene::Primitive p;
+  const auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    for (const glm::vec3& q : {a, b, c}) {
+      p.indices.push_back(static_cast<uint32_t>(p.positions.size()));
+      p.positions.push_back(q);
+      p.normals.push_back(glm::vec3(0.0f, 1.0f, 0.0f));
+    }
+  };
+  add(glm::vec3(-2.0f, 0.8f, 1.0f), glm::vec3(-2.0f, 0.8f, 1.0f), glm::vec3(-2.0f, 0.8f, 1.0f));  // a point
+  add(glm::vec3(-2.0f, 0.2f, 0.0f), glm::vec3(-1.5f, 0.5f, 0.0f), glm::vec3(-1.0f, 0.8f, 0.0f));  // collinear
+  add(glm::vec3(-2.0f, 0.9f, -1.0f), glm::vec3(2.0f, 0.9f, -1.0f), glm::vec3(2.0f, 0.9f, -1.0f + 1e-6f));  // sliver
+  add(glm::vec3(1.0f, 0.7f, -2.0f), glm::vec3(1.0f, 0.7f, 2.0f), glm::vec3(1.0f + 1e-6f, 0.7f, 0.0f));    // sliver
+  const auto first = static_cast<uint32_t>(p.positions.size() - 1);
+  for (uint32_t i : {first, first, first - 1}) p.indices.push_back(i);  // a repeated index
+  return p;
+}
+
+// 8. Degenerate and sliver triangles change nothing: no validation error, no
+// NaN, and the image of the same scene without them.
+TEST_F(ShadowStress, DegenerateTrianglesChangeNothing) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    auto clean = make_loop(box_on_ground().build(), settings_for(technique, 16, 512));
+    auto dirty = make_loop(box_on_ground().primitive(degenerate_triangles()).build(), settings_for(technique, 16, 512));
+    ASSERT_TRUE(clean && dirty);
+    const std::vector<float> a = render(*clean);
+    const std::vector<float> b = render(*dirty);
+    dump(std::string("clean_") + shadow_technique_name(technique).data(), a, kWidth, kHeight);
+    dump(std::string("dirty_") + shadow_technique_name(technique).data(), b, kWidth, kHeight);
+    size_t differ = 0;
+    for (size_t i = 0; i < a.size(); ++i) differ += std::abs(a[i] - b[i]) > 0.1f ? 1 : 0;
+    std::printf("degenerate triangles, %s: rms difference %.5f, %zu px differ by > 0.1, %zu non-finite\n",
+                shadow_technique_name(technique).data(), rms_difference(a, b), differ, count_non_finite(b));
+    EXPECT_EQ(count_non_finite(b), 0u);
+    EXPECT_LT(rms_difference(a, b), 0.01);
+  }
+}
+
+// 9. The same scene moved far away, shrunk or blown up (camera and light
+// with it): its error against its own reference stays what it was.
+struct Placement {
+  const char* name;
+  glm::vec3 translation;
+  float scale;
+  double bound;  // on |rmse - rmse(identity)|; 0: beyond the range, only recorded
+};
+
+// Bounds: the 1e-3 on |rmse - rmse(identity)| for translations by 1e3
+// and 1e4 and scales by 1e-3 and 1e3. Measured (MVR 16 x 512^2, 320x180):
+// 0.00001 at 1e3, 0.00013 at 1e4, 0.00000 at scale 1e-3, 0.00014 at scale 1e3.
+// That needs camera-relative data end to end: model matrices, views and the
+// resolve's inverse formed in double on the CPU (FramePacket), and the
+// reference traced on camera-relative triangles (render::ray_tracing_frame).
+// Before that, 1e3 gave 0.0152 and 1e4 0.48. Beyond the range: 0.0022 at 1e5
+// and 0.0069 at 1e6 (float vertex positions themselves, 1 cm apart at 1e5),
+// recorded in docs/BENCHMARKS.md, not asserted.
+TEST_F(ShadowStress, TranslatedAndScaledScenesKeepTheirError) {
+  const Placement placements[] = {
+      {"identity", glm::vec3(0.0f), 1.0f, 0.0},      {"scale 1e-3", glm::vec3(0.0f), 1e-3f, 1e-3},
+      {"scale 1e3", glm::vec3(0.0f), 1e3f, 1e-3},    {"translate 1e3", glm::vec3(1e3f), 1.0f, 1e-3},
+      {"translate 1e2", glm::vec3(1e2f), 1.0f, 1e-3}, {"translate 3e2", glm::vec3(3e2f), 1.0f, 1e-3},
+      {"translate 1e4", glm::vec3(1e4f), 1.0f, 1e-3}, {"translate 1e5", glm::vec3(1e5f), 1.0f, 0.0},
+      {"translate 1e6", glm::vec3(1e6f), 1.0f, 0.0}, {"scale 1e-5", glm::vec3(0.0f), 1e-5f, 0.0},
+      {"scale 1e5", glm::vec3(0.0f), 1e5f, 0.0}};
+  double baseline = 0.0;
+  std::vector<float> baseline_gpu, baseline_truth;
+  // gpu/ref drift: RMS change of the GPU image and of the reference against
+  // the untransformed ones (which of the two moved).
+  std::printf("%-14s %8s %9s %9s %9s %9s %7s %7s\n", "placement", "rmse", "delta", "receivers", "gpu drift",
+              "ref drift", "leak", "over");
+  for (const Placement& placement : placements) {
+    auto loop = make_loop(box_on_ground(placement.translation, placement.scale).build(),
+                          settings_for(ShadowTechnique::Mvr, 16, 512), 320, 180);
+    ASSERT_TRUE(loop);
+    const std::vector<float> v = render(*loop);
+    auto ref = make_reference(*loop);
+    const metrics::VisibilityImage truth = matched(*ref, *loop);
+    dump(std::string("placement_") + placement.name, v, 320, 180, &truth);
+    const metrics::RegionStats s = compare(v, truth);
+    if (baseline_gpu.empty()) {  // the first placement is the identity
+      baseline = s.rmse;
+      baseline_gpu = v;
+      baseline_truth = truth.visibility;
+    }
+    const double delta = std::abs(s.rmse - baseline);
+    std::printf("%-14s %8.5f %9.5f %9zu %9.5f %9.5f %7.4f %7.4f%s\n", placement.name, s.rmse, delta, s.pixel_count,
+                rms_difference(v, baseline_gpu), rms_difference(truth.visibility, baseline_truth), s.light_leak_rate,
+                s.over_shadow_rate, delta > 1e-3 ? "  (off by > 1e-3)" : "");
+    if (placement.bound > 0.0) {
+      EXPECT_LE(delta, placement.bound) << placement.name;
+    }
+  }
+}
+
+// 10. V at both ends: one view is a hard shadow; the device's maximum layer
+// count is accepted (or refused with a message that names the limit) and
+// renders, and one more is refused with a message that names the limit.
+TEST_F(ShadowStress, ViewCountAtTheDeviceLimits) {
+  auto loop = make_loop(box_on_ground().build(), settings_for(ShadowTechnique::Mvr, 1, 256));
+  ASSERT_TRUE(loop);
+  const std::vector<float> one = render(*loop);
+  ASSERT_EQ(loop->packet().area.views.size(), 1u);
+  auto ref = make_reference(*loop);
+  const metrics::RegionStats s = compare(one, matched(*ref, *loop), 0.5f);
+  std::printf("V = 1: |e| > 0.5 at %.4f of %zu receivers\n", s.bad_rate, s.pixel_count);
+  EXPECT_LE(s.bad_rate, 0.01);
+
+  const uint32_t max_layers = device().properties.limits.maxImageArrayLayers;
+  const Status at_max = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, max_layers, 256));
+  std::printf("V = %u at R = 256: %s\n", max_layers, at_max.ok() ? "accepted" : at_max.error().message.c_str());
+  if (!at_max.ok()) {
+    EXPECT_NE(at_max.error().message.find("maxImageArrayLayers"), std::string::npos);
+  }
+  const Status beyond = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, max_layers + 1, 256));
+  ASSERT_FALSE(beyond.ok());
+  std::printf("V = %u: %s\n", max_layers + 1, beyond.error().message.c_str());
+  EXPECT_NE(beyond.error().message.find("maxImageArrayLayers"), std::string::npos);
+
+  // Rendering at the maximum: V depth passes into 2048 x 256^2 x 4 B = 512 MiB
+  // on lavapipe (measured 2.9 s and 0.66 GB resident); capped at 2048 so that
+  // a device allowing more does not turn this into a memory test.
+  if (!at_max.ok()) return;  // refused, with a message that names the limit: nothing more to render
+  const uint32_t views = std::min(max_layers, 2048u);
+  ASSERT_TRUE(loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, views, 256)).ok());
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<float> many = render(*loop);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(loop->packet().area.views.size(), views);
+  const metrics::RegionStats m = compare(many, matched(*make_reference(*loop), *loop));  // this frame's 2048 samples
+  std::printf("V = %u, R = 256: %.2f s, rmse %.4f against matched, %zu non-finite\n", views, seconds, m.rmse,
+              count_non_finite(many));
+  EXPECT_EQ(count_non_finite(many), 0u);
+  // Measured 0.0108 (0.0109 at V = 256: the map's 256^2 texels limit it, not V).
+  EXPECT_LT(m.rmse, 0.03);
+}
+
+// 11. The same frame twice in one process gives the same bits. With
+// PENUMBRA_DETERMINISM_OUT set, the hashes go to that file: ctest runs this
+// under LP_NUM_THREADS=1 and =2 and compares the two files.
+TEST_F(ShadowStress, DeterminismAcrossRunsAndThreads) {
+  std::string hashes;
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    auto first = make_loop(box_on_ground().build(), settings_for(technique, 16, 256));
+    auto second = make_loop(box_on_ground().build(), settings_for(technique, 16, 256));
+    ASSERT_TRUE(first && second);
+    const std::vector<float> a = render(*first);
+    const std::vector<float> b = render(*second);
+    EXPECT_EQ(hash_of(a), hash_of(b));
+    EXPECT_EQ(a, b);
+    char line[64];
+    std::snprintf(line, sizeof(line), "%s %016llx\n", shadow_technique_name(technique).data(),
+                  static_cast<unsigned long long>(hash_of(a)));
+    hashes += line;
+  }
+  std::printf("%s", hashes.c_str());
+  if (const char* path = std::getenv("PENUMBRA_DETERMINISM_OUT")) {
+    std::ofstream out(path, std::ios::trunc);
+    out << hashes;
+    EXPECT_TRUE(out.good()) << path;
+  }
+}
+
+}  // namespace
+}  // namespace penumbra::render

@@ -74,9 +74,7 @@ run_tests() {
   echo "== test suite (ASan + UBSan) =="
   # Synchronization validation runs in the normal build only: the layer's own
   # sync-validation state leaks at exit, which LeakSanitizer would report.
-  # Lavapipe's own JIT-held allocations are suppressed (why: tools/lsan_suppressions.txt).
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    LSAN_OPTIONS="suppressions=$root/tools/lsan_suppressions.txt:print_suppressions=0" \
     ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "unit|gpu" -E "sync_validation"
 
   # The glTF importer under libFuzzer (clang, ASan + UBSan): replay the seed

@@ -76,7 +76,7 @@ Result<std::unique_ptr<AreaShadows>> AreaShadows::create(Device& device, VkPipel
   shadows->nearest_ = make_sampler(device, VK_FILTER_NEAREST, false);
   for (uint32_t i = 0; i < frames_in_flight; ++i) {
     Slot slot;
-    slot.resolve = create_buffer(device, sizeof(shader::ResolveUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    slot.resolve = create_buffer(device, sizeof(shader::ResolveUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     name_object(device, slot.resolve.buffer, "shadow_resolve_uniforms");
     shadows->slots_.push_back(slot);
     if (!device.extensions.push_descriptor) shadows->arenas_.push_back(create_descriptor_arena(device, 16));
@@ -132,7 +132,7 @@ Status AreaShadows::create_pipelines() {
       {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
-      {3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, compute, 1},
+      {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
       {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
   }};
@@ -330,7 +330,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                              read, nearest_),
             image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, compare),
             buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->views),
-            buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms->resolve),
+            buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
             image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
                              VK_IMAGE_LAYOUT_GENERAL),
             image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_)};

@@ -8,7 +8,12 @@ layout(local_size_x = PENUMBRA_RESOLVE_GROUP_SIZE, local_size_y = PENUMBRA_RESOL
 layout(set = 0, binding = 0) uniform sampler2D camera_depth;
 layout(set = 0, binding = 1) uniform sampler2DArrayShadow shadow_maps;  // compare; linear filter = 2x2 PCF
 layout(set = 0, binding = 2, std430) readonly buffer Views { ShadowView views[]; };
-layout(set = 0, binding = 3, std140) uniform Resolve { ResolveUniforms u; };
+// A storage buffer, not a uniform buffer: lavapipe (Mesa 22.3) inlines
+// uniform-buffer values that steer control flow and recompiles the shader when
+// they change, which here meant a JIT compile every frame (RSS growing by
+// 430 KB a frame, 15.9 ms frames against 11.4 at 320x180). Storage buffers
+// are never inlined.
+layout(set = 0, binding = 3, std430) readonly buffer Resolve { ResolveUniforms u; };
 layout(set = 0, binding = 4, r32f) uniform writeonly image2D visibility;
 layout(set = 0, binding = 5) uniform sampler2DArray shadow_depths;      // raw depths (PCSS blocker search)
 

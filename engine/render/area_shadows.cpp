@@ -93,7 +93,9 @@ AreaShadows::~AreaShadows() {
   }
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkSampler s : {compare_linear_, compare_nearest_, nearest_}) vkDestroySampler(device_.device, s, nullptr);
-  for (VkPipeline p : {serial_, layered_, resolve_mvr_, resolve_pcss_}) vkDestroyPipeline(device_.device, p, nullptr);
+  for (VkPipeline p : {serial_, layered_, resolve_mvr_}) vkDestroyPipeline(device_.device, p, nullptr);
+  for (auto& [counts, p] : resolve_pcss_) vkDestroyPipeline(device_.device, p, nullptr);
+  if (resolve_pcss_shader_) vkDestroyShaderModule(device_.device, resolve_pcss_shader_, nullptr);
   for (VkPipeline p : multiview_) vkDestroyPipeline(device_.device, p, nullptr);
   if (multiview_vert_) vkDestroyShaderModule(device_.device, multiview_vert_, nullptr);
   vkDestroyPipelineLayout(device_.device, resolve_layout_, nullptr);
@@ -139,17 +141,31 @@ Status AreaShadows::create_pipelines() {
   resolve_descriptors_ = create_descriptor_layout(device_, bindings);
   resolve_layout_ = create_pipeline_layout(device_, std::span(&resolve_descriptors_.layout, 1), {});
   resolve_mvr_ = create_compute_pipeline(device_, resolve_layout_, resolve_mvr.value());
-  resolve_pcss_ = create_compute_pipeline(device_, resolve_layout_, resolve_pcss.value());
   name_object(device_, resolve_mvr_, "shadow_resolve_mvr");
-  name_object(device_, resolve_pcss_, "shadow_resolve_pcss");
-  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss})
+  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr})
     vkDestroyShaderModule(device_.device, s->value(), nullptr);
+  resolve_pcss_shader_ = resolve_pcss.value();  // specialized per sample count on first use
   if (device_.features.vulkan11.multiview) {
     auto multiview_vert = load_shader(device_, "shadow_multiview.vert");
     if (!multiview_vert) return multiview_vert.error();
     multiview_vert_ = multiview_vert.value();
   }
   return Ok{};
+}
+
+VkPipeline AreaShadows::pcss_pipeline(uint32_t blocker_samples, uint32_t filter_samples) {
+  VkPipeline& pipeline = resolve_pcss_[{blocker_samples, filter_samples}];
+  if (pipeline) return pipeline;
+  const std::array<uint32_t, 2> counts = {blocker_samples, filter_samples};
+  const std::array<VkSpecializationMapEntry, 2> entries = {{{0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}}};
+  VkSpecializationInfo specialization{};
+  specialization.mapEntryCount = static_cast<uint32_t>(entries.size());
+  specialization.pMapEntries = entries.data();
+  specialization.dataSize = sizeof(counts);
+  specialization.pData = counts.data();
+  pipeline = create_compute_pipeline(device_, resolve_layout_, resolve_pcss_shader_, &specialization);
+  name_object(device_, pipeline, "shadow_resolve_pcss");
+  return pipeline;
 }
 
 VkPipeline AreaShadows::multiview_pipeline(uint32_t views) {
@@ -308,6 +324,11 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   struct Resolve { fg::ImageHandle depth, maps, visibility; };
   const bool pcss = packet.area.technique == ShadowTechnique::Pcss;
   const bool pcf = packet.area.settings.pcf;
+  const ShadowSettings& s = packet.area.settings;
+  const VkPipeline resolve_pipeline =
+      pcss ? pcss_pipeline(std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}),
+                           std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}))
+           : resolve_mvr_;
   const Slot* uniforms = &slots_.at(slot);
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   const Resolve& resolve = graph.add_pass<Resolve>(
@@ -318,7 +339,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
         d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
                                Stage::Compute);
       },
-      [this, uniforms, arena, pcss, pcf, width, height](const Resolve& d, PassContext& ctx) {
+      [this, uniforms, arena, pcss, pcf, resolve_pipeline, width, height](const Resolve& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
         const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
@@ -334,7 +355,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
             image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
                              VK_IMAGE_LAYOUT_GENERAL),
             image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_)};
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pcss ? resolve_pcss_ : resolve_mvr_);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_pipeline);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_layout_, 0, resolve_descriptors_,
                          writes, arena);
         vkCmdDispatch(cmd, (width + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE,

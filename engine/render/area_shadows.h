@@ -14,7 +14,9 @@
 // and the graph culls every pass here (the MVR ones are added, to show what
 // was skipped) and allocates nothing for them.
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/result.h"
@@ -78,7 +80,10 @@ class AreaShadows {
   DescriptorLayout resolve_descriptors_;
   VkPipelineLayout resolve_layout_ = VK_NULL_HANDLE;
   VkPipeline resolve_mvr_ = VK_NULL_HANDLE;
-  VkPipeline resolve_pcss_ = VK_NULL_HANDLE;
+  // resolve_pcss.comp specialized for (blocker, filter) sample counts, made on first use.
+  VkPipeline pcss_pipeline(uint32_t blocker_samples, uint32_t filter_samples);
+  VkShaderModule resolve_pcss_shader_ = VK_NULL_HANDLE;
+  std::map<std::pair<uint32_t, uint32_t>, VkPipeline> resolve_pcss_;
   VkSampler compare_linear_ = VK_NULL_HANDLE;   // bilinear PCF
   VkSampler compare_nearest_ = VK_NULL_HANDLE;  // one binary test
   VkSampler nearest_ = VK_NULL_HANDLE;          // raw depths

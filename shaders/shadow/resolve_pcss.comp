@@ -8,6 +8,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "resolve_common.glsl"
 
+// Sample counts as specialization constants: fixed loop bounds let the
+// compiler unroll both loops (on lavapipe the resolve takes about half the
+// time it takes with counts read from a buffer).
+layout(constant_id = 0) const uint kBlockerSamples = 16u;
+layout(constant_id = 1) const uint kFilterSamples = 16u;
+
 float view_depth(float ndc_depth, ShadowView view) {
   float n = view.range.x, f = view.range.y;
   return n * f / (f - ndc_depth * (f - n));
@@ -41,8 +47,7 @@ void main() {
 
   float search = max(light_radius * (z_r - near_plane) / (z_r * near_plane * width_per_depth), texel);
   float blockers = 0.0, blocker_depth = 0.0;
-  uint blocker_samples = uint(u.pcss.x);
-  for (uint i = 0u; i < blocker_samples; ++i) {
+  for (uint i = 0u; i < kBlockerSamples; ++i) {
     float d = texture(shadow_depths, vec3(coords.xy + u.poisson[i].xy * search, 0.0)).r;
     if (d < reference) {
       blocker_depth += view_depth(d, view);
@@ -55,9 +60,8 @@ void main() {
   }
   float z_b = blocker_depth / blockers;
   float radius = max(light_radius * (z_r - z_b) / (z_b * z_r * width_per_depth), 0.5 * texel);
-  uint filter_samples = uint(u.pcss.y);
   float lit = 0.0;
-  for (uint i = 0u; i < filter_samples; ++i)
+  for (uint i = 0u; i < kFilterSamples; ++i)
     lit += texture(shadow_maps, vec4(coords.xy + u.poisson[i].zw * radius, 0.0, reference));
-  imageStore(visibility, px, vec4(lit / float(filter_samples)));
+  imageStore(visibility, px, vec4(lit / float(kFilterSamples)));
 }

@@ -210,6 +210,11 @@ void AreaShadows::release_layer_views(Slot& slot) {
   slot.layer_views.clear();
 }
 
+const std::vector<glm::vec2>& AreaShadows::disk(Disk& cache, uint32_t count, uint64_t seed) {
+  if (cache.points.empty() || cache.count != count || cache.seed != seed) cache = {count, seed, lights::poisson_disk(count, seed)};
+  return cache.points;
+}
+
 void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uint32_t width, uint32_t height) {
   Slot& slot = slots_.at(slot_index);
   const AreaShadowPacket& area = packet.area;
@@ -234,8 +239,8 @@ void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uin
   u.pcss = glm::vec4(static_cast<float>(blockers), static_cast<float>(filters), equal_area_radius(area.shape), 0.0f);
   if (area.technique == ShadowTechnique::Pcss) {
     // Two independent disks, so blocker search and filter do not line up.
-    const std::vector<glm::vec2> blocker_disk = lights::poisson_disk(blockers, s.seed);
-    const std::vector<glm::vec2> filter_disk = lights::poisson_disk(filters, s.seed + 1);
+    const std::vector<glm::vec2>& blocker_disk = disk(blocker_disk_, blockers, s.seed);
+    const std::vector<glm::vec2>& filter_disk = disk(filter_disk_, filters, s.seed + 1);
     for (uint32_t i = 0; i < PENUMBRA_MAX_POISSON_SAMPLES; ++i) {
       const glm::vec2 b = i < blockers ? blocker_disk[i] : glm::vec2(0.0f);
       const glm::vec2 f = i < filters ? filter_disk[i] : glm::vec2(0.0f);

@@ -89,6 +89,15 @@ class AreaShadows {
   VkSampler nearest_ = VK_NULL_HANDLE;          // raw depths
   std::vector<DescriptorArena> arenas_;         // without push descriptors only
   std::vector<Slot> slots_;
+  // PCSS's Poisson disks, made again only when the count or seed changes
+  // (dart throwing is too slow to repeat every frame).
+  struct Disk {
+    uint32_t count = 0;
+    uint64_t seed = 0;
+    std::vector<glm::vec2> points;
+  };
+  const std::vector<glm::vec2>& disk(Disk& cache, uint32_t count, uint64_t seed);
+  Disk blocker_disk_, filter_disk_;
 };
 
 }  // namespace penumbra::render

@@ -36,7 +36,7 @@ void RunRecorder::frame_finished(const fg::FrameGraph& graph) {
   if (!options_.trace_path.empty()) trace_.add_frame(graph.last_timings());
 }
 
-Status RunRecorder::finish(const render::FrameLoop& loop) {
+Status RunRecorder::finish(render::FrameLoop& loop) {
   if (!options_.dump_graph_path.empty()) {
     const std::string& path = options_.dump_graph_path;
     const bool dot = path.size() >= 4 && path.compare(path.size() - 4, 4, ".dot") == 0;
@@ -48,6 +48,8 @@ Status RunRecorder::finish(const render::FrameLoop& loop) {
     if (Status written = trace_.write_file(options_.trace_path); !written) return written;
   }
   std::printf("%s", stats_.pass_table().c_str());
+  if (loop.packet().area_light && loop.packet().area.technique == render::ShadowTechnique::Vir)
+    std::printf("%s\n", render::describe(loop.point_stats()).c_str());
   return Ok{};
 }
 

@@ -23,7 +23,7 @@ class RunRecorder {
   void frame_started() { start_ = std::chrono::steady_clock::now(); }
   void frame_finished(const fg::FrameGraph& graph);
   // Writes the plan dump and the trace when asked; prints the pass table.
-  Status finish(const render::FrameLoop& loop);
+  Status finish(render::FrameLoop& loop);
   const FrameStats& stats() const { return stats_; }
 
  private:

@@ -24,6 +24,7 @@ void FrameStats::add_frame(double frame_ms, const fg::FrameTimings& timings) {
     ++it->second.clocks[fg::to_string(pass.gpu_clock)];
   }
   for (const fg::CulledPass& culled : timings.culled) ++culled_[culled.name];
+  for (const fg::CulledPass& skipped : timings.skipped) ++skipped_[skipped.name];
 }
 
 std::string FrameStats::summary_line(uint32_t validation_errors) const {
@@ -51,6 +52,7 @@ std::string FrameStats::pass_table() const {
     out += line;
   }
   for (const auto& [name, frames] : culled_) out += "culled: " + name + " (" + std::to_string(frames) + " frames)\n";
+  for (const auto& [name, frames] : skipped_) out += "skipped: " + name + " (" + std::to_string(frames) + " frames)\n";
   return out;
 }
 

@@ -27,7 +27,8 @@ class FrameStats {
   };
   std::vector<double> frame_ms_;
   std::map<std::string, PassSeries> passes_;
-  std::map<std::string, uint32_t> culled_;  // pass -> frames it was culled
+  std::map<std::string, uint32_t> culled_;   // pass -> frames it was culled
+  std::map<std::string, uint32_t> skipped_;  // pass -> frames it was skipped (cached output)
 };
 
 double percentile(std::vector<double> values, double p);

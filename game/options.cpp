@@ -15,7 +15,7 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
   app.add_option("--technique", options.technique,
                  "Area-light shadow: off, mvr, mvr_layered, mvr_multiview (V up to the device's multiview "
                  "limit) or pcss (default: the scene file's)")
-      ->check(CLI::IsMember({"off", "mvr", "mvr_layered", "mvr_multiview", "pcss"}));
+      ->check(CLI::IsMember({"off", "vir", "mvr", "mvr_layered", "mvr_multiview", "pcss"}));
   app.add_option("--views", options.views, "Light samples V for MVR (default: the scene file's)")
       ->check(CLI::Range(1u, 2048u));
   app.add_option("--res", options.resolution, "Shadow-map resolution R (default: the scene file's)")

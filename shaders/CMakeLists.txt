@@ -12,6 +12,12 @@ penumbra_shaders(penumbra_shaders SOURCES
   shadow/shadow_multiview.vert
   shadow/resolve_mvr.comp
   shadow/resolve_pcss.comp
+  shadow/resolve_vir.comp
+  points/vir_generate.comp
+  points/vir_tiles.comp
+  points/vir_cull.comp
+  points/vir_args.comp
+  points/vir_splat.comp
   test/fill.comp
   test/triangle.vert
   test/color.frag

@@ -19,6 +19,7 @@ void FrameGraph::execute(Backend& backend) {
   timings_ = FrameTimings{};
   timings_.frame_index = state_.frame;
   timings_.culled = c.culled;
+  timings_.skipped = state_.skipped;
   timings_.cpu_begin_ms = now_ms();
 
   backend.begin_frame(state_.frame);

@@ -132,7 +132,12 @@ void FrameGraph::add_dependency(std::string_view before, std::string_view after)
   state_.dependencies.emplace_back(b, a);
 }
 
+void FrameGraph::skip_pass(std::string_view name, std::string_view reason) {
+  state_.skipped.push_back(CulledPass{static_cast<uint32_t>(state_.passes.size()), std::string(name), std::string(reason)});
+}
+
 void FrameGraph::reset() {
+  state_.skipped.clear();
   state_.passes.clear();
   state_.resources.clear();
   state_.dependencies.clear();

@@ -73,6 +73,10 @@ class FrameGraph {
   void present(ImageHandle image);
   void read_back(ImageHandle image);
   void read_back(BufferHandle buffer);
+  // Records that a system chose not to add pass `name` this frame (its
+  // output from an earlier frame still holds, e.g. cached points), so the
+  // plan and the timings show it skipped, beside the culled ones.
+  void skip_pass(std::string_view name, std::string_view reason);
   // Order `before` ahead of `after` (both must exist). Ordering only: it
   // keeps nothing alive.
   void add_dependency(std::string_view before, std::string_view after);

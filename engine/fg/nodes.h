@@ -67,6 +67,7 @@ struct GraphState {
   std::vector<std::unique_ptr<PassNode>> passes;  // declaration order
   std::vector<ResourceNode> resources;            // by ResourceId
   std::vector<std::pair<uint32_t, uint32_t>> dependencies;  // explicit (before, after)
+  std::vector<CulledPass> skipped;  // skip_pass(), declaration order
   uint64_t frame = 0;
   bool compiled = false;
   CompiledGraph result;

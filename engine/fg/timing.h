@@ -31,6 +31,7 @@ struct FrameTimings {
   double cpu_begin_ms = 0.0;  // steady_clock at the start of execute(), in ms
   std::vector<PassTiming> passes;  // execution order
   std::vector<CulledPass> culled;
+  std::vector<CulledPass> skipped;  // FrameGraph::skip_pass
 };
 
 }  // namespace penumbra::fg

@@ -73,6 +73,9 @@ std::string TraceWriter::json() const {
                                 frame_arg + ",\"clock\":" + json_string(to_string(p.gpu_clock))));
       gpu_us += p.gpu_ms * 1000.0;
     }
+    for (const CulledPass& c : frame.skipped)
+      events.push_back("{\"name\":" + json_string("skipped: " + c.name) +
+                       ",\"cat\":\"skipped\",\"ph\":\"i\",\"s\":\"t\",\"pid\":1,\"tid\":1,\"ts\":" + number(base_us) + "}");
     for (const CulledPass& c : frame.culled) {
       events.push_back("{\"name\":" + json_string("culled: " + c.name) +
                        ",\"cat\":\"culled\",\"ph\":\"i\",\"s\":\"t\",\"pid\":1,\"tid\":1,\"ts\":" + number(base_us) +

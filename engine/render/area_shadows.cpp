@@ -71,6 +71,9 @@ Result<std::unique_ptr<AreaShadows>> AreaShadows::create(Device& device, VkPipel
                                                          uint32_t frames_in_flight) {
   std::unique_ptr<AreaShadows> shadows(new AreaShadows(device, draw_layout, draw_descriptors));
   if (Status status = shadows->create_pipelines(); !status) return status.error();
+  auto vir = VirPoints::create(device, frames_in_flight);
+  if (!vir) return vir.error();
+  shadows->vir_ = std::move(vir.value());
   shadows->compare_linear_ = make_sampler(device, VK_FILTER_LINEAR, true);
   shadows->compare_nearest_ = make_sampler(device, VK_FILTER_NEAREST, true);
   shadows->nearest_ = make_sampler(device, VK_FILTER_NEAREST, false);
@@ -89,11 +92,13 @@ AreaShadows::~AreaShadows() {
   for (Slot& slot : slots_) {
     release_layer_views(slot);
     if (slot.views.buffer) destroy_buffer(device_, slot.views);
+    if (slot.maps_readback.buffer) destroy_buffer(device_, slot.maps_readback);
     destroy_buffer(device_, slot.resolve);
   }
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkSampler s : {compare_linear_, compare_nearest_, nearest_}) vkDestroySampler(device_.device, s, nullptr);
-  for (VkPipeline p : {serial_, layered_, resolve_mvr_}) vkDestroyPipeline(device_.device, p, nullptr);
+  vir_.reset();
+  for (VkPipeline p : {serial_, layered_, resolve_mvr_, resolve_vir_}) vkDestroyPipeline(device_.device, p, nullptr);
   for (auto& [counts, p] : resolve_pcss_) vkDestroyPipeline(device_.device, p, nullptr);
   if (resolve_pcss_shader_) vkDestroyShaderModule(device_.device, resolve_pcss_shader_, nullptr);
   for (VkPipeline p : multiview_) vkDestroyPipeline(device_.device, p, nullptr);
@@ -108,7 +113,8 @@ Status AreaShadows::create_pipelines() {
   auto layered_geom = load_shader(device_, "shadow_layered.geom");
   auto resolve_mvr = load_shader(device_, "resolve_mvr.comp");
   auto resolve_pcss = load_shader(device_, "resolve_pcss.comp");
-  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss})
+  auto resolve_vir = load_shader(device_, "resolve_vir.comp");
+  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss, &resolve_vir})
     if (!s->ok()) return s->error();
 
   GraphicsPipelineInfo serial;
@@ -142,7 +148,9 @@ Status AreaShadows::create_pipelines() {
   resolve_layout_ = create_pipeline_layout(device_, std::span(&resolve_descriptors_.layout, 1), {});
   resolve_mvr_ = create_compute_pipeline(device_, resolve_layout_, resolve_mvr.value());
   name_object(device_, resolve_mvr_, "shadow_resolve_mvr");
-  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr})
+  resolve_vir_ = create_compute_pipeline(device_, resolve_layout_, resolve_vir.value());
+  name_object(device_, resolve_vir_, "shadow_resolve_vir");
+  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_vir})
     vkDestroyShaderModule(device_.device, s->value(), nullptr);
   resolve_pcss_shader_ = resolve_pcss.value();  // specialized per sample count on first use
   if (device_.features.vulkan11.multiview) {
@@ -196,11 +204,15 @@ Status AreaShadows::check_settings(const ShadowSettings& settings) const {
       return Error{"shadow technique mvr_multiview: " + std::to_string(views) + " views, but this device renders at most " +
                    std::to_string(device_.limits.maxMultiviewViewCount) + " in one multiview pass (use mvr or mvr_layered)"};
   }
+  const bool vir = settings.technique == ShadowTechnique::Vir;
+  if (vir)
+    if (Status fits = vir_->check_settings(settings); !fits) return fits;
   ImageCreateInfo info;
-  info.format = kShadowFormat;
+  info.format = vir ? VK_FORMAT_R32_UINT : kShadowFormat;
   info.extent = {settings.resolution, settings.resolution};
   info.layers = views;
-  info.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  info.usage = vir ? VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT
+                   : VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
   info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
   return check_image_limits(device_, info);
 }
@@ -233,7 +245,10 @@ void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uin
   u.camera_position = packet.uniforms.camera_position;
   u.counts = glm::vec4(static_cast<float>(area.views.size()), static_cast<float>(s.resolution),
                        static_cast<float>(width), static_cast<float>(height));
-  u.bias = glm::vec4(s.normal_offset_texels, s.depth_bias, s.pcf ? 1.0f : 0.0f, 0.0f);
+  // Splatted depth has no rasterizer bias; VIR has its own pair.
+  const bool vir = area.technique == ShadowTechnique::Vir;
+  u.bias = glm::vec4(vir ? s.vir.normal_offset_texels : s.normal_offset_texels, vir ? s.vir.depth_bias : s.depth_bias,
+                     s.pcf ? 1.0f : 0.0f, 0.0f);
   const uint32_t blockers = std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
   const uint32_t filters = std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
   u.pcss = glm::vec4(static_cast<float>(blockers), static_cast<float>(filters), equal_area_radius(area.shape), 0.0f);
@@ -313,7 +328,8 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
 
 fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
                                         fg::ImageHandle depth, const SceneInputs& scene, uint32_t width,
-                                        uint32_t height, const DrawScene& draw) {
+                                        uint32_t height, const DrawScene& draw,
+                                        std::span<const TriangleDraw> triangles, bool readback_maps) {
   PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_passes: no light-sample views");
   PENUMBRA_ASSERT(packet.area.technique != ShadowTechnique::MvrLayered || layered_ != VK_NULL_HANDLE,
                   "AreaShadows::add_passes: mvr_layered without geometry shaders (check_settings says so)");
@@ -324,7 +340,12 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   release_layer_views(slots_.at(slot));
   write_slot(slot, packet, width, height);
-  const fg::ImageHandle maps = add_shadow_map_pass(graph, packet, slot, scene, draw);
+  const bool vir = packet.area.technique == ShadowTechnique::Vir;
+  const fg::ImageHandle maps = vir ? vir_->add_passes(graph, packet, slot, scene, triangles, slots_.at(slot).views)
+                                   : add_shadow_map_pass(graph, packet, slot, scene, draw);
+
+  slots_.at(slot).maps_read = readback_maps;
+  if (readback_maps) add_maps_readback(graph, slot, maps, vir);
 
   struct Resolve { fg::ImageHandle depth, maps, visibility; };
   const bool pcss = packet.area.technique == ShadowTechnique::Pcss;
@@ -333,7 +354,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   const VkPipeline resolve_pipeline =
       pcss ? pcss_pipeline(std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}),
                            std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}))
-           : resolve_mvr_;
+           : vir ? resolve_vir_ : resolve_mvr_;
   const Slot* uniforms = &slots_.at(slot);
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   const Resolve& resolve = graph.add_pass<Resolve>(
@@ -344,13 +365,13 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
         d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
                                Stage::Compute);
       },
-      [this, uniforms, arena, pcss, pcf, resolve_pipeline, width, height](const Resolve& d, PassContext& ctx) {
+      [this, uniforms, arena, pcss, pcf, vir, resolve_pipeline, width, height](const Resolve& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
         const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
         // PCSS filters with its own disk, so each tap is one binary test; MVR's
         // PCF is the hardware's bilinear comparison.
-        const VkSampler compare = (pcf && !pcss) ? compare_linear_ : compare_nearest_;
+        const VkSampler compare = vir ? nearest_ : (pcf && !pcss) ? compare_linear_ : compare_nearest_;
         const std::array<DescriptorWrite, 6> writes = {
             image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
                              read, nearest_),
@@ -367,6 +388,47 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                       (height + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE, 1);
       });
   return resolve.visibility;
+}
+
+void AreaShadows::add_maps_readback(fg::FrameGraph& graph, uint32_t slot, fg::ImageHandle maps, bool splatted) {
+  const fg::ImageDesc desc = graph.desc(maps);
+  const VkDeviceSize bytes = VkDeviceSize{desc.width} * desc.height * desc.layers * sizeof(float);
+  Buffer& host = slots_.at(slot).maps_readback;
+  if (!host.buffer || host.size < bytes) {
+    if (host.buffer) destroy_buffer(device_, host);
+    host = create_buffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    name_object(device_, host.buffer, "shadow_maps_readback");
+  }
+  maps_readback_desc_ = desc;
+  fg::BufferHandle target = graph.import_buffer("shadow_maps_host", {bytes}, fg_vulkan::physical_handle(host),
+                                                fg::ResourceState::undefined());
+  struct Copy { fg::ImageHandle maps; fg::BufferHandle host; };
+  const Copy& copy = graph.add_pass<Copy>(
+      "shadow_maps_readback",
+      [&](PassBuilder& b, Copy& d) {
+        d.maps = b.read(maps, Use::TransferSrc);
+        d.host = b.write(target, Use::TransferDst);
+      },
+      [desc, splatted](const Copy& d, PassContext& ctx) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {splatted ? VkImageAspectFlags{VK_IMAGE_ASPECT_COLOR_BIT}
+                                            : VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT},
+                                   0, 0, desc.layers};
+        region.imageExtent = {desc.width, desc.height, 1};
+        vkCmdCopyImageToBuffer(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.maps).handle).image,
+                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer_of(ctx.buffer(d.host).handle).buffer, 1,
+                               &region);
+      });
+  graph.read_back(copy.host);
+}
+
+std::vector<float> AreaShadows::read_maps(uint32_t slot) const {
+  const Slot& s = slots_.at(slot);
+  if (!s.maps_read || !s.maps_readback.buffer) return {};
+  const size_t count = size_t{maps_readback_desc_.width} * maps_readback_desc_.height * maps_readback_desc_.layers;
+  std::vector<float> depths(count);
+  std::memcpy(depths.data(), s.maps_readback.mapped, count * sizeof(float));  // float bits either way
+  return depths;
 }
 
 }  // namespace penumbra::render

@@ -27,6 +27,7 @@
 #include "gpu/image.h"
 #include "render/components.h"
 #include "render/scene_inputs.h"
+#include "render/vir_points.h"
 
 namespace penumbra::render {
 
@@ -46,8 +47,17 @@ class AreaShadows {
 
   // Adds the technique's shadow-map pass and the resolve (MVR's for Off);
   // returns the visibility image.
+  // `triangles` are the draws as VIR's point generation reads them.
   fg::ImageHandle add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, fg::ImageHandle depth,
-                             const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw);
+                             const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw,
+                             std::span<const TriangleDraw> triangles, bool readback_maps = false);
+  // The maps of the last frame in `slot` that read them back, once it has
+  // finished: V x R x R depths, layer-major, row 0 first. Empty texels are
+  // 1.0 for rasterized maps and +inf for splatted ones (VIR).
+  std::vector<float> read_maps(uint32_t slot) const;
+  // After compile (persistent point buffers keep their state for next frame).
+  void end_frame(const fg::FrameGraph& graph) { vir_->end_frame(graph); }
+  VirPoints& vir() { return *vir_; }
 
   // The views buffer of `slot` (the raster pipelines bind it at binding 2).
   const Buffer& views_buffer(uint32_t slot) const { return slots_.at(slot).views; }
@@ -57,6 +67,8 @@ class AreaShadows {
     Buffer views;    // host-visible
     Buffer resolve;  // host-visible
     std::vector<VkImageView> layer_views;  // of this frame's shadow maps, destroyed when the slot comes round again
+    Buffer maps_readback;                  // host visible, when asked for
+    bool maps_read = false;
   };
 
   AreaShadows(Device& device, VkPipelineLayout draw_layout, const DescriptorLayout& draw_descriptors)
@@ -64,6 +76,8 @@ class AreaShadows {
   Status create_pipelines();
   void release_layer_views(Slot& slot);
   void write_slot(uint32_t slot, const FramePacket& packet, uint32_t width, uint32_t height);
+  void add_maps_readback(fg::FrameGraph& graph, uint32_t slot, fg::ImageHandle maps, bool splatted);
+  fg::ImageDesc maps_readback_desc_;
   fg::ImageHandle add_shadow_map_pass(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
                                       const SceneInputs& scene, const DrawScene& draw);
 
@@ -80,6 +94,8 @@ class AreaShadows {
   DescriptorLayout resolve_descriptors_;
   VkPipelineLayout resolve_layout_ = VK_NULL_HANDLE;
   VkPipeline resolve_mvr_ = VK_NULL_HANDLE;
+  VkPipeline resolve_vir_ = VK_NULL_HANDLE;  // reads r32ui splatted maps
+  std::unique_ptr<VirPoints> vir_;
   // resolve_pcss.comp specialized for (blocker, filter) sample counts, made on first use.
   VkPipeline pcss_pipeline(uint32_t blocker_samples, uint32_t filter_samples);
   VkShaderModule resolve_pcss_shader_ = VK_NULL_HANDLE;

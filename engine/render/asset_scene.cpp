@@ -234,7 +234,8 @@ Result<ShadowTechnique> parse_shadow_technique(std::string_view name) {
   if (name == "mvr_layered") return ShadowTechnique::MvrLayered;
   if (name == "mvr_multiview") return ShadowTechnique::MvrMultiview;
   if (name == "pcss") return ShadowTechnique::Pcss;
-  return Error{"unknown shadow technique \"" + std::string(name) + "\" (off, mvr, mvr_layered, mvr_multiview, pcss)"};
+  if (name == "vir") return ShadowTechnique::Vir;
+  return Error{"unknown shadow technique \"" + std::string(name) + "\" (off, vir, mvr, mvr_layered, mvr_multiview, pcss)"};
 }
 
 std::string_view shadow_technique_name(ShadowTechnique technique) {
@@ -244,6 +245,7 @@ std::string_view shadow_technique_name(ShadowTechnique technique) {
     case ShadowTechnique::MvrLayered: return "mvr_layered";
     case ShadowTechnique::MvrMultiview: return "mvr_multiview";
     case ShadowTechnique::Pcss: return "pcss";
+    case ShadowTechnique::Vir: return "vir";
   }
   return "?";
 }

@@ -64,6 +64,39 @@ enum class ShadowTechnique : uint8_t {
   MvrLayered,  // the same V maps from one pass: a geometry shader routes each instance to its layer
   MvrMultiview,  // the same V maps from one multiview render pass (V <= maxMultiviewViewCount)
   Pcss,        // one map from the light's centre, blocker search and variable-radius PCF
+  Vir,         // V maps splatted from one VIR point set (docs/ARCHITECTURE.md, "VIR points")
+};
+
+// How VIR makes its points and splats them.
+enum class PointGenerator : uint8_t {
+  Compute,  // vir_generate.comp: each triangle sampled in its plane by one invocation (tiles for big ones)
+  Raster,   // the dissertation's: geometry shader, rasterizer (emulated conservative), fragments append
+};
+enum class SplatMethod : uint8_t {
+  Parallel,        // method 9: one traversal of the points, every view
+  Serial,          // one view per traversal
+  Partial,         // K views per traversal
+  GeometryShader,  // method 10: a geometry shader copies each point to up to 32 views, fragments write
+};
+
+struct VirSettings {
+  PointGenerator generator = PointGenerator::Compute;
+  SplatMethod splat = SplatMethod::Parallel;
+  uint32_t views_per_traversal = 8;  // K of SplatMethod::Partial
+  // Serial and partial: splat into a K-layer scratch image and copy it into
+  // the V-layer array after each traversal (the accumulation-buffer methods).
+  bool accumulate = false;
+  uint32_t levels = 3;      // LoD levels made in one traversal: R, R/2, R/4 ...
+  uint32_t lod = 0;         // the level the views splat (0 matches R)
+  float density = 1.5f;     // samples per texel along the finest direction
+  bool centre_rate = false; // rate from the light's centre only; the splat's footprint covers the rest
+  bool footprint = true;    // k x k blocks where a point's spacing exceeds a texel
+  bool coherence_culling = true;
+  float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
+  uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows
+  bool grow_capacity = true;
+  float normal_offset_texels = 1.0f;   // replace the MVR biases: splatted depth has no raster bias
+  float depth_bias = 0.001f;
 };
 
 // A rectangular light: lights::AreaLightShape (emits along its local -Z).
@@ -91,6 +124,7 @@ struct ShadowSettings {
   uint32_t pcss_filter_samples = 16;
   uint64_t seed = 1;
   bool rotate_per_frame = false;
+  VirSettings vir;
 };
 
 // Written by the light-sampling system: this frame's sample positions.

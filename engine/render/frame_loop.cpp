@@ -123,7 +123,8 @@ void FrameLoop::set_size(uint32_t width, uint32_t height) {
 const FramePacket& FrameLoop::packet() const { return registry_.get<FramePacket>(scene_.frame); }
 
 Status FrameLoop::render_offscreen() {
-  FrameOutput output{options_.width, options_.height, nullptr, true, options_.readback_visibility};
+  FrameOutput output{options_.width, options_.height, nullptr, true, options_.readback_visibility,
+                     options_.readback_shadow_maps};
   return render(output, {}, {});
 }
 
@@ -148,6 +149,7 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
   backend_->set_frame_semaphores(std::move(waits), std::move(signals));
   graph_.execute(*backend_);
   if (skinning_) skinning_->end_frame(graph_);
+  renderer_->end_frame(graph_);
   last_slot_ = slot;
   ++frame_;
   return Ok{};
@@ -161,6 +163,17 @@ std::vector<uint8_t> FrameLoop::read_pixels() {
 std::vector<float> FrameLoop::read_visibility() {
   backend_->wait_all();
   return renderer_->readback_visibility(last_slot_, options_.width, options_.height);
+}
+
+std::vector<float> FrameLoop::read_shadow_maps() {
+  backend_->wait_all();
+  return renderer_->area_shadows().read_maps(last_slot_);
+}
+
+const PointStats& FrameLoop::point_stats() {
+  backend_->wait_all();
+  renderer_->area_shadows().vir().collect_stats();
+  return renderer_->area_shadows().vir().stats();
 }
 
 std::string FrameLoop::plan_text() const { return fg::plan_text(graph_); }

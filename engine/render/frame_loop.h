@@ -44,6 +44,7 @@ struct FrameLoopOptions {
   std::optional<uint32_t> shadow_views;
   std::optional<uint32_t> shadow_resolution;
   bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
+  bool readback_shadow_maps = false; // and the V shadow maps (read_shadow_maps)
 };
 
 // The entities every scene has, whatever made it.
@@ -69,6 +70,10 @@ class FrameLoop {
   // Waits for the GPU, then the last offscreen frame's area-light visibility,
   // row 0 at the top (empty without readback_visibility or without an area shadow).
   std::vector<float> read_visibility();
+  // Waits, then the last offscreen frame's shadow maps (AreaShadows::read_maps).
+  std::vector<float> read_shadow_maps();
+  // Waits, then VIR's point counts as of the last frame.
+  const PointStats& point_stats();
 
   // Off and back on (the area light's technique returns to what it was).
   void set_shadows(bool enabled);

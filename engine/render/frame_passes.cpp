@@ -155,7 +155,17 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
                                            std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances) {
       draw_meshes(cmd, layout, packet, skinned, params, instances);
     };
-    visibility = area_->add_passes(graph, packet, slot, depth_pass.depth, scene, width, height, draw);
+    std::vector<TriangleDraw> triangles;
+    if (packet.area.technique == ShadowTechnique::Vir) {
+      for (const DrawItem& item : packet.draws) {
+        if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
+        const MeshRange& mesh = meshes_.at(item.mesh);
+        triangles.push_back({mesh.first_index, mesh.index_count, mesh.vertex_offset, item.skinned_vertices, item.model,
+                             item.mesh});
+      }
+    }
+    visibility = area_->add_passes(graph, packet, slot, depth_pass.depth, scene, width, height, draw, triangles,
+                                   output.readback_shadow_maps);
   } else if (!packet.area_light) {
     const uint32_t shadow_res = packet.shadow_resolution;
     const bool draw_nothing = debug.shadow_pass_writes_nothing;

@@ -148,9 +148,14 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   const VkDeviceSize index_bytes = std::max<VkDeviceSize>(indices.size() * sizeof(uint32_t), sizeof(uint32_t));
   vertices.resize(vertex_bytes / sizeof(Vertex));
   indices.resize(index_bytes / sizeof(uint32_t));
-  vertices_ = create_buffer(device_, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  // Storage too: VIR's point generation reads the triangles in a compute shader.
+  vertices_ = create_buffer(device_, vertex_bytes,
+                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             false);
-  indices_ = create_buffer(device_, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  indices_ = create_buffer(device_, index_bytes,
+                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            false);
   upload_buffer(device_, vertices_, vertices.data(), vertex_bytes);
   upload_buffer(device_, indices_, indices.data(), index_bytes);
@@ -191,5 +196,7 @@ std::vector<uint8_t> Renderer::readback_pixels(uint32_t slot, uint32_t width, ui
 namespace penumbra::render {
 
 Status Renderer::check_shadow_settings(const ShadowSettings& settings) const { return area_->check_settings(settings); }
+
+void Renderer::end_frame(const fg::FrameGraph& graph) { area_->end_frame(graph); }
 
 }  // namespace penumbra::render

@@ -38,6 +38,7 @@ struct FrameOutput {
   const Image* swapchain_image = nullptr;  // present into it (acquired this frame)
   bool readback = false;                   // copy the colour into the slot's host buffer
   bool readback_visibility = false;        // also copy the area light's visibility image (when it has one)
+  bool readback_shadow_maps = false;       // and its V shadow maps (AreaShadows::read_maps)
 };
 
 // Test hooks: deliberately broken variants that image tests must catch.
@@ -69,6 +70,11 @@ class Renderer {
   std::vector<uint8_t> readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const;
   // The visibility image of the last frame in `slot` that read it back (empty if none).
   std::vector<float> readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const;
+
+  // After compile: state the persistent buffers carry into the next frame.
+  void end_frame(const fg::FrameGraph& graph);
+  // VIR's point sets (stats, points) and shadow passes.
+  AreaShadows& area_shadows() { return *area_; }
 
   RenderDebug debug;
 

@@ -6,7 +6,13 @@
 layout(local_size_x = PENUMBRA_RESOLVE_GROUP_SIZE, local_size_y = PENUMBRA_RESOLVE_GROUP_SIZE) in;
 
 layout(set = 0, binding = 0) uniform sampler2D camera_depth;
+#ifdef PENUMBRA_SPLATTED_MAPS
+// VIR's maps: depth as float bits in r32ui texels (no comparison sampler
+// can read them; resolve_vir.comp filters by hand).
+layout(set = 0, binding = 1) uniform usampler2DArray shadow_maps;
+#else
 layout(set = 0, binding = 1) uniform sampler2DArrayShadow shadow_maps;  // compare; linear filter = 2x2 PCF
+#endif
 layout(set = 0, binding = 2, std430) readonly buffer Views { ShadowView views[]; };
 // A storage buffer, not a uniform buffer: lavapipe (Mesa 22.3) inlines
 // uniform-buffer values that steer control flow and recompiles the shader when

@@ -14,7 +14,7 @@ PENUMBRA_STRUCT(ShadowView) {
   mat4 view_proj;
   vec4 eye;    // xyz: the sample position; w: world size of one texel per unit of view depth
   vec4 axis;   // xyz: the direction the view looks (unit); w: near plane
-  vec4 range;  // x: near, y: far, z: frustum width per unit depth (tan_max - tan_min, x), w: unused
+  vec4 range;  // x: near, y: far, z: frustum width per unit depth (tan_max - tan_min, x), w: the same along y
 };
 
 // The resolve pass's parameters (uniform buffer).

@@ -1,0 +1,667 @@
+#include "render/vir_points.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "fg_vulkan/vulkan_backend.h"
+#include "gpu/debug_label.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader.h"
+#include "gpu/vk_check.h"
+#include "lights/hash.h"
+
+namespace penumbra::render {
+namespace {
+
+using fg::PassBuilder;
+using fg::PassContext;
+using fg::Stage;
+using fg::Use;
+using fg_vulkan::buffer_of;
+using fg_vulkan::image_of;
+using fg_vulkan::physical_handle;
+using fg_vulkan::VulkanBackend;
+
+constexpr uint32_t kHashProbes = 32;
+constexpr uint32_t kMaxFootprint = 4;
+
+float as_float(uint32_t bits) { return std::bit_cast<float>(bits); }
+
+// x rounded down to a power of 2^(1/8): the rate's inputs change in 9 % steps,
+// so views refitted to moving bounds do not invalidate cached points each frame,
+// and rounding down keeps the points at least as dense as the views need.
+double quantize_down(double x) { return std::exp2(std::floor(std::log2(x) * 8.0) / 8.0); }
+
+uint64_t next_power_of_two(uint64_t x) { return std::bit_ceil(std::max<uint64_t>(x, 1)); }
+
+void compute_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src, VkAccessFlags2 src_access,
+                     VkPipelineStageFlags2 dst, VkAccessFlags2 dst_access) {
+  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = src;
+  barrier.srcAccessMask = src_access;
+  barrier.dstStageMask = dst;
+  barrier.dstAccessMask = dst_access;
+  VkDependencyInfo info{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  info.memoryBarrierCount = 1;
+  info.pMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(cmd, &info);
+}
+
+// Compute writes → the next compute dispatch and indirect arguments.
+void after_compute(VkCommandBuffer cmd) {
+  compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                      VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+}
+
+}  // namespace
+
+uint64_t PointSetStats::overflow() const {
+  uint64_t lost = 0;
+  for (uint32_t l = 0; l < levels; ++l) lost += appended[l] > capacity ? appended[l] - capacity : 0;
+  if (candidates > candidate_capacity) lost += candidates - candidate_capacity;
+  if (records > record_capacity) lost += records - record_capacity;
+  if (tiles > tile_capacity) lost += tiles - tile_capacity;
+  return lost;
+}
+
+std::string describe(const PointStats& stats) {
+  std::string out = "vir points (level " + std::to_string(stats.lod) + "):";
+  auto set = [&](const char* name, const PointSetStats& s) {
+    if (!s.exists) return;
+    out += std::string(" ") + name + " " + std::to_string(s.points(stats.lod)) + " from " + std::to_string(s.triangles) +
+           " triangles (sub/peri/supra-pixel " + std::to_string(s.sub_pixel) + "/" + std::to_string(s.peri_pixel) + "/" +
+           std::to_string(s.supra_pixel) + ", culled " + std::to_string(s.culled.at(stats.lod)) + ", overflow " +
+           std::to_string(s.overflow()) + ", made " + std::to_string(s.generations) + "x);";
+  };
+  set("static", stats.static_set);
+  set("dynamic", stats.dynamic_set);
+  char memory[64];
+  std::snprintf(memory, sizeof(memory), " %.1f MB", static_cast<double>(stats.memory_bytes) / 1e6);
+  return out + memory;
+}
+
+// One cached point set and its working buffers. Buffers are reached through
+// stable addresses (the graph imports them by pointer).
+struct VirPoints::PointSet {
+  bool dynamic = false;
+  bool valid = false;        // holds points for `key`
+  uint64_t key = 0;
+  uint64_t generations = 0;
+  glm::dvec3 origin{0.0};    // positions are relative to it
+  uint32_t levels = 0;
+  uint64_t capacity = 0, candidate_capacity = 0, record_capacity = 0, tile_capacity = 0, hash_size = 0;
+  uint64_t wanted_capacity = 0;  // raised after an overflow
+  Buffer counters, points, candidates, records, tiles, hash;
+  std::vector<Buffer> params;    // per slot, host visible
+  std::vector<Buffer> readback;  // per slot: the counters after generation
+  std::vector<bool> pending;     // per slot: readback holds counters not read yet
+  std::array<fg::ResourceState, 6> states{};  // counters, points, candidates, records, tiles, hash
+  std::array<fg::ResourceId, 6> ids{};
+  PointSetStats stats;
+  std::array<Buffer*, 6> buffers() { return {&counters, &points, &candidates, &records, &tiles, &hash}; }
+};
+
+VirPoints::VirPoints(Device& device) : device_(device) {}
+
+Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t frames_in_flight) {
+  std::unique_ptr<VirPoints> vir(new VirPoints(device));
+  vir->frames_in_flight_ = frames_in_flight;
+  if (Status status = vir->create_pipelines(); !status) return status.error();
+  for (size_t s = 0; s < vir->sets_.size(); ++s) {
+    auto set = std::make_unique<PointSet>();
+    set->dynamic = s == 1;
+    set->pending.assign(frames_in_flight, false);
+    for (uint32_t i = 0; i < frames_in_flight; ++i) {
+      set->params.push_back(create_buffer(device, sizeof(shader::VirParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true));
+      set->readback.push_back(create_buffer(device, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t),
+                                            VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
+      name_object(device, set->params.back().buffer, "vir_params");
+    }
+    set->states.fill(fg::ResourceState::undefined());
+    set->ids.fill(fg::kInvalidResource);
+    vir->sets_[s] = std::move(set);
+  }
+  if (!device.extensions.push_descriptor)
+    for (uint32_t i = 0; i < frames_in_flight; ++i) vir->arenas_.push_back(create_descriptor_arena(device, 4096));
+  return vir;
+}
+
+VirPoints::~VirPoints() {
+  vkDeviceWaitIdle(device_.device);
+  for (auto& set : sets_) {
+    for (Buffer* b : set->buffers())
+      if (b->buffer) destroy_buffer(device_, *b);
+    for (Buffer& b : set->params) destroy_buffer(device_, b);
+    for (Buffer& b : set->readback) destroy_buffer(device_, b);
+  }
+  if (scratch_.image) destroy_image(device_, scratch_);
+  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
+  for (VkPipeline p : {generate_, tiles_, cull_, args_, splat_}) vkDestroyPipeline(device_.device, p, nullptr);
+  vkDestroyPipelineLayout(device_.device, point_layout_, nullptr);
+  vkDestroyPipelineLayout(device_.device, splat_layout_, nullptr);
+  destroy_descriptor_layout(device_, point_descriptors_);
+  destroy_descriptor_layout(device_, splat_descriptors_);
+}
+
+Status VirPoints::create_pipelines() {
+  // Graphics stages too: the raster generator and the geometry-shader splat
+  // (VirGraphics) share these layouts.
+  const VkShaderStageFlags compute = kVirStages;
+  std::vector<DescriptorBinding> bindings;
+  for (uint32_t b = 0; b <= 8; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1});
+  point_descriptors_ = create_descriptor_layout(device_, bindings);
+  const VkPushConstantRange point_push{compute, 0, sizeof(shader::VirDrawPush)};
+  point_layout_ = create_pipeline_layout(device_, std::span(&point_descriptors_.layout, 1), std::span(&point_push, 1));
+  const std::array<DescriptorBinding, 4> splat_bindings = {{
+      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
+      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
+      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
+  }};
+  splat_descriptors_ = create_descriptor_layout(device_, splat_bindings);
+  const VkPushConstantRange splat_push{compute, 0, sizeof(shader::SplatPush)};
+  splat_layout_ = create_pipeline_layout(device_, std::span(&splat_descriptors_.layout, 1), std::span(&splat_push, 1));
+
+  struct Named { const char* file; VkPipeline* pipeline; VkPipelineLayout layout; };
+  for (const Named& n : {Named{"vir_generate.comp", &generate_, point_layout_}, Named{"vir_tiles.comp", &tiles_, point_layout_},
+                         Named{"vir_cull.comp", &cull_, point_layout_}, Named{"vir_args.comp", &args_, point_layout_},
+                         Named{"vir_splat.comp", &splat_, splat_layout_}}) {
+    auto shader = load_shader(device_, n.file);
+    if (!shader) return shader.error();
+    *n.pipeline = create_compute_pipeline(device_, n.layout, shader.value());
+    name_object(device_, *n.pipeline, n.file);
+    vkDestroyShaderModule(device_.device, shader.value(), nullptr);
+  }
+  return Ok{};
+}
+
+Status VirPoints::check_settings(const ShadowSettings& settings) const {
+  const VirSettings& vir = settings.vir;
+  if (vir.levels < 1 || vir.levels > PENUMBRA_MAX_POINT_LEVELS)
+    return Error{"vir: levels must be 1.." + std::to_string(PENUMBRA_MAX_POINT_LEVELS) + ", not " +
+                 std::to_string(vir.levels)};
+  if (vir.lod >= vir.levels)
+    return Error{"vir: lod " + std::to_string(vir.lod) + " does not exist (levels 0.." + std::to_string(vir.levels - 1) + ")"};
+  if (!(vir.density > 0.0f) || !(vir.density <= 16.0f)) return Error{"vir: density must be in (0, 16]"};
+  if (!(vir.cull_cell > 0.0f) || !(vir.cull_cell <= 16.0f)) return Error{"vir: cull cell must be in (0, 16] spacings"};
+  if (vir.splat == SplatMethod::Partial && vir.views_per_traversal == 0)
+    return Error{"vir: partial splat needs at least one view per traversal"};
+  if (vir.point_capacity == 0) return Error{"vir: point capacity must be positive"};
+  if (vir.generator == PointGenerator::Raster) return Error{"vir: the raster point generator is not available"};
+  if (vir.splat == SplatMethod::GeometryShader) return Error{"vir: the geometry-shader splat is not available"};
+  const VkDeviceSize point_bytes = VkDeviceSize{vir.point_capacity} * vir.levels * sizeof(glm::uvec4);
+  if (Status fits = check_buffer_limits(device_, point_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT); !fits)
+    return Error{"vir: " + std::to_string(vir.point_capacity) + " points per level: " + fits.error().message};
+  return Ok{};
+}
+
+void VirPoints::read_counters(PointSet& set, uint32_t slot) {
+  if (!set.pending.at(slot)) return;
+  set.pending[slot] = false;
+  const auto* c = static_cast<const uint32_t*>(set.readback.at(slot).mapped);
+  PointSetStats& s = set.stats;
+  s.exists = true;
+  s.generations = set.generations;
+  s.levels = set.levels;
+  s.capacity = set.capacity;
+  for (uint32_t l = 0; l < PENUMBRA_MAX_POINT_LEVELS; ++l) {
+    s.appended[l] = l < set.levels ? c[PENUMBRA_COUNTER_APPENDED + l] : 0;
+    s.culled[l] = l < set.levels ? c[PENUMBRA_COUNTER_CULLED + l] : 0;
+  }
+  s.candidates = c[PENUMBRA_COUNTER_CANDIDATES];
+  s.candidate_capacity = set.candidate_capacity;
+  s.records = c[PENUMBRA_COUNTER_RECORDS];
+  s.record_capacity = set.record_capacity;
+  s.tiles = c[PENUMBRA_COUNTER_TILES];
+  s.tile_capacity = set.tile_capacity;
+  s.triangles = c[PENUMBRA_COUNTER_TRIANGLES];
+  s.sub_pixel = c[PENUMBRA_COUNTER_SUB];
+  s.peri_pixel = c[PENUMBRA_COUNTER_PERI];
+  s.supra_pixel = c[PENUMBRA_COUNTER_SUPRA];
+  s.degenerate = c[PENUMBRA_COUNTER_DEGENERATE];
+  s.behind = c[PENUMBRA_COUNTER_BEHIND];
+  s.clamped = c[PENUMBRA_COUNTER_CLAMPED];
+  s.probe_full = c[PENUMBRA_COUNTER_PROBE_FULL];
+  // An overflow is reported (stats) and, when allowed, fixed for the next
+  // generation: the set is made again with room for what was asked.
+  uint64_t most = 0;
+  for (uint32_t l = 0; l < set.levels; ++l) most = std::max(most, s.appended[l]);
+  if (s.overflow() > 0 && set.wanted_capacity != ~0ull) {
+    set.wanted_capacity = std::max(set.wanted_capacity, next_power_of_two(most + most / 4));
+    set.valid = false;
+  }
+}
+
+void VirPoints::collect_stats() {
+  for (auto& set : sets_)
+    for (uint32_t slot = 0; slot < set->pending.size(); ++slot) read_counters(*set, slot);
+  stats_.static_set = sets_[0]->stats;
+  stats_.dynamic_set = sets_[1]->stats;
+}
+
+void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles) {
+  const uint64_t limit = device_.limits.maxStorageBufferRange / (sizeof(glm::uvec4) * vir.levels);
+  uint64_t capacity = std::max<uint64_t>(vir.point_capacity, vir.grow_capacity ? set.wanted_capacity : 0);
+  capacity = std::min(capacity, limit);
+  // Candidates: centroids of sub-pixel triangles at every level plus clamped
+  // edge samples; records and tiles: big triangles. Sized from the triangle
+  // count and the point capacity, checked by the counters.
+  const uint64_t candidate_capacity = std::min<uint64_t>(std::max<uint64_t>(triangles * vir.levels, capacity) * 2, limit * vir.levels);
+  const uint64_t record_capacity = std::max<uint64_t>(triangles / 4, 1024);
+  const uint64_t tile_capacity = std::max<uint64_t>(capacity / 64, 4096);
+  const uint64_t hash_size = std::min<uint64_t>(next_power_of_two(candidate_capacity * 2), uint64_t{1} << 26);
+  if (set.points.buffer && set.capacity == capacity && set.levels == vir.levels &&
+      set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity)
+    return;
+  vkDeviceWaitIdle(device_.device);  // rare (a new scene, settings or an overflow); earlier frames may use them
+  for (Buffer* b : set.buffers())
+    if (b->buffer) destroy_buffer(device_, *b);
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  set.counters = create_buffer(device_, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t),
+                               storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               false);
+  set.points = create_buffer(device_, capacity * vir.levels * sizeof(glm::uvec4), storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
+  set.candidates = create_buffer(device_, candidate_capacity * sizeof(glm::uvec4), storage, false);
+  set.records = create_buffer(device_, record_capacity * 4 * sizeof(glm::vec4), storage, false);
+  set.tiles = create_buffer(device_, tile_capacity * sizeof(glm::uvec2), storage, false);
+  set.hash = create_buffer(device_, hash_size * 2 * sizeof(uint32_t), storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  const char* prefix = set.dynamic ? "vir_dynamic_" : "vir_static_";
+  name_object(device_, set.points.buffer, (std::string(prefix) + "points").c_str());
+  name_object(device_, set.counters.buffer, (std::string(prefix) + "counters").c_str());
+  set.capacity = capacity;
+  set.candidate_capacity = candidate_capacity;
+  set.record_capacity = record_capacity;
+  set.tile_capacity = tile_capacity;
+  set.hash_size = hash_size;
+  set.levels = vir.levels;
+  set.states.fill(fg::ResourceState::undefined());
+  set.valid = false;
+}
+
+std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::FrameGraph& graph, PointSet& set,
+                                                                        const FramePacket& packet, uint32_t slot,
+                                                                        const SceneInputs& scene,
+                                                                        std::vector<TriangleDraw> draws, bool dynamic) {
+  const AreaShadowPacket& area = packet.area;
+  const VirSettings& vir = area.settings.vir;
+  set.origin = glm::dvec3(packet.world.camera_position);
+
+  // The rate's inputs: the finest texel of any view (per unit depth), the
+  // nearest near plane, the light's rectangle. All relative to the origin.
+  double texel = 1e30, near = 1e30;
+  for (const shader::ShadowView& v : area.views) {
+    texel = std::min(texel, static_cast<double>(std::min(v.range.z, v.range.w)) / area.settings.resolution);
+    near = std::min(near, static_cast<double>(v.range.x));
+  }
+  shader::VirParams params{};
+  const lights::AreaLightShape& shape = area.shape;
+  params.light_center = glm::vec4(glm::vec3(glm::dvec3(shape.center) - set.origin), static_cast<float>(quantize_down(near)));
+  params.light_u = glm::vec4(shape.axis_u(), 0.5f * shape.width);
+  params.light_v = glm::vec4(shape.axis_v(), 0.5f * shape.height);
+  params.light_normal = glm::vec4(shape.normal(), 0.0f);
+  params.sampling = glm::vec4(static_cast<float>(quantize_down(texel)), vir.density, static_cast<float>(vir.levels),
+                              vir.centre_rate ? 1.0f : 0.0f);
+  params.capacity = glm::vec4(static_cast<float>(set.capacity), static_cast<float>(set.candidate_capacity),
+                              static_cast<float>(set.record_capacity), static_cast<float>(set.hash_size));
+  params.culling = glm::vec4(vir.coherence_culling ? 1.0f : 0.0f, vir.cull_cell, static_cast<float>(set.tile_capacity),
+                             static_cast<float>(kHashProbes));
+  std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
+
+  std::array<fg::BufferHandle, 6> handles;
+  const char* names[6] = {"counters", "points", "candidates", "records", "tiles", "hash"};
+  const std::string prefix = dynamic ? "vir_dynamic_" : "vir_static_";
+  auto buffers = set.buffers();
+  for (size_t i = 0; i < handles.size(); ++i) {
+    handles[i] = graph.import_buffer(prefix + names[i], {buffers[i]->size}, physical_handle(*buffers[i]), set.states[i]);
+    set.ids[i] = handles[i].id;
+  }
+  struct Generation {
+    SceneInputs scene;
+    std::array<fg::BufferHandle, 6> out;
+  };
+  PointSet* s = &set;
+  const Buffer* params_buffer = &set.params.at(slot);
+  const Buffer* readback = &set.readback.at(slot);
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  const glm::dmat4 to_origin = glm::translate(glm::dmat4(1.0), -set.origin);
+  const Generation& pass = graph.add_pass<Generation>(
+      dynamic ? "vir_points_dynamic" : "vir_points_static",
+      [&](PassBuilder& b, Generation& d) {
+        d.scene = scene;
+        d.scene.vertices = b.read(scene.vertices, Use::StorageRead, Stage::Compute);
+        d.scene.indices = b.read(scene.indices, Use::StorageRead, Stage::Compute);
+        d.scene.uniforms = {};
+        for (fg::BufferHandle& h : d.scene.skinned) h = b.read(h, Use::StorageRead, Stage::Compute);
+        for (size_t i = 0; i < handles.size(); ++i) d.out[i] = b.write(handles[i], Use::StorageWrite, Stage::Compute);
+        b.side_effect();  // the points are kept for later frames, which the graph cannot see
+      },
+      [this, s, params_buffer, readback, arena, draws = std::move(draws), to_origin](const Generation& d,
+                                                                                       PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        std::vector<const Buffer*> skinned;
+        for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&buffer_of(ctx.buffer(h).handle));
+        const Buffer& vertices = buffer_of(ctx.buffer(d.scene.vertices).handle);
+        const Buffer& indices = buffer_of(ctx.buffer(d.scene.indices).handle);
+        // Clear: counters to 0, hash keys to 0 (empty) and minima to ~0.
+        vkCmdFillBuffer(cmd, s->counters.buffer, 0, VK_WHOLE_SIZE, 0);
+        vkCmdFillBuffer(cmd, s->hash.buffer, 0, s->hash_size * 4, 0);
+        vkCmdFillBuffer(cmd, s->hash.buffer, s->hash_size * 4, s->hash_size * 4, ~0u);
+        compute_barrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        std::vector<DescriptorWrite> writes = {
+            buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *params_buffer),
+            buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->counters),
+            buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->points),
+            buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->candidates),
+            buffer_descriptor(device_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->records),
+            buffer_descriptor(device_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->tiles),
+            buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->hash),
+            buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices),
+            buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices)};
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
+        VkBuffer bound = VK_NULL_HANDLE;
+        for (const TriangleDraw& draw : draws) {
+          const uint32_t triangles = draw.index_count / 3;
+          if (triangles == 0) continue;
+          const Buffer& source =
+              draw.skinned_vertices >= 0 ? *skinned.at(static_cast<size_t>(draw.skinned_vertices)) : vertices;
+          if (source.buffer != bound) {
+            bound = source.buffer;
+            writes[7] = buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, source);
+            bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
+                             arena);
+          }
+          shader::VirDrawPush push{};
+          push.model = glm::mat4(to_origin * glm::dmat4(draw.model));
+          push.range = glm::vec4(as_float(draw.first_index), as_float(draw.index_count),
+                                 as_float(static_cast<uint32_t>(draw.vertex_offset)), 0.0f);
+          vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
+          vkCmdDispatch(cmd, (triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
+        }
+        if (bound == VK_NULL_HANDLE)
+          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
+                           arena);
+        auto args = [&] {
+          after_compute(cmd);
+          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, args_);
+          vkCmdDispatch(cmd, 1, 1, 1);
+          after_compute(cmd);
+        };
+        args();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_);
+        vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_TILE_DISPATCH * sizeof(uint32_t));
+        args();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cull_);
+        for (uint32_t phase = 0; phase < 2; ++phase) {
+          vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(phase), &phase);
+          vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_DISPATCH * sizeof(uint32_t));
+          after_compute(cmd);
+        }
+        args();
+        const VkBufferCopy copy{0, 0, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t)};
+        vkCmdCopyBuffer(cmd, s->counters.buffer, readback->buffer, 1, &copy);
+        compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                        VK_ACCESS_2_HOST_READ_BIT);
+      });
+  set.pending.at(slot) = true;
+  set.valid = true;
+  ++set.generations;
+  return {pass.out[0], pass.out[1]};
+}
+
+fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                      const SceneInputs& scene, std::span<const TriangleDraw> draws,
+                                      const Buffer& views) {
+  const AreaShadowPacket& area = packet.area;
+  const ShadowSettings& settings = area.settings;
+  const VirSettings& vir = settings.vir;
+  if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
+  for (auto& set : sets_) read_counters(*set, slot);
+
+  // What the points depend on: the light, the views' finest texel and
+  // nearest plane (rounded, see quantize_down), the settings and the draws.
+  double texel = 1e30, near = 1e30;
+  for (const shader::ShadowView& v : area.views) {
+    texel = std::min(texel, static_cast<double>(std::min(v.range.z, v.range.w)) / settings.resolution);
+    near = std::min(near, static_cast<double>(v.range.x));
+  }
+  auto base_key = [&] {
+    uint64_t h = lights::hash_combine(0x5649520000000000ull, std::bit_cast<uint64_t>(quantize_down(texel)));
+    h = lights::hash_combine(h, std::bit_cast<uint64_t>(quantize_down(near)));
+    for (float f : {area.shape.center.x, area.shape.center.y, area.shape.center.z, area.shape.orientation.x,
+                    area.shape.orientation.y, area.shape.orientation.z, area.shape.orientation.w, area.shape.width,
+                    area.shape.height, vir.density, vir.cull_cell})
+      h = lights::hash_combine(h, std::bit_cast<uint32_t>(f));
+    for (uint32_t u : {vir.levels, static_cast<uint32_t>(vir.centre_rate), static_cast<uint32_t>(vir.coherence_culling),
+                       static_cast<uint32_t>(vir.generator)})
+      h = lights::hash_combine(h, u);
+    return h;
+  };
+  std::array<std::vector<TriangleDraw>, 2> split;
+  std::array<uint64_t, 2> keys = {base_key(), base_key()};
+  std::array<uint64_t, 2> triangles{};
+  for (const TriangleDraw& d : draws) {
+    const size_t s = d.skinned_vertices >= 0 ? 1 : 0;
+    split[s].push_back(d);
+    triangles[s] += d.index_count / 3;
+    keys[s] = lights::hash_combine(keys[s], d.mesh);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) keys[s] = lights::hash_combine(keys[s], std::bit_cast<uint32_t>(d.model[c][r]));
+  }
+  // Skinned vertices written this frame (the skin pass ran): new poses.
+  bool posed = false;
+  for (const fg::BufferHandle& h : scene.skinned) posed = posed || h.version > 0;
+
+  std::array<std::optional<std::pair<fg::BufferHandle, fg::BufferHandle>>, 2> generated;
+  for (size_t s = 0; s < 2; ++s) {
+    PointSet& set = *sets_[s];
+    const char* name = s == 1 ? "vir_points_dynamic" : "vir_points_static";
+    if (split[s].empty()) {
+      set.stats.exists = false;
+      continue;
+    }
+    ensure_buffers(set, vir, triangles[s]);
+    const bool stale = !set.valid || set.key != keys[s] || (s == 1 && posed);
+    if (!stale) {
+      graph.skip_pass(name, s == 1 ? "no pose, light or view change: last generation's points hold"
+                                   : "static meshes and light unchanged: cached points");
+      continue;
+    }
+    set.key = keys[s];
+    generated[s] = add_generation(graph, set, packet, slot, scene, split[s], s == 1);
+  }
+
+  // The maps: cleared to +inf (lit), then every point into every view.
+  const auto view_count = static_cast<uint32_t>(area.views.size());
+  const uint32_t resolution = settings.resolution;
+  struct Clear { fg::ImageHandle maps; };
+  const Clear& clear = graph.add_pass<Clear>(
+      "vir_clear_maps",
+      [&](PassBuilder& b, Clear& d) {
+        fg::ImageDesc desc{resolution, resolution, view_count, fg::Format::R32UI};
+        desc.array_view = true;
+        d.maps = b.write(b.create_image("splat_maps", desc), Use::TransferDst);
+      },
+      [](const Clear& d, PassContext& ctx) {
+        VkClearColorValue empty{};
+        empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
+        const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
+        vkCmdClearColorImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.maps).handle).image,
+                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &empty, 1, &all);
+      });
+
+  // Views per traversal of the points, by method.
+  uint32_t group = view_count;
+  if (vir.splat == SplatMethod::Serial) group = 1;
+  if (vir.splat == SplatMethod::Partial) group = std::min(vir.views_per_traversal, view_count);
+  const bool accumulate = vir.accumulate && group < view_count;
+  if (accumulate && (scratch_layers_ != group || scratch_resolution_ != resolution)) {
+    vkDeviceWaitIdle(device_.device);
+    if (scratch_.image) destroy_image(device_, scratch_);
+    ImageCreateInfo info;
+    info.format = VK_FORMAT_R32_UINT;
+    info.extent = {resolution, resolution};
+    info.layers = group;
+    info.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+    scratch_ = create_image(device_, info);
+    name_object(device_, scratch_.image, "vir_accumulation_scratch");
+    scratch_layers_ = group;
+    scratch_resolution_ = resolution;
+    scratch_fresh_ = true;
+  }
+
+  // The sets' counters and points: this frame's versions where generated
+  // now, else imported in the state the last frame left them.
+  struct SetRead {
+    fg::BufferHandle counters, points;
+    const PointSet* set = nullptr;
+    glm::vec3 offset{0.0f};
+  };
+  std::vector<SetRead> reads;
+  for (size_t s = 0; s < 2; ++s) {
+    PointSet& set = *sets_[s];
+    if (split[s].empty() || !set.valid) continue;
+    SetRead r;
+    r.set = &set;
+    r.offset = glm::vec3(set.origin - glm::dvec3(packet.world.camera_position));
+    if (generated[s]) {
+      r.counters = generated[s]->first;
+      r.points = generated[s]->second;
+    } else {
+      const std::string prefix = s == 1 ? "vir_dynamic_" : "vir_static_";
+      r.counters = graph.import_buffer(prefix + "counters", {set.counters.size}, physical_handle(set.counters), set.states[0]);
+      r.points = graph.import_buffer(prefix + "points", {set.points.size}, physical_handle(set.points), set.states[1]);
+      set.ids[0] = r.counters.id;
+      set.ids[1] = r.points.id;
+    }
+    reads.push_back(r);
+  }
+  struct Splat {
+    std::vector<SetRead> sets;
+    fg::ImageHandle maps;
+  };
+  const Buffer* view_buffer = &views;
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  shader::SplatPush base{};
+  base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(resolution), vir.footprint ? 1.0f : 0.0f);
+  base.offset.w = vir.density;
+  base.source = glm::vec4(static_cast<float>(vir.lod), 0.0f, 0.0f, 0.0f);
+  Image* scratch = accumulate ? &scratch_ : nullptr;
+  const bool scratch_fresh = accumulate && scratch_fresh_;
+  if (accumulate) scratch_fresh_ = false;
+  const Splat& splat = graph.add_pass<Splat>(
+      "vir_splat",
+      [&](PassBuilder& b, Splat& d) {
+        for (SetRead r : reads) {
+          b.read(r.counters, Use::IndirectBuffer, Stage::DrawIndirect);
+          r.counters = b.read(r.counters, Use::StorageRead, Stage::Compute);
+          r.points = b.read(r.points, Use::StorageRead, Stage::Compute);
+          d.sets.push_back(r);
+        }
+        d.maps = b.write(clear.maps, Use::StorageWrite, Stage::Compute);
+      },
+      [this, view_buffer, arena, base, group, view_count, scratch, scratch_fresh](const Splat& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const Image& maps = image_of(ctx.image(d.maps).handle);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
+        if (scratch_fresh) {
+          VkImageMemoryBarrier2 to_general{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+          to_general.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+          to_general.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+          to_general.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+          to_general.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+          to_general.image = scratch->image;
+          to_general.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
+          VkDependencyInfo info{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+          info.imageMemoryBarrierCount = 1;
+          info.pImageMemoryBarriers = &to_general;
+          vkCmdPipelineBarrier2(cmd, &info);
+        }
+        const VkImageView target = scratch ? scratch->view : maps.view;
+        for (uint32_t first = 0; first < view_count; first += group) {
+          const uint32_t count = std::min(group, view_count - first);
+          if (scratch) {  // the accumulation methods: a cleared scratch per traversal
+            VkClearColorValue empty{};
+            empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
+            const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
+            vkCmdClearColorImage(cmd, scratch->image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &all);
+            compute_barrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                            VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
+                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+          }
+          for (const SetRead& r : d.sets) {
+            const std::array<DescriptorWrite, 4> writes = {
+                buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
+                buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
+                buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->points),
+                image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, target, VK_IMAGE_LAYOUT_GENERAL)};
+            bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_layout_, 0, splat_descriptors_, writes,
+                             arena);
+            shader::SplatPush push = base;
+            push.offset = glm::vec4(r.offset, base.offset.w);
+            push.views.x = static_cast<float>(first);
+            push.views.y = static_cast<float>(count);
+            push.source.y = static_cast<float>(r.set->capacity);
+            push.source.z = scratch ? 0.0f : static_cast<float>(first);
+            vkCmdPushConstants(cmd, splat_layout_, kVirStages, 0, sizeof(push), &push);
+            const uint32_t level = static_cast<uint32_t>(base.source.x);
+            vkCmdDispatchIndirect(cmd, r.set->counters.buffer,
+                                  (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
+          }
+          if (scratch) {
+            compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+            VkImageCopy region{};
+            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, count};
+            region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, first, count};
+            region.extent = {scratch_resolution_, scratch_resolution_, 1};
+            vkCmdCopyImage(cmd, scratch->image, VK_IMAGE_LAYOUT_GENERAL, maps.image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+            compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                            VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+          }
+        }
+      });
+  stats_.lod = vir.lod;
+  stats_.memory_bytes = 0;
+  for (const auto& set : sets_)
+    for (Buffer* b : set->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
+  return splat.maps;
+}
+
+void VirPoints::end_frame(const fg::FrameGraph& graph) {
+  for (auto& set : sets_)
+    for (size_t i = 0; i < set->ids.size(); ++i) {
+      if (set->ids[i] == fg::kInvalidResource) continue;
+      set->states[i] = graph.end_state(set->ids[i]);
+      set->ids[i] = fg::kInvalidResource;
+    }
+}
+
+glm::dvec3 VirPoints::origin(bool dynamic_set) const { return sets_.at(dynamic_set ? 1 : 0)->origin; }
+
+std::vector<glm::uvec4> VirPoints::read_points(bool dynamic_set, uint32_t level) const {
+  const PointSet& set = *sets_.at(dynamic_set ? 1 : 0);
+  if (!set.points.buffer || level >= set.levels) return {};
+  const std::vector<uint8_t> bytes = read_buffer(device_, set.points);
+  const uint64_t count = set.stats.points(level);
+  std::vector<glm::uvec4> out(count);
+  std::memcpy(out.data(), bytes.data() + level * set.capacity * sizeof(glm::uvec4), count * sizeof(glm::uvec4));
+  return out;
+}
+
+}  // namespace penumbra::render

@@ -1,0 +1,127 @@
+#pragma once
+// VIR, View Independent Rasterization (docs/ARCHITECTURE.md, "VIR points"):
+// every triangle becomes points dense enough for all V light-sample views,
+// and all V depth buffers are splatted from them.
+//
+//   vir_points_static   static meshes + light   → static point set    (skipped while meshes and light hold still)
+//   vir_points_dynamic  skinned meshes + light  → dynamic point set   (skipped when no pose changed)
+//   vir_clear_maps                              → splat_maps (V layers, r32ui, +inf)
+//   vir_splat           point sets + V views    → splat_maps          (shadow_resolve reads them)
+//
+// Point sets live across frames (they are caches); the maps are a transient.
+// Each set holds `levels` LoD levels made in one traversal of the triangles;
+// the views splat level `lod`.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "fg/frame_graph.h"
+#include "gpu/buffer.h"
+#include "gpu/descriptors.h"
+#include "gpu/device.h"
+#include "gpu/image.h"
+#include "render/components.h"
+#include "render/scene_inputs.h"
+#include "shared/point_types.h"
+
+namespace penumbra::render {
+
+// Every stage of VIR's pipeline layouts (compute passes, the raster generator
+// and the geometry-shader splat share them); push constants name all of them.
+inline constexpr VkShaderStageFlags kVirStages = VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_VERTEX_BIT |
+                                                 VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+// One draw as point generation reads it.
+struct TriangleDraw {
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+  int32_t vertex_offset = 0;
+  int32_t skinned_vertices = -1;  // GpuSkinning mesh; -1: the static vertex buffer
+  glm::mat4 model{1.0f};          // world
+  uint32_t mesh = 0;              // for the cache key
+};
+
+// What the counters said after a set was last generated.
+struct PointSetStats {
+  bool exists = false;
+  uint64_t generations = 0;  // how often the set was made (the rest of the frames reused it)
+  uint32_t levels = 0;
+  uint64_t capacity = 0;                                        // points per level
+  std::array<uint64_t, PENUMBRA_MAX_POINT_LEVELS> appended{};   // may exceed capacity
+  std::array<uint64_t, PENUMBRA_MAX_POINT_LEVELS> culled{};     // by spatial-coherence culling
+  uint64_t candidates = 0, candidate_capacity = 0;
+  uint64_t records = 0, record_capacity = 0, tiles = 0, tile_capacity = 0;
+  uint64_t triangles = 0, sub_pixel = 0, peri_pixel = 0, supra_pixel = 0;
+  uint64_t degenerate = 0, behind = 0, clamped = 0, probe_full = 0;
+  uint64_t points(uint32_t level) const { return std::min<uint64_t>(appended.at(level), capacity); }
+  // Points, candidates, records or tiles that did not fit (reported, never written).
+  uint64_t overflow() const;
+};
+
+struct PointStats {
+  PointSetStats static_set, dynamic_set;
+  uint32_t lod = 0;
+  uint64_t splatted_points() const { return static_set.points(lod) * static_set.exists + dynamic_set.points(lod) * dynamic_set.exists; }
+  uint64_t memory_bytes = 0;  // point sets and their working buffers
+};
+
+// One line for logs: points per set at the splatted level, culled, overflow, memory.
+std::string describe(const PointStats& stats);
+
+class VirPoints {
+ public:
+  static Result<std::unique_ptr<VirPoints>> create(Device& device, uint32_t frames_in_flight);
+  ~VirPoints();
+  VirPoints(const VirPoints&) = delete;
+  VirPoints& operator=(const VirPoints&) = delete;
+
+  Status check_settings(const ShadowSettings& settings) const;
+
+  // Adds the passes above and returns the maps. `views` is the slot's
+  // ShadowView buffer (host-written before submission). The slot's previous
+  // frame has finished: its counters are read first.
+  fg::ImageHandle add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                             const SceneInputs& scene, std::span<const TriangleDraw> draws, const Buffer& views);
+
+  // After compile: the imported point buffers' end states, for next frame.
+  void end_frame(const fg::FrameGraph& graph);
+  // After the GPU is idle: the counters of every finished frame.
+  void collect_stats();
+  const PointStats& stats() const { return stats_; }
+  // The points of one level of a set (xyz relative to origin(); w packed), after the GPU is idle.
+  std::vector<glm::uvec4> read_points(bool dynamic_set, uint32_t level) const;
+  glm::dvec3 origin(bool dynamic_set) const;
+
+ private:
+  struct PointSet;
+  explicit VirPoints(Device& device);
+  Status create_pipelines();
+  void read_counters(PointSet& set, uint32_t slot);
+  void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles);
+  // Returns this frame's versions of the set's counters and points.
+  std::pair<fg::BufferHandle, fg::BufferHandle> add_generation(fg::FrameGraph& graph, PointSet& set,
+                                                               const FramePacket& packet, uint32_t slot,
+                                                               const SceneInputs& scene,
+                                                               std::vector<TriangleDraw> draws, bool dynamic);
+
+  Device& device_;
+  DescriptorLayout point_descriptors_, splat_descriptors_;
+  VkPipelineLayout point_layout_ = VK_NULL_HANDLE, splat_layout_ = VK_NULL_HANDLE;
+  VkPipeline generate_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
+  VkPipeline splat_ = VK_NULL_HANDLE;
+  std::vector<DescriptorArena> arenas_;  // without push descriptors only
+  std::array<std::unique_ptr<PointSet>, 2> sets_;  // static, dynamic
+  // Serial and partial splats with accumulation: a K-layer scratch image.
+  Image scratch_{};
+  uint32_t scratch_layers_ = 0, scratch_resolution_ = 0;
+  bool scratch_fresh_ = false;  // still in its creation layout
+  PointStats stats_;
+  uint32_t frames_in_flight_ = 1;
+};
+
+}  // namespace penumbra::render

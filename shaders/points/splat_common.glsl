@@ -1,0 +1,67 @@
+// Where a point lands in one view, shared by the compute splat and the
+// geometry-shader splat so that both write the same texels.
+
+// Unit octahedral normal of pack_normal (vir_common.glsl).
+vec3 unpack_normal(uint bits) {
+  vec2 o = vec2(float(bits & 127u), float((bits >> 7) & 127u)) / 127.0 * 2.0 - 1.0;
+  vec3 n = vec3(o, 1.0 - abs(o.x) - abs(o.y));
+  if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return normalize(n);
+}
+
+struct SplatTarget {
+  ivec2 corner;     // first texel of the block
+  int size;         // k: the block is k x k texels
+  int resolution;
+  uint depth_bits;
+};
+
+// Texels per world unit the view has at p on a surface with normal n: the
+// largest stretch of the plane-to-image map (plane_stretch in vir_common)
+// over the view's texel at unit depth.
+float texels_per_unit(vec3 p, vec3 n, ShadowView view, float depth) {
+  vec3 f = view.axis.xyz;
+  vec3 e1 = normalize(abs(f.x) < 0.9 ? cross(f, vec3(1.0, 0.0, 0.0)) : cross(f, vec3(0.0, 1.0, 0.0)));
+  vec3 e2 = cross(f, e1);
+  vec3 t = normalize(abs(n.x) < 0.9 ? cross(n, vec3(1.0, 0.0, 0.0)) : cross(n, vec3(0.0, 1.0, 0.0)));
+  vec3 b = cross(n, t);
+  vec3 d = p - view.eye.xyz;
+  vec2 q = vec2(dot(d, e1), dot(d, e2)) / depth;
+  vec2 m1 = vec2(dot(t, e1), dot(t, e2)) - q * dot(t, f);
+  vec2 m2 = vec2(dot(b, e1), dot(b, e2)) - q * dot(b, f);
+  float trace = dot(m1, m1) + dot(m2, m2);
+  float det = m1.x * m2.y - m1.y * m2.x;
+  float stretch = sqrt(0.5 * (trace + sqrt(max(trace * trace - 4.0 * det * det, 0.0))));
+  float texel = min(view.range.z, view.range.w) / push.views.z;  // world size per unit depth
+  return stretch / (depth * texel);
+}
+
+// False when p falls outside the view. The bounds test is written so that a
+// NaN anywhere fails it.
+bool splat_target(vec3 p, uint packed, ShadowView view, out SplatTarget target) {
+  target.resolution = int(push.views.z);
+  target.size = 1;
+  target.corner = ivec2(0);
+  target.depth_bits = 0u;
+  vec4 clip = view.view_proj * vec4(p, 1.0);
+  if (!(clip.w > 0.0)) return false;
+  vec3 ndc = clip.xyz / clip.w;
+  float r = push.views.z;
+  vec2 xy = (ndc.xy * 0.5 + 0.5) * r;
+  if (!(xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && ndc.z >= 0.0 && ndc.z <= 1.0)) return false;
+  target.depth_bits = floatBitsToUint(ndc.z);
+  target.corner = ivec2(xy);
+  if (push.views.w > 0.5) {
+    float spacing = unpackHalf2x16(packed & 0xFFFFu).x;
+    float depth = dot(p - view.eye.xyz, view.axis.xyz);
+    float texels = spacing * texels_per_unit(p, unpack_normal((packed >> 16) & 0x3FFFu), view, depth);
+    // Points are dense enough when their spacing is at most 1/density of a
+    // texel; a wider spacing is made up by a wider block.
+    int k = int(ceil(texels * push.offset.w - 1e-3));
+    if (k > 1) {
+      target.size = min(k, 4);
+      target.corner = ivec2(floor(xy - 0.5 * float(target.size - 1)));
+    }
+  }
+  return true;
+}

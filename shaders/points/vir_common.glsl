@@ -1,0 +1,136 @@
+// Shared by the VIR point passes (vir_generate, vir_tiles, vir_cull, vir_args):
+// the bindings of one point set, the sampling rate, the per-sample test and
+// the appends. docs/ARCHITECTURE.md, "VIR points", explains the design.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/point_types.h"
+
+layout(set = 0, binding = 0, std430) readonly buffer Params { VirParams params; };
+layout(set = 0, binding = 1, std430) buffer Counters { uint counters[]; };
+// Level-major: level l's points start at l * capacity. xyz: position bits
+// (relative to the set's origin), w: pack_point.
+layout(set = 0, binding = 2, std430) buffer Points { uvec4 points[]; };
+layout(set = 0, binding = 3, std430) buffer Candidates { uvec4 candidates[]; };
+// Four vec4 per big triangle: (p0, h0), (t, nu bits), (b, nv bits), (P1.x, P2.x, P2.y, normal bits).
+layout(set = 0, binding = 4, std430) buffer Records { vec4 records[]; };
+layout(set = 0, binding = 5, std430) buffer Tiles { uvec2 tiles[]; };
+// Spatial-coherence hash: [0, T) cell keys, [T, 2T) the smallest candidate key per cell.
+layout(set = 0, binding = 6, std430) buffer Hash { uint hash_table[]; };
+
+uint level_count() { return uint(params.sampling.z); }
+uint point_capacity() { return uint(params.capacity.x); }
+uint candidate_capacity() { return uint(params.capacity.y); }
+
+// Octahedral unit vector in 7 + 7 bits (the splat needs the normal only to
+// size a footprint, so a few degrees do not matter).
+uint pack_normal(vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  vec2 o = n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  uvec2 q = uvec2(clamp(round((o * 0.5 + 0.5) * 127.0), 0.0, 127.0));
+  return q.x | (q.y << 7);
+}
+
+// w of a point: bits 0-15 the sample spacing (half float, world units),
+// 16-29 the normal, 30-31 the level (candidates only).
+uint pack_point(float spacing, uint normal_bits, uint level) {
+  return (packHalf2x16(vec2(spacing, 0.0)) & 0xFFFFu) | (normal_bits << 16) | (level << 30);
+}
+
+void append_point(uint level, vec3 p, uint packed) {
+  uint index = atomicAdd(counters[PENUMBRA_COUNTER_APPENDED + level], 1u);
+  if (index < point_capacity()) points[level * point_capacity() + index] = uvec4(floatBitsToUint(p), packed);
+}
+
+void append_candidate(uint level, vec3 p, uint packed) {
+  uint index = atomicAdd(counters[PENUMBRA_COUNTER_CANDIDATES], 1u);
+  if (index < candidate_capacity()) candidates[index] = uvec4(floatBitsToUint(p), packed | (level << 30));
+}
+
+// Largest singular value of the map from the triangle's plane (unit basis t,
+// b) to a view's image plane at unit depth, for a point whose image-plane
+// tangent (offset over depth) is q: each in-plane direction d moves the image
+// by (d.u, d.v) - q (d.f) per unit of view depth.
+float plane_stretch(vec3 t, vec3 b, vec2 q) {
+  vec3 u = params.light_u.xyz, v = params.light_v.xyz, f = params.light_normal.xyz;
+  vec2 m1 = vec2(dot(t, u), dot(t, v)) - q * dot(t, f);
+  vec2 m2 = vec2(dot(b, u), dot(b, v)) - q * dot(b, f);
+  float trace = dot(m1, m1) + dot(m2, m2);
+  float det = m1.x * m2.y - m1.y * m2.x;
+  return sqrt(0.5 * (trace + sqrt(max(trace * trace - 4.0 * det * det, 0.0))));
+}
+
+// The worst stretch over the triangle and every view centre on the light:
+// the stretch is convex in q, and q over the triangle and the rectangle is
+// the hull of the vertex-corner pairs, so the maximum is at one of them
+// (exact). Rate mode 1 evaluates the light's centre only (3 pairs) and leaves
+// the rest to the splat's perspective footprint.
+float worst_stretch(vec3 p[3], vec3 t, vec3 b, float near) {
+  vec3 c = params.light_center.xyz;
+  float a = params.light_u.w, h = params.light_v.w;
+  bool centre_only = params.sampling.w > 0.5;
+  float worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    vec3 d = p[i] - c;
+    float z = max(dot(d, params.light_normal.xyz), near);
+    vec2 x = vec2(dot(d, params.light_u.xyz), dot(d, params.light_v.xyz));
+    if (centre_only) {
+      worst = max(worst, plane_stretch(t, b, x / z));
+      continue;
+    }
+    for (int k = 0; k < 4; ++k) {
+      vec2 corner = vec2((k & 1) != 0 ? a : -a, (k & 2) != 0 ? h : -h);
+      worst = max(worst, plane_stretch(t, b, (x - corner) / z));
+    }
+  }
+  return worst;
+}
+
+// 2D closest point of triangle (0,0), (p1x,0), p2 to s (p2.y > 0).
+vec2 closest_on_segment(vec2 s, vec2 a, vec2 b) {
+  vec2 ab = b - a;
+  float t = clamp(dot(s - a, ab) / max(dot(ab, ab), 1e-30), 0.0, 1.0);
+  return a + t * ab;
+}
+bool inside_triangle(vec2 s, float p1x, vec2 p2) {
+  // Edge functions of the counter-clockwise triangle.
+  float e0 = s.y;                                                  // edge p0 -> p1
+  float e1 = (p2.x - p1x) * (s.y) - (p2.y) * (s.x - p1x);          // p1 -> p2
+  float e2 = (0.0 - p2.x) * (s.y - p2.y) - (0.0 - p2.y) * (s.x - p2.x);  // p2 -> p0
+  return e0 >= 0.0 && e1 >= 0.0 && e2 >= 0.0;
+}
+vec2 closest_on_triangle(vec2 s, float p1x, vec2 p2) {
+  vec2 a = closest_on_segment(s, vec2(0.0), vec2(p1x, 0.0));
+  vec2 b = closest_on_segment(s, vec2(p1x, 0.0), p2);
+  vec2 c = closest_on_segment(s, p2, vec2(0.0));
+  vec2 best = a;
+  if (dot(b - s, b - s) < dot(best - s, best - s)) best = b;
+  if (dot(c - s, c - s) < dot(best - s, best - s)) best = c;
+  return best;
+}
+
+// Sample (i, j) of a triangle's level-0 grid (spacing h0, origin (umin, 0) in
+// the plane basis t, b at p0), at every level whose coarser grid holds it.
+// Conservative rasterization, emulated: a sample counts when its cell (h_l
+// wide, centred on it) overlaps the triangle, and the point is the sample
+// clamped onto the triangle. Samples inside are the triangle's own; clamped
+// ones duplicate the neighbour's edge and go to culling. Levels from
+// grid_levels on see the triangle as sub-pixel and get its centroid instead.
+void process_sample(vec3 p0, vec3 t, vec3 b, float p1x, vec2 p2, float h0, uint i, uint j, uint normal_bits,
+                    uint grid_levels) {
+  float umin = min(0.0, p2.x);
+  vec2 s = vec2(umin + float(i) * h0, float(j) * h0);
+  bool inside = inside_triangle(s, p1x, p2);
+  vec2 q = inside ? s : closest_on_triangle(s, p1x, p2);
+  vec2 gap = abs(q - s);
+  vec3 p = p0 + t * q.x + b * q.y;
+  for (uint level = 0u; level < grid_levels; ++level) {
+    uint step = 1u << level;
+    if ((i % step) != 0u || (j % step) != 0u) break;  // coarser levels hold fewer samples
+    float h = h0 * float(step);
+    if (max(gap.x, gap.y) > 0.5 * h) continue;
+    uint packed = pack_point(h, normal_bits, 0u);
+    if (inside)
+      append_point(level, p, packed);
+    else
+      append_candidate(level, p, packed);
+  }
+}

@@ -1,0 +1,84 @@
+// Layouts of VIR point generation and splatting (docs/ARCHITECTURE.md,
+// "VIR points"), shared by C++ and GLSL. Only mat4 and vec4 members in the
+// structs (shared_types.h); counters are a flat uint array indexed by the
+// PENUMBRA_COUNTER_* names below.
+#ifndef PENUMBRA_POINT_TYPES_H
+#define PENUMBRA_POINT_TYPES_H
+
+#include "shared/shared_types.h"
+
+#ifdef __cplusplus
+namespace penumbra::shader {
+#endif
+
+// Generation parameters of one point set (storage buffer, so lavapipe does
+// not recompile for changed values; see resolve_common.glsl). Positions are
+// relative to the set's origin (the camera position when it was generated).
+PENUMBRA_STRUCT(VirParams) {
+  vec4 light_center;  // xyz: the light's centre; w: the nearest view's near plane
+  vec4 light_u;       // xyz: unit axis of the rectangle's width; w: half width
+  vec4 light_v;       // xyz: unit axis of the rectangle's height; w: half height
+  vec4 light_normal;  // xyz: the direction the light shines (every view's axis); w: unused
+  // x: finest view texel per unit depth (min over views and axes), y: density
+  // (samples per texel footprint), z: LoD levels, w: rate mode (0 worst case
+  // over the rectangle, 1 the light's centre only: the splat widens footprints)
+  vec4 sampling;
+  // x: point capacity per level, y: candidate capacity, z: big-triangle
+  // record capacity, w: hash table size (a power of two)
+  vec4 capacity;
+  // x: 1 to cull coherent points, y: cell size in point spacings, z: tile
+  // capacity, w: hash probes
+  vec4 culling;
+};
+
+// Per-draw push constants of the generation pass (96 bytes).
+PENUMBRA_STRUCT(VirDrawPush) {
+  mat4 model;    // object to the set's origin-relative space
+  vec4 range;    // x: first index, y: index count (as float bits: uintBitsToFloat), z: vertex offset, w: draw id
+  vec4 unused;
+};
+
+// Push constants of the splat (64 bytes).
+PENUMBRA_STRUCT(SplatPush) {
+  vec4 offset;  // xyz: set origin minus this frame's camera (added to every point); w: unused
+  vec4 views;   // x: first view, y: view count of this traversal, z: resolution, w: 1 for perspective footprints
+  vec4 source;  // x: level, y: point capacity per level, z: first layer of the target image, w: unused
+  vec4 unused;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(VirParams) == 7 * 16, "VirParams: seven vec4");
+static_assert(sizeof(VirDrawPush) == 96, "VirDrawPush: one mat4 and two vec4");
+static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
+}  // namespace penumbra::shader
+#endif
+
+#define PENUMBRA_MAX_POINT_LEVELS 4
+// Counters (uint) of one point set, in one storage buffer:
+#define PENUMBRA_COUNTER_APPENDED 0      // [level]: points appended (may exceed capacity: overflow)
+#define PENUMBRA_COUNTER_CULLED 4        // [level]: candidates removed by spatial-coherence culling
+#define PENUMBRA_COUNTER_CANDIDATES 8    // culling candidates appended (may exceed capacity)
+#define PENUMBRA_COUNTER_RECORDS 9       // big-triangle records appended
+#define PENUMBRA_COUNTER_TILES 10        // tiles appended
+#define PENUMBRA_COUNTER_TRIANGLES 11    // triangles read
+#define PENUMBRA_COUNTER_SUB 12          // sub-pixel triangles
+#define PENUMBRA_COUNTER_PERI 13         // peri-pixel triangles
+#define PENUMBRA_COUNTER_SUPRA 14        // supra-pixel triangles
+#define PENUMBRA_COUNTER_DEGENERATE 15   // triangles without area or with non-finite vertices: no points
+#define PENUMBRA_COUNTER_PROBE_FULL 16   // candidates kept because the hash probes found no slot
+#define PENUMBRA_COUNTER_BEHIND 17       // triangles behind the light's plane: no points
+#define PENUMBRA_COUNTER_CLAMPED 18      // triangles sampled coarser than asked (more than 16384 samples a side)
+#define PENUMBRA_COUNTER_DISPATCH 20     // [3]: indirect dispatch over candidates
+#define PENUMBRA_COUNTER_TILE_DISPATCH 24  // [3]: indirect dispatch over tiles
+#define PENUMBRA_COUNTER_SPLAT_DISPATCH 28 // [level][4]: indirect dispatch over each level's points, then the count
+#define PENUMBRA_COUNTER_DRAW 44         // [level][4]: vkCmdDrawIndirect (points, 1, 0, 0) for the geometry-shader splat
+#define PENUMBRA_COUNTER_COUNT 60
+
+#define PENUMBRA_VIR_GROUP_SIZE 64
+#define PENUMBRA_SPLAT_GROUP_SIZE 64
+#define PENUMBRA_TILE_SIZE 16            // big triangles are sampled in tiles of 16 x 16 samples
+#define PENUMBRA_BIG_TRIANGLE_SAMPLES 1024  // above this many samples a triangle goes to the tile pass
+#define PENUMBRA_MAX_DISPATCH_GROUPS 65535
+#define PENUMBRA_EMPTY_DEPTH 0x7F800000u  // +inf: no point landed
+
+#endif

@@ -1,0 +1,33 @@
+#pragma once
+// The "native bound" for the GPU point splat: a multithreaded CPU atomic-min splat of points into
+// many depth buffers. The GPU compute splat's throughput is compared against this in the same run.
+
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+namespace penumbra::tools {
+
+struct NativeSplatInput {
+  std::span<const glm::vec4> points;     // xyz: position in the views' space (what view_proj multiplies); w ignored
+  std::span<const glm::mat4> view_proj;  // one per view (Vulkan clip space: x,y in [-1,1], depth z/w in [0,1])
+  uint32_t resolution = 0;               // R: each view is R x R
+};
+
+// The cleared depth value: +inf as float bits.
+inline constexpr uint32_t kNativeSplatClearDepth = 0x7F800000u;
+
+// Depths are float bits in uint32 (non-negative floats order like their bits), layer-major:
+// depth[(v * R + y) * R + x]. clear_depths fills every texel with +inf (0x7F800000).
+void clear_depths(std::span<uint32_t> depth);
+
+// One worker per thread takes a contiguous chunk of points; every point loops over all views.
+// clip = view_proj[v] * vec4(p.xyz, 1); skipped unless clip.w > 0; ndc = clip.xyz / clip.w;
+// x = (ndc.x * 0.5 + 0.5) * R, y = (ndc.y * 0.5 + 0.5) * R (y not flipped), texel (floor(x), floor(y));
+// skipped unless x, y in [0, R) and ndc.z in [0, 1] (NaN fails). Atomic min of the depth bits.
+// threads == 0 means std::thread::hardware_concurrency(). Throws std::invalid_argument when
+// depth.size() != views * R * R.
+void native_splat(const NativeSplatInput& input, std::span<uint32_t> depth, uint32_t threads);
+
+}  // namespace penumbra::tools

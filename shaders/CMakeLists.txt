@@ -18,6 +18,12 @@ penumbra_shaders(penumbra_shaders SOURCES
   points/vir_cull.comp
   points/vir_args.comp
   points/vir_splat.comp
+  points/vir_raster.vert
+  points/vir_raster.geom
+  points/vir_raster.frag
+  points/splat_gs.vert
+  points/splat_gs.geom
+  points/splat_gs.frag
   test/fill.comp
   test/triangle.vert
   test/color.frag

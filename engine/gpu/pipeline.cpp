@@ -35,8 +35,9 @@ void check_graphics_info(const Device& device, const GraphicsPipelineInfo& info)
                   "create_graphics_pipeline: view mask with " + std::to_string(views) +
                       " views reaches past maxMultiviewViewCount (" +
                       std::to_string(device.limits.maxMultiviewViewCount) + ")");
-  PENUMBRA_ASSERT(!info.color_formats.empty() || info.depth_format != VK_FORMAT_UNDEFINED,
-                  "create_graphics_pipeline: no color or depth attachment format");
+  // Without attachments only a fragment shader's storage writes have effect.
+  PENUMBRA_ASSERT(!info.color_formats.empty() || info.depth_format != VK_FORMAT_UNDEFINED || info.fragment,
+                  "create_graphics_pipeline: no color or depth attachment format and no fragment shader");
 }
 
 }  // namespace

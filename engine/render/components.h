@@ -95,6 +95,9 @@ struct VirSettings {
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
   uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows
   bool grow_capacity = true;
+  // Reuse points while geometry and light hold still; off makes them every
+  // frame (the benchmark times generation, as if everything moved).
+  bool cache_points = true;
   float normal_offset_texels = 1.0f;   // replace the MVR biases: splatted depth has no raster bias
   float depth_bias = 0.001f;
 };

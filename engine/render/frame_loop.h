@@ -80,6 +80,7 @@ class FrameLoop {
   // The area light's shadow settings (glTF scenes); error when they exceed the device.
   Status set_shadow_settings(const ShadowSettings& settings);
   void set_size(uint32_t width, uint32_t height);
+  void set_readback_shadow_maps(bool enabled) { options_.readback_shadow_maps = enabled; }
   uint32_t width() const { return options_.width; }
   uint32_t height() const { return options_.height; }
   uint64_t frames_rendered() const { return frame_; }

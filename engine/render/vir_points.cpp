@@ -16,6 +16,7 @@
 #include "gpu/shader.h"
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
+#include "render/vir_graphics.h"
 
 namespace penumbra::render {
 namespace {
@@ -56,7 +57,11 @@ void compute_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src, VkAccessFla
 
 // Compute writes → the next compute dispatch and indirect arguments.
 void after_compute(VkCommandBuffer cmd) {
-  compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+  // (The raster generator writes from the geometry and fragment stages.)
+  compute_barrier(cmd,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT |
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
                       VK_PIPELINE_STAGE_2_COPY_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
@@ -131,6 +136,12 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
     set->ids.fill(fg::kInvalidResource);
     vir->sets_[s] = std::move(set);
   }
+  vir->graphics_support_ = VirGraphics::supported(device);
+  if (vir->graphics_support_) {
+    auto graphics = VirGraphics::create(device, vir->point_layout_, vir->splat_layout_);
+    if (!graphics) return graphics.error();
+    vir->graphics_ = std::move(graphics).value();
+  }
   if (!device.extensions.push_descriptor)
     for (uint32_t i = 0; i < frames_in_flight; ++i) vir->arenas_.push_back(create_descriptor_arena(device, 4096));
   return vir;
@@ -138,6 +149,7 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
 
 VirPoints::~VirPoints() {
   vkDeviceWaitIdle(device_.device);
+  graphics_.reset();
   for (auto& set : sets_) {
     for (Buffer* b : set->buffers())
       if (b->buffer) destroy_buffer(device_, *b);
@@ -197,8 +209,10 @@ Status VirPoints::check_settings(const ShadowSettings& settings) const {
   if (vir.splat == SplatMethod::Partial && vir.views_per_traversal == 0)
     return Error{"vir: partial splat needs at least one view per traversal"};
   if (vir.point_capacity == 0) return Error{"vir: point capacity must be positive"};
-  if (vir.generator == PointGenerator::Raster) return Error{"vir: the raster point generator is not available"};
-  if (vir.splat == SplatMethod::GeometryShader) return Error{"vir: the geometry-shader splat is not available"};
+  if ((vir.generator == PointGenerator::Raster || vir.splat == SplatMethod::GeometryShader) && !graphics_)
+    return Error{std::string(vir.generator == PointGenerator::Raster ? "vir: the raster point generator"
+                                                                      : "vir: the geometry-shader splat") +
+                 " needs features this device lacks (" + graphics_support_.error().message + ")"};
   const VkDeviceSize point_bytes = VkDeviceSize{vir.point_capacity} * vir.levels * sizeof(glm::uvec4);
   if (Status fits = check_buffer_limits(device_, point_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT); !fits)
     return Error{"vir: " + std::to_string(vir.point_capacity) + " points per level: " + fits.error().message};
@@ -335,19 +349,21 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   const Buffer* readback = &set.readback.at(slot);
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   const glm::dmat4 to_origin = glm::translate(glm::dmat4(1.0), -set.origin);
+  const VirGraphics* raster = vir.generator == PointGenerator::Raster ? graphics_.get() : nullptr;
+  const Stage stages = raster ? Stage::Compute | Stage::Vertex | Stage::Geometry | Stage::Fragment : Stage::Compute;
   const Generation& pass = graph.add_pass<Generation>(
       dynamic ? "vir_points_dynamic" : "vir_points_static",
       [&](PassBuilder& b, Generation& d) {
         d.scene = scene;
-        d.scene.vertices = b.read(scene.vertices, Use::StorageRead, Stage::Compute);
-        d.scene.indices = b.read(scene.indices, Use::StorageRead, Stage::Compute);
+        d.scene.vertices = b.read(scene.vertices, Use::StorageRead, stages);
+        d.scene.indices = b.read(scene.indices, Use::StorageRead, stages);
         d.scene.uniforms = {};
-        for (fg::BufferHandle& h : d.scene.skinned) h = b.read(h, Use::StorageRead, Stage::Compute);
-        for (size_t i = 0; i < handles.size(); ++i) d.out[i] = b.write(handles[i], Use::StorageWrite, Stage::Compute);
+        for (fg::BufferHandle& h : d.scene.skinned) h = b.read(h, Use::StorageRead, stages);
+        for (size_t i = 0; i < handles.size(); ++i) d.out[i] = b.write(handles[i], Use::StorageWrite, stages);
         b.side_effect();  // the points are kept for later frames, which the graph cannot see
       },
-      [this, s, params_buffer, readback, arena, draws = std::move(draws), to_origin](const Generation& d,
-                                                                                       PassContext& ctx) {
+      [this, s, params_buffer, readback, arena, raster, draws = std::move(draws), to_origin](const Generation& d,
+                                                                                               PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         std::vector<const Buffer*> skinned;
         for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&buffer_of(ctx.buffer(h).handle));
@@ -370,7 +386,11 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
             buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->hash),
             buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices),
             buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices)};
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
+        const VkPipelineBindPoint bind_point = raster ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
+        if (raster)
+          raster->begin_generation(cmd);  // the dissertation's: geometry shader, rasterizer, fragments append
+        else
+          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
         VkBuffer bound = VK_NULL_HANDLE;
         for (const TriangleDraw& draw : draws) {
           const uint32_t triangles = draw.index_count / 3;
@@ -380,17 +400,20 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
           if (source.buffer != bound) {
             bound = source.buffer;
             writes[7] = buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, source);
-            bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
-                             arena);
+            bind_descriptors(device_, cmd, bind_point, point_layout_, 0, point_descriptors_, writes, arena);
           }
           shader::VirDrawPush push{};
           push.model = glm::mat4(to_origin * glm::dmat4(draw.model));
           push.range = glm::vec4(as_float(draw.first_index), as_float(draw.index_count),
                                  as_float(static_cast<uint32_t>(draw.vertex_offset)), 0.0f);
           vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
-          vkCmdDispatch(cmd, (triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
+          if (raster)
+            raster->draw_generation(cmd, draw.index_count);
+          else
+            vkCmdDispatch(cmd, (triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
         }
-        if (bound == VK_NULL_HANDLE)
+        if (raster) raster->end_generation(cmd);
+        if (bound == VK_NULL_HANDLE || raster)
           bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
                            arena);
         auto args = [&] {
@@ -473,7 +496,7 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
       continue;
     }
     ensure_buffers(set, vir, triangles[s]);
-    const bool stale = !set.valid || set.key != keys[s] || (s == 1 && posed);
+    const bool stale = !set.valid || set.key != keys[s] || (s == 1 && posed) || !vir.cache_points;
     if (!stale) {
       graph.skip_pass(name, s == 1 ? "no pose, light or view change: last generation's points hold"
                                    : "static meshes and light unchanged: cached points");
@@ -504,9 +527,11 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
 
   // Views per traversal of the points, by method.
   uint32_t group = view_count;
+  const bool gs = vir.splat == SplatMethod::GeometryShader;
+  if (gs) group = std::min(view_count, 32u);  // a geometry shader makes at most 32 copies per execution
   if (vir.splat == SplatMethod::Serial) group = 1;
   if (vir.splat == SplatMethod::Partial) group = std::min(vir.views_per_traversal, view_count);
-  const bool accumulate = vir.accumulate && group < view_count;
+  const bool accumulate = vir.accumulate && !gs && group < view_count;
   if (accumulate && (scratch_layers_ != group || scratch_resolution_ != resolution)) {
     vkDeviceWaitIdle(device_.device);
     if (scratch_.image) destroy_image(device_, scratch_);
@@ -556,7 +581,11 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
   const Buffer* view_buffer = &views;
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   shader::SplatPush base{};
-  base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(resolution), vir.footprint ? 1.0f : 0.0f);
+  // With the worst-case rate every point is dense enough for every view, so
+  // footprints are one texel and their per-view cost is skipped; the centre
+  // rate leaves the corners to the footprint.
+  const bool footprints = vir.footprint && vir.centre_rate;
+  base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(resolution), footprints ? 1.0f : 0.0f);
   base.offset.w = vir.density;
   base.source = glm::vec4(static_cast<float>(vir.lod), 0.0f, 0.0f, 0.0f);
   Image* scratch = accumulate ? &scratch_ : nullptr;
@@ -565,18 +594,20 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
   const Splat& splat = graph.add_pass<Splat>(
       "vir_splat",
       [&](PassBuilder& b, Splat& d) {
+        const Stage reads_in = gs ? Stage::Vertex : Stage::Compute;
         for (SetRead r : reads) {
           b.read(r.counters, Use::IndirectBuffer, Stage::DrawIndirect);
-          r.counters = b.read(r.counters, Use::StorageRead, Stage::Compute);
-          r.points = b.read(r.points, Use::StorageRead, Stage::Compute);
+          r.counters = b.read(r.counters, Use::StorageRead, reads_in);
+          r.points = b.read(r.points, Use::StorageRead, reads_in);
           d.sets.push_back(r);
         }
-        d.maps = b.write(clear.maps, Use::StorageWrite, Stage::Compute);
+        d.maps = b.write(clear.maps, Use::StorageWrite, gs ? Stage::Fragment : Stage::Compute);
       },
-      [this, view_buffer, arena, base, group, view_count, scratch, scratch_fresh](const Splat& d, PassContext& ctx) {
+      [this, view_buffer, arena, base, group, view_count, scratch, scratch_fresh, gs](const Splat& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const Image& maps = image_of(ctx.image(d.maps).handle);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
+        const VkPipelineBindPoint bind_point = gs ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
+        if (!gs) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
         if (scratch_fresh) {
           VkImageMemoryBarrier2 to_general{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
           to_general.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
@@ -609,8 +640,7 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
                 buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
                 buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->points),
                 image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, target, VK_IMAGE_LAYOUT_GENERAL)};
-            bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_layout_, 0, splat_descriptors_, writes,
-                             arena);
+            bind_descriptors(device_, cmd, bind_point, splat_layout_, 0, splat_descriptors_, writes, arena);
             shader::SplatPush push = base;
             push.offset = glm::vec4(r.offset, base.offset.w);
             push.views.x = static_cast<float>(first);
@@ -619,8 +649,11 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
             push.source.z = scratch ? 0.0f : static_cast<float>(first);
             vkCmdPushConstants(cmd, splat_layout_, kVirStages, 0, sizeof(push), &push);
             const uint32_t level = static_cast<uint32_t>(base.source.x);
-            vkCmdDispatchIndirect(cmd, r.set->counters.buffer,
-                                  (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
+            if (gs)
+              graphics_->splat(cmd, r.set->counters.buffer, level, static_cast<uint32_t>(base.views.z));
+            else
+              vkCmdDispatchIndirect(cmd, r.set->counters.buffer,
+                                    (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
           }
           if (scratch) {
             compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

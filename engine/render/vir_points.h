@@ -73,6 +73,8 @@ struct PointStats {
 // One line for logs: points per set at the splatted level, culled, overflow, memory.
 std::string describe(const PointStats& stats);
 
+class VirGraphics;
+
 class VirPoints {
  public:
   static Result<std::unique_ptr<VirPoints>> create(Device& device, uint32_t frames_in_flight);
@@ -114,6 +116,9 @@ class VirPoints {
   VkPipelineLayout point_layout_ = VK_NULL_HANDLE, splat_layout_ = VK_NULL_HANDLE;
   VkPipeline generate_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
   VkPipeline splat_ = VK_NULL_HANDLE;
+  // The graphics-pipeline generator and splat; null where the device lacks their features.
+  std::unique_ptr<VirGraphics> graphics_;
+  Status graphics_support_ = Ok{};
   std::vector<DescriptorArena> arenas_;  // without push descriptors only
   std::array<std::unique_ptr<PointSet>, 2> sets_;  // static, dynamic
   // Serial and partial splats with accumulation: a K-layer scratch image.

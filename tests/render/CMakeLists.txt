@@ -1,4 +1,4 @@
-add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp asset_scene_test.cpp area_shadow_test.cpp shadow_stress_test.cpp image_compare.cpp
+add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp asset_scene_test.cpp area_shadow_test.cpp shadow_stress_test.cpp vir_test.cpp image_compare.cpp
   ${PROJECT_SOURCE_DIR}/tests/gpu/test_pipelines.cpp)
 target_link_libraries(render_tests PRIVATE penumbra::render penumbra::scene penumbra::anim penumbra::gpu_testing
   penumbra::groundtruth penumbra::metrics
@@ -27,6 +27,17 @@ add_test(NAME shadow_stress_determinism_compare
           ${CMAKE_CURRENT_BINARY_DIR}/determinism_lp2.txt)
 set_tests_properties(shadow_stress_determinism_compare PROPERTIES LABELS gpu
   FIXTURES_REQUIRED shadow_stress_determinism)
+
+# VIR's determinism across lavapipe's thread counts, the same way.
+foreach(threads 1 2)
+  add_test(NAME vir_determinism_lp${threads} COMMAND render_tests --gtest_filter=VirTest.Determinism*)
+  set_tests_properties(vir_determinism_lp${threads} PROPERTIES LABELS gpu FIXTURES_SETUP vir_determinism
+    ENVIRONMENT "LP_NUM_THREADS=${threads};PENUMBRA_VIR_DETERMINISM_OUT=${CMAKE_CURRENT_BINARY_DIR}/vir_determinism_lp${threads}.txt")
+endforeach()
+add_test(NAME vir_determinism_compare
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/vir_determinism_lp1.txt
+          ${CMAKE_CURRENT_BINARY_DIR}/vir_determinism_lp2.txt)
+set_tests_properties(vir_determinism_compare PROPERTIES LABELS gpu FIXTURES_REQUIRED vir_determinism)
 
 # The demo executable itself: headless run under validation with every output.
 add_test(NAME demo_headless

@@ -301,7 +301,7 @@ TEST_F(ShadowStress, EmptySceneRendersAllLit) {
       .camera(glm::vec3(0.0f, 2.0f, 5.0f), glm::vec3(0.0f));
   without_camera.light(glm::vec3(0.0f, 3.0f, 0.0f), kDown, 1.0f, 1.0f);
   for (const SceneBuilder* b : {&with_camera, &without_camera}) {
-    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
       auto loop = make_loop(b->build(), settings_for(technique, 4, 64));
       ASSERT_TRUE(loop);
       const std::vector<float> v = render(*loop);
@@ -318,7 +318,7 @@ TEST_F(ShadowStress, EmptySceneRendersAllLit) {
 // hard shadow from its centre.
 TEST_F(ShadowStress, ZeroSizeLightIsAOneRayHardShadow) {
   const SceneBuilder b = box_on_ground(glm::vec3(0.0f), 1.0f, 0.0f);
-  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
     auto loop = make_loop(b.build(), settings_for(technique, 16, 512), 320, 180);
     ASSERT_TRUE(loop);
     const std::vector<float> v = render(*loop);
@@ -341,7 +341,7 @@ TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
       .box(glm::vec3(0.0f, 2.0f, 0.0f), glm::vec3(0.5f))
       .light(glm::vec3(0.0f, 2.0f, 0.0f), kDown, 0.4f, 0.4f)
       .camera(glm::vec3(0.0f, 4.0f, 6.0f), glm::vec3(0.0f));
-  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
     auto loop = make_loop(b.build(), settings_for(technique, 16, 256));
     ASSERT_TRUE(loop);
     const std::vector<float> v = render(*loop);
@@ -392,7 +392,7 @@ TEST_F(ShadowStress, ReceiversBehindOrOnTheLightPlaneStayFinite) {
   for (const auto& [name, builder] : scenes) {
     auto loop = make_loop(builder->build(), settings_for(ShadowTechnique::Mvr, 16, 256));
     ASSERT_TRUE(loop);
-    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
       ASSERT_TRUE(loop->set_shadow_settings(settings_for(technique, 16, 256)).ok());
       const std::vector<float> v = render(*loop);
       std::printf("%s, %s: %zu non-finite, %zu outside [0,1]\n", name, shadow_technique_name(technique).data(),
@@ -433,7 +433,7 @@ std::vector<size_t> contact_ring(const groundtruth::Receivers& r, const metrics:
 // 5. A box resting on the floor: its shadow reaches right up to its foot, no
 // light leaks in under the edge (the classic peter-panning of depth biases).
 TEST_F(ShadowStress, ContactShadowDoesNotLeakAtTheFootOfABox) {
-  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
     // The stage seen from close by, so that the box's shadowed foot (its -x
     // side) runs across a hundred pixels.
     SceneBuilder b;
@@ -492,7 +492,7 @@ TEST_F(ShadowStress, GrazingLightOnABareFloorHasNoAcne) {
     b.ground(20.0f).light(light, facing(-light), 2.0f, 2.0f).camera(glm::vec3(0.0f, 12.0f, 22.0f), glm::vec3(0.0f));
     auto loop = make_loop(b.build(), settings_for(ShadowTechnique::Mvr, 16, 512));
     ASSERT_TRUE(loop);
-    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+    for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
       ASSERT_TRUE(loop->set_shadow_settings(settings_for(technique, 16, 512)).ok());
       const std::vector<float> v = render(*loop);
       auto ref = make_reference(*loop);
@@ -520,7 +520,7 @@ TEST_F(ShadowStress, ThinOneSidedOccluderCastsItsShadow) {
       .quad(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.6f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 0.6f))  // x cross z = -y
       .light(glm::vec3(0.5f, 4.0f, 0.0f), kDown, 1.0f, 1.0f)
       .camera(glm::vec3(-3.0f, 4.0f, 6.0f), glm::vec3(0.0f, 0.5f, 0.0f));
-  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
     auto loop = make_loop(b.build(), settings_for(technique, 16, 512));
     ASSERT_TRUE(loop);
     const std::vector<float> v = render(*loop);
@@ -561,7 +561,7 @@ scene::Primitive degenerate_triangles() {
 // 8. Degenerate and sliver triangles change nothing: no validation error, no
 // NaN, and the image of the same scene without them.
 TEST_F(ShadowStress, DegenerateTrianglesChangeNothing) {
-  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
     auto clean = make_loop(box_on_ground().build(), settings_for(technique, 16, 512));
     auto dirty = make_loop(box_on_ground().primitive(degenerate_triangles()).build(), settings_for(technique, 16, 512));
     ASSERT_TRUE(clean && dirty);
@@ -681,7 +681,7 @@ TEST_F(ShadowStress, ViewCountAtTheDeviceLimits) {
 // under LP_NUM_THREADS=1 and =2 and compares the two files.
 TEST_F(ShadowStress, DeterminismAcrossRunsAndThreads) {
   std::string hashes;
-  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss}) {
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
     auto first = make_loop(box_on_ground().build(), settings_for(technique, 16, 256));
     auto second = make_loop(box_on_ground().build(), settings_for(technique, 16, 256));
     ASSERT_TRUE(first && second);

@@ -205,7 +205,8 @@ void fill_times(const RunResult& run, BenchRow& row) {
 double shadow_ms_median(const RunResult& run) {
   std::vector<double> per_frame(run.total_ms.size(), 0.0);
   for (const PassTimes& pass : run.passes) {
-    const bool shadow = pass.pass.rfind("mvr", 0) == 0 || pass.pass.rfind("pcss", 0) == 0 || pass.pass == "shadow_resolve";
+    const bool shadow = pass.pass.rfind("mvr", 0) == 0 || pass.pass.rfind("pcss", 0) == 0 ||
+                        pass.pass.rfind("vir", 0) == 0 || pass.pass == "shadow_resolve";
     if (!shadow) continue;
     for (size_t f = 0; f < per_frame.size() && f < pass.ms.size(); ++f) per_frame[f] += pass.ms[f];
   }
@@ -216,6 +217,11 @@ BenchRow identity_row(const BenchConfig& config) {
   BenchRow row;
   row.scene = scene_name(config.scene_path);
   row.technique = config.technique;
+  // VIR's variants get their own name, so tables and plots keep them apart.
+  if (config.technique == "vir") {
+    if (config.splat != "parallel") row.technique += "_" + config.splat;
+    if (config.vir_generator != "compute") row.technique += "_" + config.vir_generator;
+  }
   row.views = config.views;
   row.res = config.res;
   return row;
@@ -297,6 +303,7 @@ Result<Evaluation> evaluate_run(const BenchConfig& config, const RunResult& run,
     };
   }
   row.extra.emplace_back("shadow_ms_median", shadow_ms_median(run));
+  row.extra.insert(row.extra.end(), run.extra.begin(), run.extra.end());
   if (is_pcss(config.technique)) row.extra.emplace_back("pcss_samples", config.pcss_filter_samples);
   if (Status written = write_images(config, run, converged ? &*converged : nullptr, options, references_written);
       !written)

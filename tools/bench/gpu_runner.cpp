@@ -3,13 +3,18 @@
 // poses it; then the clips pause, so every timed frame draws the geometry the
 // ground truth traces and no skin pass is timed).
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <set>
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include "bench/runner.h"
 #include "core/log.h"
 #include "gpu/device.h"
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
+#include "splat_native/native_splat.h"
 
 namespace penumbra::bench {
 namespace {
@@ -30,6 +35,22 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
   if (std::isfinite(config.normal_offset_texels)) settings.normal_offset_texels = static_cast<float>(config.normal_offset_texels);
   if (std::isfinite(config.slope_bias)) settings.slope_bias = static_cast<float>(config.slope_bias);
   if (std::isfinite(config.depth_bias)) settings.depth_bias = static_cast<float>(config.depth_bias);
+  if (std::isfinite(config.normal_offset_texels)) settings.vir.normal_offset_texels = static_cast<float>(config.normal_offset_texels);
+  if (std::isfinite(config.depth_bias)) settings.vir.depth_bias = static_cast<float>(config.depth_bias);
+  render::VirSettings& vir = settings.vir;
+  vir.cache_points = false;  // time generation every frame, as if everything moved
+  std::string splat = config.splat;
+  if (splat.size() > 4 && splat.ends_with("+acc")) {
+    vir.accumulate = true;
+    splat.resize(splat.size() - 4);
+  }
+  if (splat == "serial") vir.splat = render::SplatMethod::Serial;
+  else if (splat == "gs") vir.splat = render::SplatMethod::GeometryShader;
+  else if (splat.starts_with("partial:")) {
+    vir.splat = render::SplatMethod::Partial;
+    vir.views_per_traversal = static_cast<uint32_t>(std::stoul(splat.substr(8)));
+  } else if (splat != "parallel") return Error{"penumbra-bench: unknown splat method " + config.splat};
+  if (config.vir_generator == "raster") vir.generator = render::PointGenerator::Raster;
   return settings;
 }
 
@@ -82,6 +103,8 @@ class GpuRunner : public Runner {
       result.total_ms.push_back(total);
     }
     for (const std::string& clock : clocks) result.clock += (result.clock.empty() ? "" : "+") + clock;
+    if (settings.value().technique == render::ShadowTechnique::Vir)
+      if (Status measured = measure_points(loop, config, settings.value(), result); !measured) return measured.error();
 
     const std::vector<float> visibility = loop.read_visibility();
     const std::vector<uint8_t> pixels = loop.read_pixels();
@@ -109,6 +132,82 @@ class GpuRunner : public Runner {
   }
 
  private:
+  // VIR's extra columns: point counts, holes against MVR's maps of the same
+  // frame, and (when asked) the native splat of the same points.
+  Status measure_points(render::FrameLoop& loop, const BenchConfig& config, const render::ShadowSettings& settings,
+                        RunResult& result) {
+    const render::PointStats& stats = loop.point_stats();
+    const render::PointSetStats& s = stats.static_set;
+    const render::PointSetStats& d = stats.dynamic_set;
+    auto total = [&](auto field) { return static_cast<double>((s.exists ? field(s) : 0) + (d.exists ? field(d) : 0)); };
+    result.extra.emplace_back("points", static_cast<double>(stats.splatted_points()));
+    result.extra.emplace_back("points_culled", total([&](const render::PointSetStats& p) { return p.culled.at(stats.lod); }));
+    result.extra.emplace_back("points_overflow", total([](const render::PointSetStats& p) { return p.overflow(); }));
+    result.extra.emplace_back("sub_pixel_triangles", total([](const render::PointSetStats& p) { return p.sub_pixel; }));
+    result.extra.emplace_back("vir_memory_mb", static_cast<double>(stats.memory_bytes) / 1e6);
+    if (config.holes) {
+      loop.set_readback_shadow_maps(true);
+      if (Status status = loop.render_offscreen(); !status) return status;
+      const std::vector<float> vir = loop.read_shadow_maps();
+      render::FrameLoopOptions options;
+      options.width = config.width;
+      options.height = config.height;
+      options.scene_path = config.scene_path;
+      options.shadow_settings = settings;
+      options.shadow_settings->technique = render::ShadowTechnique::Mvr;
+      options.readback_shadow_maps = true;
+      options.fixed_dt_s = config.time_s;
+      auto mvr_loop = render::FrameLoop::create(*device_, options);
+      if (!mvr_loop) return mvr_loop.error();
+      if (Status status = mvr_loop.value()->render_offscreen(); !status) return status;
+      const std::vector<float> mvr = mvr_loop.value()->read_shadow_maps();
+      if (mvr.size() != vir.size() || vir.empty()) return Error{"penumbra-bench: shadow maps of VIR and MVR differ in size"};
+      uint64_t holes = 0, covered = 0, both = 0;
+      std::vector<float> difference;
+      for (size_t i = 0; i < mvr.size(); ++i) {
+        const bool mvr_covers = mvr[i] < 1.0f, vir_covers = std::isfinite(vir[i]);
+        covered += mvr_covers;
+        holes += mvr_covers && !vir_covers;
+        if (mvr_covers && vir_covers) {
+          ++both;
+          if (difference.size() < 4'000'000) difference.push_back(std::abs(vir[i] - mvr[i]));
+        }
+      }
+      result.extra.emplace_back("holes", static_cast<double>(holes));
+      result.extra.emplace_back("hole_rate", covered ? static_cast<double>(holes) / static_cast<double>(covered) : 0.0);
+      result.extra.emplace_back("mvr_covered_texels", static_cast<double>(covered));
+      if (!difference.empty()) {
+        const size_t p99 = difference.size() * 99 / 100;
+        std::nth_element(difference.begin(), difference.begin() + static_cast<std::ptrdiff_t>(p99), difference.end());
+        result.extra.emplace_back("depth_diff_p99", difference[p99]);
+      }
+      (void)both;
+    }
+    if (config.native_splat) {
+      std::vector<glm::vec4> points;
+      const glm::dvec3 camera(loop.packet().world.camera_position);
+      for (bool dynamic : {false, true}) {
+        const glm::vec3 offset(loop.renderer().area_shadows().vir().origin(dynamic) - camera);
+        for (const glm::uvec4& p : loop.renderer().area_shadows().vir().read_points(dynamic, stats.lod))
+          points.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
+      }
+      std::vector<glm::mat4> view_proj;
+      for (const shader::ShadowView& v : loop.packet().area.views) view_proj.push_back(v.view_proj);
+      std::vector<uint32_t> depth(view_proj.size() * size_t{settings.resolution} * settings.resolution);
+      std::vector<double> ms;
+      for (int run = 0; run < 3; ++run) {
+        tools::clear_depths(depth);
+        const auto start = std::chrono::steady_clock::now();
+        tools::native_splat({points, view_proj, settings.resolution}, depth, 2);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      }
+      std::sort(ms.begin(), ms.end());
+      result.extra.emplace_back("native_splat_ms", ms[1]);
+      result.extra.emplace_back("native_points", static_cast<double>(points.size()));
+    }
+    return Ok{};
+  }
+
   std::unique_ptr<Device> device_;
 };
 

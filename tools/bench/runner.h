@@ -40,6 +40,13 @@ struct BenchConfig {
   double normal_offset_texels = std::numeric_limits<double>::quiet_NaN();
   double slope_bias = std::numeric_limits<double>::quiet_NaN();
   double depth_bias = std::numeric_limits<double>::quiet_NaN();
+  // VIR: the splat method (serial, partial:K, parallel, gs; "+acc" adds the
+  // accumulation buffer to serial and partial) and the point generator
+  // (compute, raster). Points are made again every timed frame.
+  std::string splat = "parallel";
+  std::string vir_generator = "compute";
+  bool holes = true;          // VIR: also render MVR's maps of the frame and count texels VIR leaves empty
+  bool native_splat = false;  // VIR: time a multithreaded C++ splat of the same points into the same buffers
 };
 struct PassTimes { std::string pass; std::vector<double> ms; };   // one entry per timed frame
 struct RunResult {
@@ -53,6 +60,7 @@ struct RunResult {
   std::vector<uint32_t> indices;
   uint64_t triangles = 0;
   std::string clock;                   // which clock timed the passes ("gpu-timestamp", ...)
+  std::vector<std::pair<std::string, double>> extra;  // technique-specific columns (VIR: points, holes, ...)
 };
 class Runner {
  public:

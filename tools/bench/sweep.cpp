@@ -44,6 +44,18 @@ Status check_techniques(const std::vector<std::string>& techniques) {
 
 }  // namespace
 
+bool valid_splat(std::string_view splat) {
+  if (splat.size() > 4 && splat.substr(splat.size() - 4) == "+acc") {
+    splat.remove_suffix(4);
+    if (splat != "serial" && splat.substr(0, 8) != "partial:") return false;
+  }
+  if (splat == "serial" || splat == "parallel" || splat == "gs") return true;
+  if (splat.substr(0, 8) != "partial:" || splat.size() == 8) return false;
+  for (char c : splat.substr(8))
+    if (c < '0' || c > '9') return false;
+  return std::stoul(std::string(splat.substr(8))) >= 1;
+}
+
 bool is_pcss(std::string_view technique) { return technique.substr(0, 4) == "pcss"; }
 
 std::string scene_name(const std::string& scene_path) {
@@ -110,6 +122,14 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   app.add_option("--device", options.device, "GPU name (substring) to run on");
   app.add_flag("--validate", options.validate, "enable the Vulkan validation layers");
   app.add_flag("--no-ground-truth", no_ground_truth, "time only; error columns are NaN");
+  app.add_option("--splat", options.splats,
+                 "VIR splat methods: serial, partial:K, parallel, gs; +acc after serial/partial:K adds the accumulation buffer")
+      ->delimiter(',');
+  app.add_option("--vir", options.vir_generators, "VIR point generators: compute, raster")->delimiter(',');
+  bool no_holes = false;
+  app.add_flag("--no-holes", no_holes, "VIR: skip the MVR coverage comparison (holes column NaN)");
+  app.add_flag("--native-splat", options.native_splat,
+               "VIR: also time a multithreaded C++ atomic-min splat of the same points (native_splat_ms)");
   app.add_flag("--quick", options.quick,
                "CI size: grid 160x90, views 1,8, res 256, frames 2, warmup 1, gt-strata 8 (explicit options win)");
   try {
@@ -144,6 +164,13 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   options.out_dir = out_dir;
   options.cache_dir = cache_dir.empty() ? options.out_dir / "gt-cache" : std::filesystem::path(cache_dir);
   options.ground_truth = !no_ground_truth;
+  options.holes = !no_holes;
+  for (const std::string& splat : options.splats)
+    if (!valid_splat(splat))
+      return Error{"penumbra-bench: --splat " + splat + ": expected serial, partial:K (K >= 1), parallel or gs, optionally +acc"};
+  for (const std::string& generator : options.vir_generators)
+    if (generator != "compute" && generator != "raster")
+      return Error{"penumbra-bench: --vir " + generator + ": expected compute or raster"};
   return options;
 }
 
@@ -172,13 +199,22 @@ std::vector<BenchConfig> expand_sweep(const SweepOptions& options) {
             configs.push_back(config);
           }
       } else {
+        const bool vir = technique == "vir";
+        const std::vector<std::string> splats = vir ? options.splats : std::vector<std::string>{"parallel"};
+        const std::vector<std::string> generators = vir ? options.vir_generators : std::vector<std::string>{"compute"};
         for (uint32_t views : options.views)
-          for (uint32_t res : options.res) {
-            BenchConfig config = base;
-            config.views = views;
-            config.res = res;
-            configs.push_back(config);
-          }
+          for (uint32_t res : options.res)
+            for (const std::string& generator : generators)
+              for (const std::string& splat : splats) {
+                BenchConfig config = base;
+                config.views = views;
+                config.res = res;
+                config.splat = splat;
+                config.vir_generator = generator;
+                config.holes = options.holes;
+                config.native_splat = options.native_splat;
+                configs.push_back(config);
+              }
       }
     }
   }

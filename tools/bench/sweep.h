@@ -34,6 +34,10 @@ struct SweepOptions {
   bool validate = false;
   bool ground_truth = true;             // false: --no-ground-truth, every error column NaN
   bool quick = false;
+  std::vector<std::string> splats{"parallel"};       // VIR splat methods (--splat)
+  std::vector<std::string> vir_generators{"compute"};  // VIR point generators (--vir)
+  bool holes = true;          // VIR: count holes against MVR's maps of the same frame
+  bool native_splat = false;  // VIR: time the C++ splat of the same points
   // Non-empty when --help was asked for: print it and exit 0, run nothing.
   std::string help;
 };
@@ -41,6 +45,9 @@ struct SweepOptions {
 // PCSS and its variants ("pcss", "pcss_*") render one view and take sample
 // counts; every other technique takes a view count and no sample counts.
 bool is_pcss(std::string_view technique);
+
+// serial, partial:K (K >= 1), parallel, gs; serial and partial:K may end in +acc.
+bool valid_splat(std::string_view splat);
 
 // Scene list as given, with `ladder` replaced by <ladder_dir>/scene_{10k,100k,500k,2m}.glb.
 // Error when a ladder file or a named scene does not exist.

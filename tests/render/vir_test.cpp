@@ -1,0 +1,284 @@
+// VIR (engine/render/vir_points.h) on lavapipe, under validation: its maps
+// against MVR's of the same frame (watertight, depth within tolerance), every
+// splat method and both point generators bit-identical, overflow reported and
+// recovered, degenerate and NaN triangles ignored, cached points skipped in the
+// plan, and the same bits across runs (the thread-count half is the ctest pair
+// vir_determinism_lp1/lp2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "gpu/testing/gpu_test_fixture.h"
+#include "render/asset_scene.h"
+#include "render/frame_loop.h"
+#include "scene/asset.h"
+
+namespace penumbra::render {
+namespace {
+
+constexpr uint32_t kWidth = 160, kHeight = 90;
+const std::string kScene = std::string(PENUMBRA_CONTENT_DIR) + "/scene_10k.gltf";
+
+ShadowSettings vir_settings(uint32_t views = 8, uint32_t resolution = 256) {
+  ShadowSettings s;
+  s.technique = ShadowTechnique::Vir;
+  s.views = views;
+  s.resolution = resolution;
+  return s;
+}
+
+class VirTest : public GpuTest {
+ protected:
+  std::unique_ptr<FrameLoop> make_loop(const ShadowSettings& settings, std::shared_ptr<const scene::Asset> asset = {}) {
+    FrameLoopOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    if (asset)
+      options.scene_asset = std::move(asset);
+    else
+      options.scene_path = kScene;
+    options.shadow_settings = settings;
+    options.readback_visibility = true;
+    options.readback_shadow_maps = true;
+    auto loop = FrameLoop::create(device(), options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    return loop.ok() ? std::move(loop).value() : nullptr;
+  }
+  // The maps of one frame (the first: the pose of frame 0 in every loop).
+  static std::vector<float> maps_of(FrameLoop& loop) {
+    const Status status = loop.render_offscreen();
+    EXPECT_TRUE(status.ok()) << status.error().message;
+    return loop.read_shadow_maps();
+  }
+};
+
+struct Coverage {
+  uint64_t covered = 0;  // texels MVR's maps cover
+  uint64_t holes = 0;    // of those, texels VIR leaves empty
+  uint64_t both = 0;
+  uint64_t far_off = 0;  // covered by both, depths further apart than the tolerance
+  double max_difference = 0.0;
+};
+
+Coverage compare_coverage(const std::vector<float>& mvr, const std::vector<float>& vir, float tolerance) {
+  Coverage c;
+  for (size_t i = 0; i < mvr.size(); ++i) {
+    if (!(mvr[i] < 1.0f)) continue;
+    ++c.covered;
+    if (!std::isfinite(vir[i])) {
+      ++c.holes;
+      continue;
+    }
+    ++c.both;
+    const double d = std::abs(double{vir[i]} - mvr[i]);
+    c.max_difference = std::max(c.max_difference, d);
+    c.far_off += d > tolerance;
+  }
+  return c;
+}
+
+// Watertight: every texel MVR's rasterizer covers, VIR's points cover too
+// (measured: 0 holes of 171,405 covered texels, 8 views at 256^2). Depth: where
+// both cover a texel they agree within 1e-3 (NDC) but at silhouettes, where a
+// texel counts as covered when any point lands in it (the dissertation's
+// Fig. 6.2: point coverage is fatter than rasterization's), so the near surface
+// takes texels whose centres MVR sees on the far one: measured 1.07 % of
+// texels, bound 2 %.
+TEST_F(VirTest, MapsAreWatertightAndCloseToMvrsDepth) {
+  ShadowSettings mvr_settings = vir_settings();
+  mvr_settings.technique = ShadowTechnique::Mvr;
+  auto mvr = make_loop(mvr_settings);
+  auto vir = make_loop(vir_settings());
+  ASSERT_TRUE(mvr && vir);
+  const std::vector<float> a = maps_of(*mvr), b = maps_of(*vir);
+  ASSERT_EQ(a.size(), size_t{8} * 256 * 256);
+  ASSERT_EQ(a.size(), b.size());
+  const Coverage c = compare_coverage(a, b, 1e-3f);
+  std::printf("covered %llu texels, holes %llu, %llu of %llu further apart than 1e-3 (max %.2g)\n",
+              static_cast<unsigned long long>(c.covered), static_cast<unsigned long long>(c.holes),
+              static_cast<unsigned long long>(c.far_off), static_cast<unsigned long long>(c.both), c.max_difference);
+  EXPECT_GT(c.covered, 10000u);
+  EXPECT_EQ(c.holes, 0u);
+  EXPECT_LE(static_cast<double>(c.far_off), 0.02 * static_cast<double>(c.both));
+  std::printf("%s\n", describe(vir->point_stats()).c_str());
+
+  // The broken variant: a level four times too coarse for the maps leaves holes,
+  // and the check sees them.
+  ShadowSettings coarse = vir_settings();
+  coarse.vir.lod = 2;
+  auto broken = make_loop(coarse);
+  ASSERT_TRUE(broken);
+  const Coverage bad = compare_coverage(a, maps_of(*broken), 1e-3f);
+  std::printf("level 2 into 256^2 maps: %llu holes\n", static_cast<unsigned long long>(bad.holes));
+  EXPECT_GT(bad.holes, c.covered / 10);
+}
+
+// Serial, partially parallel (with and without the accumulation buffer), fully
+// parallel, the geometry-shader splat, and both point generators: the same maps,
+// bit for bit.
+TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
+  auto reference_loop = make_loop(vir_settings(40, 128));
+  ASSERT_TRUE(reference_loop);
+  const std::vector<float> reference = maps_of(*reference_loop);
+  struct Variant { const char* name; SplatMethod splat; uint32_t k; bool accumulate; PointGenerator generator; };
+  const Variant variants[] = {
+      {"serial", SplatMethod::Serial, 1, false, PointGenerator::Compute},
+      {"serial+acc", SplatMethod::Serial, 1, true, PointGenerator::Compute},
+      {"partial:7", SplatMethod::Partial, 7, false, PointGenerator::Compute},
+      {"partial:7+acc", SplatMethod::Partial, 7, true, PointGenerator::Compute},
+      {"gs (32 + 8 views)", SplatMethod::GeometryShader, 0, false, PointGenerator::Compute},
+      {"raster generator", SplatMethod::Parallel, 0, false, PointGenerator::Raster},
+  };
+  for (const Variant& v : variants) {
+    ShadowSettings s = vir_settings(40, 128);
+    s.vir.splat = v.splat;
+    s.vir.views_per_traversal = v.k;
+    s.vir.accumulate = v.accumulate;
+    s.vir.generator = v.generator;
+    auto loop = make_loop(s);
+    ASSERT_TRUE(loop) << v.name;
+    const std::vector<float> maps = maps_of(*loop);
+    ASSERT_EQ(maps.size(), reference.size()) << v.name;
+    size_t differ = 0;
+    for (size_t i = 0; i < maps.size(); ++i)
+      differ += std::memcmp(&maps[i], &reference[i], sizeof(float)) != 0;
+    std::printf("%s: %zu texels differ\n", v.name, differ);
+    EXPECT_EQ(differ, 0u) << v.name;
+  }
+}
+
+// A capacity too small: the overflow is counted, nothing is written out of
+// bounds (the validation layer and ASan watch), and the next frame has room.
+TEST_F(VirTest, OverflowIsReportedAndTheCapacityGrows) {
+  ShadowSettings s = vir_settings();
+  s.vir.point_capacity = 1000;
+  s.vir.grow_capacity = false;
+  auto fixed = make_loop(s);
+  ASSERT_TRUE(fixed);
+  maps_of(*fixed);
+  const PointStats& full = fixed->point_stats();
+  std::printf("capacity 1000: %s\n", describe(full).c_str());
+  EXPECT_GT(full.static_set.overflow(), 0u);
+  EXPECT_EQ(full.static_set.points(0), 1000u);
+
+  s.vir.grow_capacity = true;
+  auto growing = make_loop(s);
+  ASSERT_TRUE(growing);
+  maps_of(*growing);
+  EXPECT_GT(growing->point_stats().static_set.overflow(), 0u) << "the first frame still overflows";
+  maps_of(*growing);  // made again, with room
+  const PointStats& grown = growing->point_stats();
+  EXPECT_EQ(grown.static_set.overflow(), 0u) << describe(grown);
+  EXPECT_GT(grown.static_set.capacity, 1000u);
+  EXPECT_EQ(grown.static_set.generations, 2u);
+}
+
+// A mesh of degenerate triangles (a point, a line, NaN and Inf vertices) makes
+// no points; the counters say why.
+TEST_F(VirTest, DegenerateAndNanTrianglesMakeNoPoints) {
+  auto asset = std::make_shared<scene::Asset>();
+  asset->source_name = "degenerate";
+  scene::Mesh mesh;
+  scene::Primitive primitive;
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  primitive.positions = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0},        // a point
+                         {0, 0, 0}, {1, 0, 0}, {2, 0, 0},        // a line
+                         {nan, 0, 0}, {1, 0, 0}, {0, 0, 1},      // NaN
+                         {inf, 0, 0}, {1, 0, 0}, {0, 0, 1}};     // Inf
+  primitive.normals.assign(primitive.positions.size(), glm::vec3(0, 1, 0));
+  for (uint32_t i = 0; i < primitive.positions.size(); ++i) primitive.indices.push_back(i);
+  mesh.primitives.push_back(primitive);
+  asset->meshes.push_back(mesh);
+  scene::Node node;
+  node.mesh = 0;
+  asset->nodes.push_back(node);
+  scene::Node light;
+  light.name = "light";
+  light.translation = {0.0f, 3.0f, 0.0f};
+  light.rotation = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+  light.area_light = 0;
+  asset->nodes.push_back(light);
+  scene::AreaLight area;
+  area.name = "light";
+  area.width = area.height = 1.0f;
+  asset->area_lights.push_back(area);
+  asset->scene_roots = {0, 1};
+  auto loop = make_loop(vir_settings(), asset);
+  ASSERT_TRUE(loop);
+  maps_of(*loop);
+  const PointStats& stats = loop->point_stats();
+  std::printf("%s; degenerate %llu\n", describe(stats).c_str(),
+              static_cast<unsigned long long>(stats.static_set.degenerate));
+  EXPECT_EQ(stats.static_set.triangles, 4u);
+  EXPECT_EQ(stats.static_set.degenerate, 4u);
+  for (uint32_t level = 0; level < stats.static_set.levels; ++level) EXPECT_EQ(stats.static_set.appended[level], 0u);
+}
+
+// Static geometry under a still light: its points are made once and the plan
+// lists the pass as skipped; moving the light makes them again.
+TEST_F(VirTest, StaticPointsAreCachedUntilTheLightMoves) {
+  auto loop = make_loop(vir_settings());
+  ASSERT_TRUE(loop);
+  maps_of(*loop);
+  EXPECT_NE(loop->plan_text().find("] vir_points_static (declared"), std::string::npos);
+  maps_of(*loop);
+  const std::string plan = loop->plan_text();
+  EXPECT_EQ(plan.find("] vir_points_static (declared"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("vir_points_static: static meshes and light unchanged"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("] vir_points_dynamic (declared"), std::string::npos) << "the characters walk";
+  loop->registry().get<AreaLight>(loop->scene().light).shape.center.x += 0.5f;
+  maps_of(*loop);
+  EXPECT_NE(loop->plan_text().find("] vir_points_static (declared"), std::string::npos) << "the light moved";
+  EXPECT_EQ(loop->point_stats().static_set.generations, 2u);
+}
+
+// The same frame twice gives the same visibility bits, although threads race
+// for the append counters and culling cells (the culling winner is the
+// smallest key, not the first thread). With PENUMBRA_VIR_DETERMINISM_OUT set,
+// the hash goes to that file for the cross-thread-count comparison.
+TEST_F(VirTest, DeterminismAcrossRunsAndThreads) {
+  auto first = make_loop(vir_settings(16, 256));
+  auto second = make_loop(vir_settings(16, 256));
+  ASSERT_TRUE(first && second);
+  ASSERT_TRUE(first->render_offscreen().ok() && second->render_offscreen().ok());
+  const std::vector<float> a = first->read_visibility(), b = second->read_visibility();
+  const std::vector<float> maps = first->read_shadow_maps();
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(maps, second->read_shadow_maps());
+  uint64_t hash = 1469598103934665603ull;
+  for (const std::vector<float>* v : {&a, &maps})
+    for (float f : *v) {
+      uint32_t bits;
+      std::memcpy(&bits, &f, sizeof(bits));
+      hash = (hash ^ bits) * 1099511628211ull;
+    }
+  std::printf("vir %016llx\n", static_cast<unsigned long long>(hash));
+  if (const char* path = std::getenv("PENUMBRA_VIR_DETERMINISM_OUT")) {
+    std::ofstream out(path, std::ios::trunc);
+    out << std::hex << hash << "\n";
+    EXPECT_TRUE(out.good()) << path;
+  }
+}
+
+// Settings the engine cannot honour are refused with the reason.
+TEST_F(VirTest, BadSettingsAreRefused) {
+  auto loop = make_loop(vir_settings());
+  ASSERT_TRUE(loop);
+  ShadowSettings s = vir_settings();
+  s.vir.lod = 3;
+  const Status refused = loop->set_shadow_settings(s);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("lod 3"), std::string::npos) << refused.error().message;
+  s = vir_settings();
+  s.vir.levels = 9;
+  EXPECT_FALSE(loop->set_shadow_settings(s).ok());
+}
+
+}  // namespace
+}  // namespace penumbra::render

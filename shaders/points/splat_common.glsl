@@ -38,12 +38,13 @@ float texels_per_unit(vec3 p, vec3 n, ShadowView view, float depth) {
 
 // False when p falls outside the view. The bounds test is written so that a
 // NaN anywhere fails it.
-bool splat_target(vec3 p, uint packed, ShadowView view, out SplatTarget target) {
+// `view` is read only for footprints.
+bool splat_target(vec3 p, uint packed, mat4 view_proj, ShadowView view, bool footprints, out SplatTarget target) {
   target.resolution = int(push.views.z);
   target.size = 1;
   target.corner = ivec2(0);
   target.depth_bits = 0u;
-  vec4 clip = view.view_proj * vec4(p, 1.0);
+  vec4 clip = view_proj * vec4(p, 1.0);
   if (!(clip.w > 0.0)) return false;
   vec3 ndc = clip.xyz / clip.w;
   float r = push.views.z;
@@ -51,7 +52,7 @@ bool splat_target(vec3 p, uint packed, ShadowView view, out SplatTarget target) 
   if (!(xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && ndc.z >= 0.0 && ndc.z <= 1.0)) return false;
   target.depth_bits = floatBitsToUint(ndc.z);
   target.corner = ivec2(xy);
-  if (push.views.w > 0.5) {
+  if (footprints) {
     float spacing = unpackHalf2x16(packed & 0xFFFFu).x;
     float depth = dot(p - view.eye.xyz, view.axis.xyz);
     float texels = spacing * texels_per_unit(p, unpack_normal((packed >> 16) & 0x3FFFu), view, depth);

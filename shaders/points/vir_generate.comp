@@ -22,13 +22,54 @@ vec3 vertex(uint n) {
   return (draw.model * vec4(vertices[base], vertices[base + 1u], vertices[base + 2u], 1.0)).xyz;
 }
 
+// A big triangle whose depth from the light varies a lot (a wall running up
+// to the light) needs the near end's rate only near that end: it is split in
+// four at its edge midpoints, each part with its own rate, up to kSplitDepth
+// times. Floors (one depth) are never split, so both generators agree there.
+const uint kSplitDepth = 8u;
+const float kSplitSamples = 65536.0;
+
+void sample_triangle(vec3 p[3], VirTriangle plane);
+
+float light_depth(vec3 q) { return dot(q - params.light_center.xyz, params.light_normal.xyz); }
+
 void main() {
   uint triangle = gl_GlobalInvocationID.x;
   if (triangle * 3u >= floatBitsToUint(draw.range.y)) return;
   atomicAdd(counters[PENUMBRA_COUNTER_TRIANGLES], 1u);
-  vec3 p[3] = vec3[3](vertex(triangle * 3u), vertex(triangle * 3u + 1u), vertex(triangle * 3u + 2u));
-  VirTriangle plane;
-  if (!triangle_plane(p, plane)) return;
+  vec3 stack[3 * (3 * kSplitDepth + 1)];
+  uint depths[3 * kSplitDepth + 1];
+  stack[0] = vertex(triangle * 3u);
+  stack[1] = vertex(triangle * 3u + 1u);
+  stack[2] = vertex(triangle * 3u + 2u);
+  depths[0] = 0u;
+  uint top = 1u;
+  while (top > 0u) {
+    --top;
+    vec3 p[3] = vec3[3](stack[3u * top], stack[3u * top + 1u], stack[3u * top + 2u]);
+    uint depth = depths[top];
+    VirTriangle plane;
+    if (!triangle_plane(p, plane, depth == 0u)) continue;
+    float near = params.light_center.w;
+    float zmin = max(min(min(light_depth(p[0]), light_depth(p[1])), light_depth(p[2])), near);
+    float zmax = max(max(light_depth(p[0]), light_depth(p[1])), light_depth(p[2]));
+    if (depth < kSplitDepth && 0.5 * plane.twice_area * plane.rate * plane.rate > kSplitSamples && zmax > 1.5 * zmin) {
+      vec3 m01 = 0.5 * (p[0] + p[1]), m12 = 0.5 * (p[1] + p[2]), m20 = 0.5 * (p[2] + p[0]);
+      vec3 parts[12] = vec3[12](p[0], m01, m20, m01, p[1], m12, m20, m12, p[2], m01, m12, m20);
+      for (uint k = 0u; k < 4u; ++k) {
+        stack[3u * top] = parts[3u * k];
+        stack[3u * top + 1u] = parts[3u * k + 1u];
+        stack[3u * top + 2u] = parts[3u * k + 2u];
+        depths[top] = depth + 1u;
+        ++top;
+      }
+      continue;
+    }
+    sample_triangle(p, plane);
+  }
+}
+
+void sample_triangle(vec3 p[3], VirTriangle plane) {
   bool clamped;
   VirTriangle tri = triangle_grid(plane, 16384.0, clamped);
   if (clamped) atomicAdd(counters[PENUMBRA_COUNTER_CLAMPED], 1u);

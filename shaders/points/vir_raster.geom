@@ -26,7 +26,7 @@ void main() {
   atomicAdd(counters[PENUMBRA_COUNTER_TRIANGLES], 1u);
   vec3 p[3] = vec3[3](in_position[0], in_position[1], in_position[2]);
   VirTriangle plane;
-  if (!triangle_plane(p, plane)) return;
+  if (!triangle_plane(p, plane, true)) return;
   bool clamped;
   VirTriangle tri = triangle_grid(plane, 16384.0, clamped);
   if (tri.grid_levels > 0u && max(tri.nu, tri.nv) >= kGridSize) {

@@ -27,12 +27,29 @@ void main() {
   uint first_view = uint(push.views.x), view_count = uint(push.views.y);
   int first_layer = int(push.source.z);
   uint stride = gl_NumWorkGroups.x * PENUMBRA_SPLAT_GROUP_SIZE;
+  bool footprints = push.views.w > 0.5;
   for (uint index = gl_GlobalInvocationID.x; index < count; index += stride) {
     uvec4 point = points[level * capacity + index];
     vec3 p = uintBitsToFloat(point.xyz) + push.offset.xyz;
+    if (!footprints) {  // one texel per view: the common case, kept lean
+      float r = push.views.z;
+      for (uint v = first_view; v < first_view + view_count; ++v) {
+        vec4 clip = views[v].view_proj * vec4(p, 1.0);
+        if (!(clip.w > 0.0)) continue;
+        vec3 ndc = clip.xyz / clip.w;
+        vec2 xy = (ndc.xy * 0.5 + 0.5) * r;
+        if (!(xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && ndc.z >= 0.0 && ndc.z <= 1.0)) continue;
+        uint bits = floatBitsToUint(ndc.z);
+        ivec3 texel = ivec3(ivec2(xy), first_layer + int(v - first_view));
+        if (imageLoad(maps, texel).r <= bits) continue;
+        imageAtomicMin(maps, texel, bits);
+      }
+      continue;
+    }
     for (uint v = first_view; v < first_view + view_count; ++v) {
       SplatTarget target;
-      if (!splat_target(p, point.w, views[v], target)) continue;
+      if (!splat_target(p, point.w, views[v].view_proj, views[v], true, target))
+        continue;
       int layer = first_layer + int(v - first_view);
       for (int y = 0; y < target.size; ++y)
         for (int x = 0; x < target.size; ++x) {

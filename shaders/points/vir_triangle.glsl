@@ -22,7 +22,8 @@ bool finite(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
 
 // The triangle in its plane and its unclamped rate. False, counted as
 // degenerate or behind, when it has no samples.
-bool triangle_plane(vec3 p[3], out VirTriangle tri) {
+// Parts of a split triangle pass count = false.
+bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
   tri = VirTriangle(vec3(0.0), vec3(0.0), vec3(0.0), 0.0, vec2(0.0), 0.0, 0.0, 0.0, 0.0, 0u, 0u, 0u, 0u);
   vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
   vec3 cross_product = cross(e1, e2);
@@ -31,14 +32,14 @@ bool triangle_plane(vec3 p[3], out VirTriangle tri) {
   // No area (points, lines) or a NaN/Inf vertex: nothing to sample. The test
   // is written so that NaN fails it.
   if (!(finite(p[0]) && finite(p[1]) && finite(p[2]) && twice_area > 1e-7 * edge && twice_area > 0.0)) {
-    atomicAdd(counters[PENUMBRA_COUNTER_DEGENERATE], 1u);
+    if (count) atomicAdd(counters[PENUMBRA_COUNTER_DEGENERATE], 1u);
     return false;
   }
   float near = params.light_center.w;
   vec3 f = params.light_normal.xyz, c = params.light_center.xyz;
   float zmax = max(max(dot(p[0] - c, f), dot(p[1] - c, f)), dot(p[2] - c, f));
   if (!(zmax > near)) {  // wholly in front of every view's near plane: no view sees it
-    atomicAdd(counters[PENUMBRA_COUNTER_BEHIND], 1u);
+    if (count) atomicAdd(counters[PENUMBRA_COUNTER_BEHIND], 1u);
     return false;
   }
   float zmin = max(min(min(dot(p[0] - c, f), dot(p[1] - c, f)), dot(p[2] - c, f)), near);
@@ -71,6 +72,11 @@ VirTriangle triangle_grid(VirTriangle plane, float max_side, out bool clamped) {
   if (clamped) {
     h0 = extent / max_side;
     rate = 1.0 / h0;
+  }
+  if (!(0.5 * tri.twice_area * rate * rate <= PENUMBRA_MAX_TRIANGLE_SAMPLES)) {
+    rate = sqrt(PENUMBRA_MAX_TRIANGLE_SAMPLES / (0.5 * tri.twice_area));
+    h0 = 1.0 / rate;
+    clamped = true;
   }
   tri.rate = rate;
   tri.h0 = h0;

@@ -78,6 +78,11 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 #define PENUMBRA_SPLAT_GROUP_SIZE 64
 #define PENUMBRA_TILE_SIZE 16            // big triangles are sampled in tiles of 16 x 16 samples
 #define PENUMBRA_BIG_TRIANGLE_SAMPLES 1024  // above this many samples a triangle goes to the tile pass
+// At most this many level-0 samples per triangle. A wall through the light's
+// plane would ask for hundreds of millions (its texels shrink to nothing at
+// the near plane) and take every other triangle's room; clamped triangles are
+// counted (PENUMBRA_COUNTER_CLAMPED).
+#define PENUMBRA_MAX_TRIANGLE_SAMPLES 262144.0
 #define PENUMBRA_MAX_DISPATCH_GROUPS 65535
 #define PENUMBRA_EMPTY_DEPTH 0x7F800000u  // +inf: no point landed
 

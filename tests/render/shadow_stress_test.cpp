@@ -359,6 +359,7 @@ TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
     std::printf("light in a box, %s: mean %.4f, brightest %.4f of %zu receivers, %zu non-finite\n",
                 shadow_technique_name(technique).data(), sum / static_cast<double>(receivers), brightest, receivers,
                 count_non_finite(v));
+    if (technique == ShadowTechnique::Vir) std::printf("  %s\n", describe(loop->point_stats()).c_str());
     EXPECT_EQ(count_non_finite(v), 0u);
     // Measured 0 for both. Before the fixes: 1 on the whole floor (MVR and
     // PCSS: a view 700 tangent units wide, see light_view.cpp) and on the

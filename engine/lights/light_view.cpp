@@ -44,6 +44,16 @@ LightView make_view(const glm::mat4& view, glm::vec2 tan_min, glm::vec2 tan_max,
 
 }  // namespace
 
+ViewAxes light_view_axes(glm::vec3 direction) {
+  const glm::vec3 dir = glm::normalize(direction);
+  // Any up vector not parallel to the light direction will do (as view_math).
+  const glm::vec3 up = std::abs(dir.y) > 0.99f ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  ViewAxes axes;
+  axes.right = glm::normalize(glm::cross(dir, up));  // as glm::lookAtRH
+  axes.up = glm::cross(axes.right, dir);
+  return axes;
+}
+
 LightView fit_light_view(glm::vec3 eye, glm::vec3 light_direction, const Aabb& receivers, float near_min) {
   PENUMBRA_ASSERT(near_min > 0.0f, "fit_light_view: near_min must be positive");
   PENUMBRA_ASSERT(glm::length(light_direction) > 0.0f, "fit_light_view: zero light direction");

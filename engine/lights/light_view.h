@@ -8,6 +8,15 @@
 
 namespace penumbra::lights {
 
+// The view-space x (right) and y (up) axes every shadow view of a light
+// looking along `direction` uses (fit_light_view's lookAt frame): the frame
+// the views' tangent ranges are measured in.
+struct ViewAxes {
+  glm::vec3 right{1.0f, 0.0f, 0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+};
+ViewAxes light_view_axes(glm::vec3 direction);
+
 struct Aabb {
   glm::vec3 min{0.0f};
   glm::vec3 max{0.0f};

@@ -62,6 +62,7 @@ void extract_area_light(const AreaLight& light, const ShadowSettings& settings, 
     view.eye = glm::vec4(eye, width_per_depth / static_cast<float>(settings.resolution));
     view.axis = glm::vec4(direction, fit.near_plane);
     view.range = glm::vec4(fit.near_plane, fit.far_plane, width_per_depth, fit.tan_half_max.y - fit.tan_half_min.y);
+    view.tangents = glm::vec4(fit.tan_half_min, fit.tan_half_max);
     area.views.push_back(view);
   }
   packet.area_light = true;

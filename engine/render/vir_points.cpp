@@ -16,6 +16,7 @@
 #include "gpu/shader.h"
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
+#include "lights/light_view.h"
 #include "render/vir_graphics.h"
 
 namespace penumbra::render {
@@ -39,6 +40,12 @@ float as_float(uint32_t bits) { return std::bit_cast<float>(bits); }
 // so views refitted to moving bounds do not invalidate cached points each frame,
 // and rounding down keeps the points at least as dense as the views need.
 double quantize_down(double x) { return std::exp2(std::floor(std::log2(x) * 8.0) / 8.0); }
+
+// A tangent rounded outwards to a step of 1/16 of a unit: the union frustum
+// only ever grows by the rounding, and a small refit keeps the same value.
+float round_tangent(float t, bool up) {
+  return static_cast<float>((up ? std::ceil(t * 16.0f) : std::floor(t * 16.0f)) / 16.0f);
+}
 
 uint64_t next_power_of_two(uint64_t x) { return std::bit_ceil(std::max<uint64_t>(x, 1)); }
 
@@ -330,6 +337,23 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
                               static_cast<float>(set.record_capacity), static_cast<float>(set.hash_size));
   params.culling = glm::vec4(vir.coherence_culling ? 1.0f : 0.0f, vir.cull_cell, static_cast<float>(set.tile_capacity),
                              static_cast<float>(kHashProbes));
+  const lights::ViewAxes axes = lights::light_view_axes(shape.normal());
+  params.view_right = glm::vec4(axes.right, 0.0f);
+  params.view_up = glm::vec4(axes.up, 0.0f);
+  for (int k = 0; k < 4; ++k) {
+    const glm::vec3 corner = (k & 1 ? 0.5f : -0.5f) * shape.width * shape.axis_u() +
+                             (k & 2 ? 0.5f : -0.5f) * shape.height * shape.axis_v();
+    params.corners_x[k] = glm::dot(corner, axes.right);
+    params.corners_y[k] = glm::dot(corner, axes.up);
+  }
+  // Rounded outwards like the rate's inputs, so refitted views keep the key.
+  glm::vec2 tan_min(1e30f), tan_max(-1e30f);
+  for (const shader::ShadowView& v : area.views) {
+    tan_min = glm::min(tan_min, glm::vec2(v.tangents.x, v.tangents.y));
+    tan_max = glm::max(tan_max, glm::vec2(v.tangents.z, v.tangents.w));
+  }
+  params.tangents = glm::vec4(round_tangent(tan_min.x, false), round_tangent(tan_min.y, false),
+                              round_tangent(tan_max.x, true), round_tangent(tan_max.y, true));
   std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
 
   std::array<fg::BufferHandle, 6> handles;
@@ -463,6 +487,14 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
   auto base_key = [&] {
     uint64_t h = lights::hash_combine(0x5649520000000000ull, std::bit_cast<uint64_t>(quantize_down(texel)));
     h = lights::hash_combine(h, std::bit_cast<uint64_t>(quantize_down(near)));
+    glm::vec2 tan_min(1e30f), tan_max(-1e30f);
+    for (const shader::ShadowView& v : area.views) {
+      tan_min = glm::min(tan_min, glm::vec2(v.tangents.x, v.tangents.y));
+      tan_max = glm::max(tan_max, glm::vec2(v.tangents.z, v.tangents.w));
+    }
+    for (float t : {round_tangent(tan_min.x, false), round_tangent(tan_min.y, false), round_tangent(tan_max.x, true),
+                    round_tangent(tan_max.y, true)})
+      h = lights::hash_combine(h, std::bit_cast<uint32_t>(t));
     for (float f : {area.shape.center.x, area.shape.center.y, area.shape.center.z, area.shape.orientation.x,
                     area.shape.orientation.y, area.shape.orientation.z, area.shape.orientation.w, area.shape.width,
                     area.shape.height, vir.density, vir.cull_cell})

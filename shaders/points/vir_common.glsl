@@ -48,11 +48,11 @@ void append_candidate(uint level, vec3 p, uint packed) {
 // Largest singular value of the map from the triangle's plane (unit basis t,
 // b) to a view's image plane at unit depth, for a point whose image-plane
 // tangent (offset over depth) is q: each in-plane direction d moves the image
-// by (d.u, d.v) - q (d.f) per unit of view depth.
+// by (d.right, d.up) - q (d.f) per unit of view depth.
 float plane_stretch(vec3 t, vec3 b, vec2 q) {
-  vec3 u = params.light_u.xyz, v = params.light_v.xyz, f = params.light_normal.xyz;
-  vec2 m1 = vec2(dot(t, u), dot(t, v)) - q * dot(t, f);
-  vec2 m2 = vec2(dot(b, u), dot(b, v)) - q * dot(b, f);
+  vec3 r = params.view_right.xyz, u = params.view_up.xyz, f = params.light_normal.xyz;
+  vec2 m1 = vec2(dot(t, r), dot(t, u)) - q * dot(t, f);
+  vec2 m2 = vec2(dot(b, r), dot(b, u)) - q * dot(b, f);
   float trace = dot(m1, m1) + dot(m2, m2);
   float det = m1.x * m2.y - m1.y * m2.x;
   return sqrt(0.5 * (trace + sqrt(max(trace * trace - 4.0 * det * det, 0.0))));
@@ -61,27 +61,55 @@ float plane_stretch(vec3 t, vec3 b, vec2 q) {
 // The worst stretch over the triangle and every view centre on the light:
 // the stretch is convex in q, and q over the triangle and the rectangle is
 // the hull of the vertex-corner pairs, so the maximum is at one of them
-// (exact). Rate mode 1 evaluates the light's centre only (3 pairs) and leaves
-// the rest to the splat's perspective footprint.
+// (exact). No view sees past the union of the views' tangent ranges, and the
+// stretch over that box peaks at its corners, so the smaller of the two
+// bounds holds (it caps walls that run up to the light's plane). Rate mode 1
+// evaluates the light's centre only and leaves the rest to the splat's
+// perspective footprint.
 float worst_stretch(vec3 p[3], vec3 t, vec3 b, float near) {
   vec3 c = params.light_center.xyz;
-  float a = params.light_u.w, h = params.light_v.w;
   bool centre_only = params.sampling.w > 0.5;
-  float worst = 0.0;
+  float hull = 0.0;
   for (int i = 0; i < 3; ++i) {
     vec3 d = p[i] - c;
     float z = max(dot(d, params.light_normal.xyz), near);
-    vec2 x = vec2(dot(d, params.light_u.xyz), dot(d, params.light_v.xyz));
+    vec2 x = vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz));
     if (centre_only) {
-      worst = max(worst, plane_stretch(t, b, x / z));
+      hull = max(hull, plane_stretch(t, b, x / z));
       continue;
     }
     for (int k = 0; k < 4; ++k) {
-      vec2 corner = vec2((k & 1) != 0 ? a : -a, (k & 2) != 0 ? h : -h);
-      worst = max(worst, plane_stretch(t, b, (x - corner) / z));
+      vec2 corner = vec2(params.corners_x[k], params.corners_y[k]);
+      hull = max(hull, plane_stretch(t, b, (x - corner) / z));
     }
   }
-  return worst;
+  vec4 box = params.tangents;
+  float frustum = max(max(plane_stretch(t, b, box.xy), plane_stretch(t, b, box.zw)),
+                      max(plane_stretch(t, b, box.xw), plane_stretch(t, b, box.zy)));
+  return min(hull, frustum);
+}
+
+// True when no view can see any part of the triangle: all three vertices lie
+// beyond one side of the union of the views' frusta (each view looks from a
+// point of the rectangle within its tangent range, so a visible point p at
+// depth z has x - z tan_max <= the rectangle's largest x, and so on).
+bool outside_every_view(vec3 p[3]) {
+  vec3 c = params.light_center.xyz;
+  vec4 box = params.tangents;
+  vec2 corner_min = vec2(min(min(params.corners_x.x, params.corners_x.y), min(params.corners_x.z, params.corners_x.w)),
+                         min(min(params.corners_y.x, params.corners_y.y), min(params.corners_y.z, params.corners_y.w)));
+  vec2 corner_max = vec2(max(max(params.corners_x.x, params.corners_x.y), max(params.corners_x.z, params.corners_x.w)),
+                         max(max(params.corners_y.x, params.corners_y.y), max(params.corners_y.z, params.corners_y.w)));
+  bvec4 all_out = bvec4(true);
+  for (int i = 0; i < 3; ++i) {
+    vec3 d = p[i] - c;
+    float z = dot(d, params.light_normal.xyz);
+    vec2 x = vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz));
+    bvec4 out_i = bvec4(x.x - z * box.z > corner_max.x, x.y - z * box.w > corner_max.y,
+                        x.x - z * box.x < corner_min.x, x.y - z * box.y < corner_min.y);
+    all_out = bvec4(all_out.x && out_i.x, all_out.y && out_i.y, all_out.z && out_i.z, all_out.w && out_i.w);
+  }
+  return any(all_out);
 }
 
 // 2D closest point of triangle (0,0), (p1x,0), p2 to s (p2.y > 0).

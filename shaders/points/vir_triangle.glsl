@@ -38,7 +38,7 @@ bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
   float near = params.light_center.w;
   vec3 f = params.light_normal.xyz, c = params.light_center.xyz;
   float zmax = max(max(dot(p[0] - c, f), dot(p[1] - c, f)), dot(p[2] - c, f));
-  if (!(zmax > near)) {  // wholly in front of every view's near plane: no view sees it
+  if (!(zmax > near) || outside_every_view(p)) {  // before every view's near plane, or beside every frustum
     if (count) atomicAdd(counters[PENUMBRA_COUNTER_BEHIND], 1u);
     return false;
   }

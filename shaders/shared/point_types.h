@@ -29,6 +29,13 @@ PENUMBRA_STRUCT(VirParams) {
   // x: 1 to cull coherent points, y: cell size in point spacings, z: tile
   // capacity, w: hash probes
   vec4 culling;
+  // The views' frame (lights::light_view_axes): every view's tangents are
+  // measured along these, from its own eye on the rectangle.
+  vec4 view_right;  // xyz
+  vec4 view_up;     // xyz
+  vec4 corners_x;   // the rectangle's four corners along view_right, relative to its centre
+  vec4 corners_y;   // ... along view_up
+  vec4 tangents;    // the union of the views' tangent ranges: xy min, zw max
 };
 
 // Per-draw push constants of the generation pass (96 bytes).
@@ -47,7 +54,7 @@ PENUMBRA_STRUCT(SplatPush) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(VirParams) == 7 * 16, "VirParams: seven vec4");
+static_assert(sizeof(VirParams) == 12 * 16, "VirParams: twelve vec4");
 static_assert(sizeof(VirDrawPush) == 96, "VirDrawPush: one mat4 and two vec4");
 static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 }  // namespace penumbra::shader
@@ -66,7 +73,7 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 #define PENUMBRA_COUNTER_SUPRA 14        // supra-pixel triangles
 #define PENUMBRA_COUNTER_DEGENERATE 15   // triangles without area or with non-finite vertices: no points
 #define PENUMBRA_COUNTER_PROBE_FULL 16   // candidates kept because the hash probes found no slot
-#define PENUMBRA_COUNTER_BEHIND 17       // triangles behind the light's plane: no points
+#define PENUMBRA_COUNTER_BEHIND 17       // triangles no view sees (before the near plane or beside every frustum): no points
 #define PENUMBRA_COUNTER_CLAMPED 18      // triangles sampled coarser than asked (more than 16384 samples a side)
 #define PENUMBRA_COUNTER_DISPATCH 20     // [3]: indirect dispatch over candidates
 #define PENUMBRA_COUNTER_TILE_DISPATCH 24  // [3]: indirect dispatch over tiles

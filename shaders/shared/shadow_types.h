@@ -15,6 +15,7 @@ PENUMBRA_STRUCT(ShadowView) {
   vec4 eye;    // xyz: the sample position; w: world size of one texel per unit of view depth
   vec4 axis;   // xyz: the direction the view looks (unit); w: near plane
   vec4 range;  // x: near, y: far, z: frustum width per unit depth (tan_max - tan_min, x), w: the same along y
+  vec4 tangents;  // xy: tan_min, zw: tan_max, in the view's right/up axes (lights::light_view_axes)
 };
 
 // The resolve pass's parameters (uniform buffer).
@@ -28,7 +29,7 @@ PENUMBRA_STRUCT(ResolveUniforms) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(ShadowView) == 112, "ShadowView: one mat4 and three vec4");
+static_assert(sizeof(ShadowView) == 128, "ShadowView: one mat4 and four vec4");
 static_assert(sizeof(ResolveUniforms) == 64 + 4 * 16 + 64 * 16, "ResolveUniforms: std140 without padding");
 }  // namespace penumbra::shader
 #endif

@@ -248,7 +248,7 @@ void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uin
   // Splatted depth has no rasterizer bias; VIR has its own pair.
   const bool vir = area.technique == ShadowTechnique::Vir;
   u.bias = glm::vec4(vir ? s.vir.normal_offset_texels : s.normal_offset_texels, vir ? s.vir.depth_bias : s.depth_bias,
-                     s.pcf ? 1.0f : 0.0f, 0.0f);
+                     s.pcf ? 1.0f : 0.0f, vir ? s.vir.slope_bias_texels : 0.0f);
   const uint32_t blockers = std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
   const uint32_t filters = std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
   u.pcss = glm::vec4(static_cast<float>(blockers), static_cast<float>(filters), equal_area_radius(area.shape), 0.0f);

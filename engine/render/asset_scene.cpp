@@ -270,13 +270,13 @@ SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector
     settings.depth_bias = source.shadow_constant_bias;
     settings.slope_bias = source.shadow_slope_bias;
     settings.normal_offset_texels = source.shadow_normal_offset;
-    if (source.shadow_technique == "vir") {
-      settings.technique = ShadowTechnique::Pcss;
-      result.notes.push_back(asset.source_name + ": area light \"" + source.name +
-                             "\" asks for VIR shadows, which are not built yet; using pcss");
+    auto technique = parse_shadow_technique(source.shadow_technique);
+    if (technique) {
+      settings.technique = technique.value();
     } else {
-      auto technique = parse_shadow_technique(source.shadow_technique);
-      settings.technique = technique ? technique.value() : ShadowTechnique::Pcss;
+      settings.technique = ShadowTechnique::Pcss;
+      result.notes.push_back(asset.source_name + ": area light \"" + source.name + "\": " + technique.error().message +
+                             "; using pcss");
     }
     result.from_file = true;
     return result;

@@ -91,6 +91,9 @@ struct VirSettings {
   float density = 1.5f;     // samples per texel along the finest direction
   bool centre_rate = false; // rate from the light's centre only; the splat's footprint covers the rest
   bool footprint = true;    // k x k blocks where a point's spacing exceeds a texel
+  // Conservative sampling: also the samples whose cell overlaps the triangle,
+  // clamped onto it (closes edges; makes shadows up to a texel fatter).
+  bool conservative = true;
   bool coherence_culling = true;
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
   uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows
@@ -100,6 +103,7 @@ struct VirSettings {
   bool cache_points = true;
   float normal_offset_texels = 1.0f;   // replace the MVR biases: splatted depth has no raster bias
   float depth_bias = 0.001f;
+  float slope_bias_texels = 1.0f;      // the receiver moves towards each sample by this many texels x tan(angle)
 };
 
 // A rectangular light: lights::AreaLightShape (emits along its local -Z).

@@ -112,7 +112,8 @@ struct VirPoints::PointSet {
   glm::dvec3 origin{0.0};    // positions are relative to it
   uint32_t levels = 0;
   uint64_t capacity = 0, candidate_capacity = 0, record_capacity = 0, tile_capacity = 0, hash_size = 0;
-  uint64_t wanted_capacity = 0;  // raised after an overflow
+  // Raised after an overflow, each for what was asked of it.
+  uint64_t wanted_points = 0, wanted_candidates = 0, wanted_records = 0, wanted_tiles = 0;
   Buffer counters, points, candidates, records, tiles, hash;
   std::vector<Buffer> params;    // per slot, host visible
   std::vector<Buffer> readback;  // per slot: the counters after generation
@@ -255,12 +256,16 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
   s.probe_full = c[PENUMBRA_COUNTER_PROBE_FULL];
   // An overflow is reported (stats) and, when allowed, fixed for the next
   // generation: the set is made again with room for what was asked.
+  auto grow = [&](uint64_t asked, uint64_t capacity, uint64_t& wanted) {
+    if (asked > capacity) wanted = std::max(wanted, next_power_of_two(asked + asked / 4));
+  };
   uint64_t most = 0;
   for (uint32_t l = 0; l < set.levels; ++l) most = std::max(most, s.appended[l]);
-  if (s.overflow() > 0 && set.wanted_capacity != ~0ull) {
-    set.wanted_capacity = std::max(set.wanted_capacity, next_power_of_two(most + most / 4));
-    set.valid = false;
-  }
+  grow(most, set.capacity, set.wanted_points);
+  grow(s.candidates, set.candidate_capacity, set.wanted_candidates);
+  grow(s.records, set.record_capacity, set.wanted_records);
+  grow(s.tiles, set.tile_capacity, set.wanted_tiles);
+  if (s.overflow() > 0) set.valid = false;
 }
 
 void VirPoints::collect_stats() {
@@ -271,18 +276,24 @@ void VirPoints::collect_stats() {
 }
 
 void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles) {
-  const uint64_t limit = device_.limits.maxStorageBufferRange / (sizeof(glm::uvec4) * vir.levels);
-  uint64_t capacity = std::max<uint64_t>(vir.point_capacity, vir.grow_capacity ? set.wanted_capacity : 0);
-  capacity = std::min(capacity, limit);
+  // Every buffer is bound whole, so each stays within maxStorageBufferRange.
+  const uint64_t range = device_.limits.maxStorageBufferRange;
+  const bool grow = vir.grow_capacity;
+  auto sized = [&](uint64_t wanted, uint64_t initial, uint64_t item_bytes) {
+    return std::min(std::max(initial, grow ? wanted : 0), range / item_bytes);
+  };
+  const uint64_t capacity = sized(set.wanted_points, vir.point_capacity, sizeof(glm::uvec4) * vir.levels);
   // Candidates: centroids of sub-pixel triangles at every level plus clamped
-  // edge samples; records and tiles: big triangles. Sized from the triangle
-  // count and the point capacity, checked by the counters.
-  const uint64_t candidate_capacity = std::min<uint64_t>(std::max<uint64_t>(triangles * vir.levels, capacity) * 2, limit * vir.levels);
-  const uint64_t record_capacity = std::max<uint64_t>(triangles / 4, 1024);
-  const uint64_t tile_capacity = std::max<uint64_t>(capacity / 64, 4096);
-  const uint64_t hash_size = std::min<uint64_t>(next_power_of_two(candidate_capacity * 2), uint64_t{1} << 26);
+  // edge samples; records and tiles: big triangles. First sized from the
+  // triangle count and the point capacity, then by what the counters asked.
+  const uint64_t candidate_capacity =
+      sized(set.wanted_candidates, std::max<uint64_t>(triangles * vir.levels, capacity) * 2, sizeof(glm::uvec4));
+  const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), 4 * sizeof(glm::vec4));
+  const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
+  const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
   if (set.points.buffer && set.capacity == capacity && set.levels == vir.levels &&
-      set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity)
+      set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity &&
+      set.tile_capacity == tile_capacity)
     return;
   vkDeviceWaitIdle(device_.device);  // rare (a new scene, settings or an overflow); earlier frames may use them
   for (Buffer* b : set.buffers())
@@ -330,7 +341,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   params.light_center = glm::vec4(glm::vec3(glm::dvec3(shape.center) - set.origin), static_cast<float>(quantize_down(near)));
   params.light_u = glm::vec4(shape.axis_u(), 0.5f * shape.width);
   params.light_v = glm::vec4(shape.axis_v(), 0.5f * shape.height);
-  params.light_normal = glm::vec4(shape.normal(), 0.0f);
+  params.light_normal = glm::vec4(shape.normal(), vir.conservative ? 1.0f : 0.0f);
   params.sampling = glm::vec4(static_cast<float>(quantize_down(texel)), vir.density, static_cast<float>(vir.levels),
                               vir.centre_rate ? 1.0f : 0.0f);
   params.capacity = glm::vec4(static_cast<float>(set.capacity), static_cast<float>(set.candidate_capacity),
@@ -500,6 +511,7 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
                     area.shape.height, vir.density, vir.cull_cell})
       h = lights::hash_combine(h, std::bit_cast<uint32_t>(f));
     for (uint32_t u : {vir.levels, static_cast<uint32_t>(vir.centre_rate), static_cast<uint32_t>(vir.coherence_culling),
+                       static_cast<uint32_t>(vir.conservative),
                        static_cast<uint32_t>(vir.generator)})
       h = lights::hash_combine(h, u);
     return h;

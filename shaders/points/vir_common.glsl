@@ -155,6 +155,7 @@ void process_sample(vec3 p0, vec3 t, vec3 b, float p1x, vec2 p2, float h0, uint 
     if ((i % step) != 0u || (j % step) != 0u) break;  // coarser levels hold fewer samples
     float h = h0 * float(step);
     if (max(gap.x, gap.y) > 0.5 * h) continue;
+    if (!inside && params.light_normal.w < 0.5) continue;  // conservative sampling off: the triangle's own samples only
     uint packed = pack_point(h, normal_bits, 0u);
     if (inside)
       append_point(level, p, packed);

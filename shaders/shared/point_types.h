@@ -18,7 +18,7 @@ PENUMBRA_STRUCT(VirParams) {
   vec4 light_center;  // xyz: the light's centre; w: the nearest view's near plane
   vec4 light_u;       // xyz: unit axis of the rectangle's width; w: half width
   vec4 light_v;       // xyz: unit axis of the rectangle's height; w: half height
-  vec4 light_normal;  // xyz: the direction the light shines (every view's axis); w: unused
+  vec4 light_normal;  // xyz: the direction the light shines (every view's axis); w: 1 for conservative sampling
   // x: finest view texel per unit depth (min over views and axes), y: density
   // (samples per texel footprint), z: LoD levels, w: rate mode (0 worst case
   // over the rectangle, 1 the light's centre only: the splat widens footprints)

@@ -23,7 +23,7 @@ PENUMBRA_STRUCT(ResolveUniforms) {
   mat4 inverse_camera_view_proj;  // of the camera at the origin: clip to world-minus-camera
   vec4 camera_position;  // xyz
   vec4 counts;           // x: views, y: shadow-map resolution, z: visibility width, w: visibility height
-  vec4 bias;             // x: normal offset in texels, y: constant depth bias (NDC depth), z: 1 when PCF is on
+  vec4 bias;             // x: normal offset in texels, y: constant depth bias (NDC depth), z: 1 when PCF is on, w: VIR's slope bias in texels
   vec4 pcss;             // x: blocker samples, y: filter samples, z: light radius (world), w: unused
   vec4 poisson[64];      // xy: the blocker-search disk, zw: the filter disk (unit disk)
 };

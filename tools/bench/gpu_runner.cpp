@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -51,6 +52,21 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     vir.views_per_traversal = static_cast<uint32_t>(std::stoul(splat.substr(8)));
   } else if (splat != "parallel") return Error{"penumbra-bench: unknown splat method " + config.splat};
   if (config.vir_generator == "raster") vir.generator = render::PointGenerator::Raster;
+  for (const std::string& assignment : config.vir_set) {
+    const size_t eq = assignment.find('=');
+    if (eq == std::string::npos) return Error{"penumbra-bench: --vir-set " + assignment + ": expected name=value"};
+    const std::string name = assignment.substr(0, eq);
+    const double value = std::strtod(assignment.c_str() + eq + 1, nullptr);
+    if (name == "density") vir.density = static_cast<float>(value);
+    else if (name == "conservative") vir.conservative = value != 0.0;
+    else if (name == "centre_rate") vir.centre_rate = value != 0.0;
+    else if (name == "culling") vir.coherence_culling = value != 0.0;
+    else if (name == "cull_cell") vir.cull_cell = static_cast<float>(value);
+    else if (name == "levels") vir.levels = static_cast<uint32_t>(value);
+    else if (name == "lod") vir.lod = static_cast<uint32_t>(value);
+    else if (name == "slope_bias") vir.slope_bias_texels = static_cast<float>(value);
+    else return Error{"penumbra-bench: --vir-set: unknown setting " + name};
+  }
   return settings;
 }
 

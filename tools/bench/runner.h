@@ -45,6 +45,8 @@ struct BenchConfig {
   // (compute, raster). Points are made again every timed frame.
   std::string splat = "parallel";
   std::string vir_generator = "compute";
+  // VIR tuning, name=value: density, conservative, centre_rate, culling, cull_cell, levels, lod.
+  std::vector<std::string> vir_set;
   bool holes = true;          // VIR: also render MVR's maps of the frame and count texels VIR leaves empty
   bool native_splat = false;  // VIR: time a multithreaded C++ splat of the same points into the same buffers
 };

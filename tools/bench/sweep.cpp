@@ -126,6 +126,8 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
                  "VIR splat methods: serial, partial:K, parallel, gs; +acc after serial/partial:K adds the accumulation buffer")
       ->delimiter(',');
   app.add_option("--vir", options.vir_generators, "VIR point generators: compute, raster")->delimiter(',');
+  app.add_option("--vir-set", options.vir_set,
+                 "VIR tuning name=value (repeatable): density, conservative, centre_rate, culling, cull_cell, levels, lod, slope_bias");
   bool no_holes = false;
   app.add_flag("--no-holes", no_holes, "VIR: skip the MVR coverage comparison (holes column NaN)");
   app.add_flag("--native-splat", options.native_splat,
@@ -212,6 +214,7 @@ std::vector<BenchConfig> expand_sweep(const SweepOptions& options) {
                 config.splat = splat;
                 config.vir_generator = generator;
                 config.holes = options.holes;
+                config.vir_set = options.vir_set;
                 config.native_splat = options.native_splat;
                 configs.push_back(config);
               }

@@ -36,6 +36,7 @@ struct SweepOptions {
   bool quick = false;
   std::vector<std::string> splats{"parallel"};       // VIR splat methods (--splat)
   std::vector<std::string> vir_generators{"compute"};  // VIR point generators (--vir)
+  std::vector<std::string> vir_set;  // --vir-set name=value, for every VIR configuration
   bool holes = true;          // VIR: count holes against MVR's maps of the same frame
   bool native_splat = false;  // VIR: time the C++ splat of the same points
   // Non-empty when --help was asked for: print it and exit 0, run nothing.

@@ -29,6 +29,16 @@ int run_headless(const DemoOptions& options) {
                          loop.value()->read_pixels());
       if (status) PENUMBRA_INFO("wrote %s", options.capture_path.c_str());
     }
+    if (status && !options.sampling_view_path.empty()) {
+      uint32_t size = 0;
+      const std::vector<uint8_t> view = loop.value()->read_sampling_view(&size);
+      if (view.empty()) {
+        status = Error{"--sampling-view: no sampling-rate view was made (it needs --technique vir)"};
+      } else {
+        status = write_png(options.sampling_view_path, size, size, view);
+        if (status) PENUMBRA_INFO("wrote %s", options.sampling_view_path.c_str());
+      }
+    }
     if (status) status = recorder.finish(*loop.value());
   }
   return finish_run(recorder.stats(), *device.value(), status);

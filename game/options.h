@@ -25,6 +25,8 @@ struct DemoOptions {
   std::string scene_path = PENUMBRA_DEFAULT_SCENE;
   std::optional<std::string> technique;  // off, mvr, mvr_layered, pcss; default: the file's
   std::optional<uint32_t> views;         // V; default: the file's
+  std::string sampling_view_path;        // VIR: PNG of view 0's sampling-rate view (Fig. 5.4)
+  uint32_t sampling_view_mode = 1;       // 1 basic, 2 oversampling ramp
   std::optional<uint32_t> resolution;    // R; default: the file's  // glTF file; "builtin": the scene made in code
 };
 

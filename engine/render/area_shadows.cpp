@@ -93,11 +93,15 @@ AreaShadows::~AreaShadows() {
     release_layer_views(slot);
     if (slot.views.buffer) destroy_buffer(device_, slot.views);
     if (slot.maps_readback.buffer) destroy_buffer(device_, slot.maps_readback);
+    if (slot.sampling_view_readback.buffer) destroy_buffer(device_, slot.sampling_view_readback);
     destroy_buffer(device_, slot.resolve);
   }
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkSampler s : {compare_linear_, compare_nearest_, nearest_}) vkDestroySampler(device_.device, s, nullptr);
   vir_.reset();
+  vkDestroyPipeline(device_.device, sampling_view_, nullptr);
+  vkDestroyPipelineLayout(device_.device, sampling_layout_, nullptr);
+  destroy_descriptor_layout(device_, sampling_descriptors_);
   for (VkPipeline p : {serial_, layered_, resolve_mvr_, resolve_vir_}) vkDestroyPipeline(device_.device, p, nullptr);
   for (auto& [counts, p] : resolve_pcss_) vkDestroyPipeline(device_.device, p, nullptr);
   if (resolve_pcss_shader_) vkDestroyShaderModule(device_.device, resolve_pcss_shader_, nullptr);
@@ -150,6 +154,18 @@ Status AreaShadows::create_pipelines() {
   name_object(device_, resolve_mvr_, "shadow_resolve_mvr");
   resolve_vir_ = create_compute_pipeline(device_, resolve_layout_, resolve_vir.value());
   name_object(device_, resolve_vir_, "shadow_resolve_vir");
+  {
+    const std::array<DescriptorBinding, 3> sampling = {{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
+                                                         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
+                                                         {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1}}};
+    sampling_descriptors_ = create_descriptor_layout(device_, sampling);
+    const VkPushConstantRange mode{compute, 0, sizeof(uint32_t)};
+    sampling_layout_ = create_pipeline_layout(device_, std::span(&sampling_descriptors_.layout, 1), std::span(&mode, 1));
+    auto shader = load_shader(device_, "vir_sampling_view.comp");
+    if (!shader) return shader.error();
+    sampling_view_ = create_compute_pipeline(device_, sampling_layout_, shader.value());
+    vkDestroyShaderModule(device_.device, shader.value(), nullptr);
+  }
   for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_vir})
     vkDestroyShaderModule(device_.device, s->value(), nullptr);
   resolve_pcss_shader_ = resolve_pcss.value();  // specialized per sample count on first use
@@ -341,8 +357,11 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   release_layer_views(slots_.at(slot));
   write_slot(slot, packet, width, height);
   const bool vir = packet.area.technique == ShadowTechnique::Vir;
-  const fg::ImageHandle maps = vir ? vir_->add_passes(graph, packet, slot, scene, triangles, slots_.at(slot).views)
-                                   : add_shadow_map_pass(graph, packet, slot, scene, draw);
+  VirPoints::Outputs vir_outputs;
+  if (vir) vir_outputs = vir_->add_passes(graph, packet, slot, scene, triangles, slots_.at(slot).views);
+  const fg::ImageHandle maps = vir ? vir_outputs.maps : add_shadow_map_pass(graph, packet, slot, scene, draw);
+  slots_.at(slot).sampling_view_read = false;
+  if (vir_outputs.counts.valid()) add_sampling_view(graph, packet, slot, scene, draw, vir_outputs.counts);
 
   slots_.at(slot).maps_read = readback_maps;
   if (readback_maps) add_maps_readback(graph, slot, maps, vir);
@@ -429,6 +448,96 @@ std::vector<float> AreaShadows::read_maps(uint32_t slot) const {
   std::vector<float> depths(count);
   std::memcpy(depths.data(), s.maps_readback.mapped, count * sizeof(float));  // float bits either way
   return depths;
+}
+
+// The sampling-rate view (Fig. 5.4): view 0 rasterized for its coverage, then
+// coloured against the point counts, then read back.
+void AreaShadows::add_sampling_view(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                    const SceneInputs& scene, const DrawScene& draw, fg::ImageHandle counts) {
+  const uint32_t resolution = packet.area.settings.resolution;
+  const uint32_t mode = packet.area.settings.vir.sampling_view;
+  const Buffer* view_buffer = &slots_.at(slot).views;
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  struct Coverage { SceneInputs scene; fg::ImageHandle depth; };
+  const Coverage& coverage = graph.add_pass<Coverage>(
+      "vir_sampling_coverage",
+      [&](PassBuilder& b, Coverage& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex);
+        d.depth = b.write(b.create_image("sampling_coverage", {resolution, resolution, 1, fg::Format::D32F}),
+                          Use::DepthAttachmentWrite);
+      },
+      [this, view_buffer, arena, resolution, draw](const Coverage& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, serial_);
+        vkCmdSetDepthBias(cmd, 0.0f, 0.0f, 0.0f);
+        const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
+                         std::span(&write, 1), arena);
+        begin_depth_rendering(cmd, image_of(ctx.image(d.depth).handle).view, resolution, 1);
+        draw(cmd, draw_layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
+        vkCmdEndRendering(cmd);
+      });
+  struct Colour { fg::ImageHandle counts, depth, view; };
+  const Colour& colour = graph.add_pass<Colour>(
+      "vir_sampling_view",
+      [&](PassBuilder& b, Colour& d) {
+        d.counts = b.read(counts, Use::StorageRead, Stage::Compute);
+        d.depth = b.read(coverage.depth, Use::SampledRead, Stage::Compute);
+        d.view = b.write(b.create_image("sampling_view", {resolution, resolution, 1, fg::Format::RGBA8Unorm}),
+                         Use::StorageWrite, Stage::Compute);
+      },
+      [this, arena, mode, resolution](const Colour& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const std::array<DescriptorWrite, 3> writes = {
+            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.counts).handle).view,
+                             VK_IMAGE_LAYOUT_GENERAL),
+            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, nearest_),
+            image_descriptor(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.view).handle).view,
+                             VK_IMAGE_LAYOUT_GENERAL)};
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, sampling_view_);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, sampling_layout_, 0, sampling_descriptors_,
+                         writes, arena);
+        vkCmdPushConstants(cmd, sampling_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(mode), &mode);
+        vkCmdDispatch(cmd, (resolution + 7) / 8, (resolution + 7) / 8, 1);
+      });
+  Slot& s = slots_.at(slot);
+  const VkDeviceSize bytes = VkDeviceSize{resolution} * resolution * 4;
+  if (!s.sampling_view_readback.buffer || s.sampling_view_readback.size < bytes) {
+    if (s.sampling_view_readback.buffer) destroy_buffer(device_, s.sampling_view_readback);
+    s.sampling_view_readback = create_buffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    name_object(device_, s.sampling_view_readback.buffer, "sampling_view_readback");
+  }
+  s.sampling_view_read = true;
+  s.sampling_view_size = resolution;
+  fg::BufferHandle host = graph.import_buffer("sampling_view_host", {bytes},
+                                              fg_vulkan::physical_handle(s.sampling_view_readback),
+                                              fg::ResourceState::undefined());
+  struct Copy { fg::ImageHandle view; fg::BufferHandle host; };
+  const Copy& copy = graph.add_pass<Copy>(
+      "sampling_view_readback",
+      [&](PassBuilder& b, Copy& d) {
+        d.view = b.read(colour.view, Use::TransferSrc);
+        d.host = b.write(host, Use::TransferDst);
+      },
+      [resolution](const Copy& d, PassContext& ctx) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {resolution, resolution, 1};
+        vkCmdCopyImageToBuffer(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.view).handle).image,
+                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer_of(ctx.buffer(d.host).handle).buffer, 1,
+                               &region);
+      });
+  graph.read_back(copy.host);
+}
+
+std::vector<uint8_t> AreaShadows::read_sampling_view(uint32_t slot, uint32_t* size) const {
+  const Slot& s = slots_.at(slot);
+  if (size) *size = s.sampling_view_read ? s.sampling_view_size : 0;
+  if (!s.sampling_view_read) return {};
+  const size_t bytes = size_t{s.sampling_view_size} * s.sampling_view_size * 4;
+  const auto* data = static_cast<const uint8_t*>(s.sampling_view_readback.mapped);
+  return std::vector<uint8_t>(data, data + bytes);
 }
 
 }  // namespace penumbra::render

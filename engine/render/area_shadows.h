@@ -55,6 +55,10 @@ class AreaShadows {
   // finished: V x R x R depths, layer-major, row 0 first. Empty texels are
   // 1.0 for rasterized maps and +inf for splatted ones (VIR).
   std::vector<float> read_maps(uint32_t slot) const;
+  // VIR's sampling-rate view of view 0 (VirSettings::sampling_view) of the
+  // last frame in `slot`, once it has finished: RGBA8, R x R, row 0 first;
+  // empty when that frame made none.
+  std::vector<uint8_t> read_sampling_view(uint32_t slot, uint32_t* size) const;
   // After compile (persistent point buffers keep their state for next frame).
   void end_frame(const fg::FrameGraph& graph) { vir_->end_frame(graph); }
   VirPoints& vir() { return *vir_; }
@@ -69,6 +73,9 @@ class AreaShadows {
     std::vector<VkImageView> layer_views;  // of this frame's shadow maps, destroyed when the slot comes round again
     Buffer maps_readback;                  // host visible, when asked for
     bool maps_read = false;
+    Buffer sampling_view_readback;         // RGBA8, R x R, with VirSettings::sampling_view
+    bool sampling_view_read = false;
+    uint32_t sampling_view_size = 0;
   };
 
   AreaShadows(Device& device, VkPipelineLayout draw_layout, const DescriptorLayout& draw_descriptors)
@@ -77,6 +84,11 @@ class AreaShadows {
   void release_layer_views(Slot& slot);
   void write_slot(uint32_t slot, const FramePacket& packet, uint32_t width, uint32_t height);
   void add_maps_readback(fg::FrameGraph& graph, uint32_t slot, fg::ImageHandle maps, bool splatted);
+  void add_sampling_view(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const SceneInputs& scene,
+                         const DrawScene& draw, fg::ImageHandle counts);
+  DescriptorLayout sampling_descriptors_;
+  VkPipelineLayout sampling_layout_ = VK_NULL_HANDLE;
+  VkPipeline sampling_view_ = VK_NULL_HANDLE;
   fg::ImageDesc maps_readback_desc_;
   fg::ImageHandle add_shadow_map_pass(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
                                       const SceneInputs& scene, const DrawScene& draw);

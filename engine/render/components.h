@@ -101,6 +101,9 @@ struct VirSettings {
   // Reuse points while geometry and light hold still; off makes them every
   // frame (the benchmark times generation, as if everything moved).
   bool cache_points = true;
+  // The sampling-rate view of view 0 (the dissertation's Fig. 5.4): 0 off,
+  // 1 basic (ideal / under / over), 2 oversampling as a ramp.
+  uint32_t sampling_view = 0;
   float normal_offset_texels = 1.0f;   // replace the MVR biases: splatted depth has no raster bias
   float depth_bias = 0.001f;
   float slope_bias_texels = 1.0f;      // the receiver moves towards each sample by this many texels x tan(angle)

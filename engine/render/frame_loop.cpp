@@ -75,6 +75,7 @@ Status FrameLoop::load_asset_scene() {
   if (options_.shadow_technique) light.settings.technique = *options_.shadow_technique;
   if (options_.shadow_views) light.settings.views = *options_.shadow_views;
   if (options_.shadow_resolution) light.settings.resolution = *options_.shadow_resolution;
+  if (options_.vir_sampling_view) light.settings.vir.sampling_view = *options_.vir_sampling_view;
   if (Status fits = renderer_->check_shadow_settings(light.settings); !fits) return fits;
   scene_.light = registry_.create();
   registry_.add(scene_.light, light.light);
@@ -168,6 +169,11 @@ std::vector<float> FrameLoop::read_visibility() {
 std::vector<float> FrameLoop::read_shadow_maps() {
   backend_->wait_all();
   return renderer_->area_shadows().read_maps(last_slot_);
+}
+
+std::vector<uint8_t> FrameLoop::read_sampling_view(uint32_t* size) {
+  backend_->wait_all();
+  return renderer_->area_shadows().read_sampling_view(last_slot_, size);
 }
 
 const PointStats& FrameLoop::point_stats() {

@@ -43,6 +43,7 @@ struct FrameLoopOptions {
   std::optional<ShadowTechnique> shadow_technique;
   std::optional<uint32_t> shadow_views;
   std::optional<uint32_t> shadow_resolution;
+  std::optional<uint32_t> vir_sampling_view;  // VirSettings::sampling_view
   bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
   bool readback_shadow_maps = false; // and the V shadow maps (read_shadow_maps)
 };
@@ -72,6 +73,8 @@ class FrameLoop {
   std::vector<float> read_visibility();
   // Waits, then the last offscreen frame's shadow maps (AreaShadows::read_maps).
   std::vector<float> read_shadow_maps();
+  // Waits, then VIR's sampling-rate view of the last frame (RGBA8, size x size), if it made one.
+  std::vector<uint8_t> read_sampling_view(uint32_t* size);
   // Waits, then VIR's point counts as of the last frame.
   const PointStats& point_stats();
 

@@ -166,7 +166,7 @@ VirPoints::~VirPoints() {
   }
   if (scratch_.image) destroy_image(device_, scratch_);
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
-  for (VkPipeline p : {generate_, tiles_, cull_, args_, splat_}) vkDestroyPipeline(device_.device, p, nullptr);
+  for (VkPipeline p : {generate_, tiles_, cull_, args_, splat_, count_}) vkDestroyPipeline(device_.device, p, nullptr);
   vkDestroyPipelineLayout(device_.device, point_layout_, nullptr);
   vkDestroyPipelineLayout(device_.device, splat_layout_, nullptr);
   destroy_descriptor_layout(device_, point_descriptors_);
@@ -195,7 +195,7 @@ Status VirPoints::create_pipelines() {
   struct Named { const char* file; VkPipeline* pipeline; VkPipelineLayout layout; };
   for (const Named& n : {Named{"vir_generate.comp", &generate_, point_layout_}, Named{"vir_tiles.comp", &tiles_, point_layout_},
                          Named{"vir_cull.comp", &cull_, point_layout_}, Named{"vir_args.comp", &args_, point_layout_},
-                         Named{"vir_splat.comp", &splat_, splat_layout_}}) {
+                         Named{"vir_splat.comp", &splat_, splat_layout_}, Named{"vir_count.comp", &count_, splat_layout_}}) {
     auto shader = load_shader(device_, n.file);
     if (!shader) return shader.error();
     *n.pipeline = create_compute_pipeline(device_, n.layout, shader.value());
@@ -479,9 +479,9 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   return {pass.out[0], pass.out[1]};
 }
 
-fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
-                                      const SceneInputs& scene, std::span<const TriangleDraw> draws,
-                                      const Buffer& views) {
+VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                         const SceneInputs& scene, std::span<const TriangleDraw> draws,
+                                         const Buffer& views) {
   const AreaShadowPacket& area = packet.area;
   const ShadowSettings& settings = area.settings;
   const VirSettings& vir = settings.vir;
@@ -594,11 +594,6 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
 
   // The sets' counters and points: this frame's versions where generated
   // now, else imported in the state the last frame left them.
-  struct SetRead {
-    fg::BufferHandle counters, points;
-    const PointSet* set = nullptr;
-    glm::vec3 offset{0.0f};
-  };
   std::vector<SetRead> reads;
   for (size_t s = 0; s < 2; ++s) {
     PointSet& set = *sets_[s];
@@ -717,7 +712,63 @@ fg::ImageHandle VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& 
   stats_.memory_bytes = 0;
   for (const auto& set : sets_)
     for (Buffer* b : set->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
-  return splat.maps;
+  Outputs outputs{splat.maps, {}};
+  if (vir.sampling_view != 0) outputs.counts = add_counts(graph, reads, views, base, arena);
+  return outputs;
+}
+
+fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
+                                      const shader::SplatPush& base, DescriptorArena* arena) {
+  const auto resolution = static_cast<uint32_t>(base.views.z);
+  struct Clear { fg::ImageHandle counts; };
+  const Clear& clear = graph.add_pass<Clear>(
+      "vir_clear_counts",
+      [&](PassBuilder& b, Clear& d) {
+        fg::ImageDesc desc{resolution, resolution, 1, fg::Format::R32UI};
+        desc.array_view = true;
+        d.counts = b.write(b.create_image("sampling_counts", desc), Use::TransferDst);
+      },
+      [](const Clear& d, PassContext& ctx) {
+        const VkClearColorValue zero{};
+        const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.counts).handle).image,
+                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
+      });
+  struct Count { std::vector<SetRead> sets; fg::ImageHandle counts; };
+  const Buffer* view_buffer = &views;
+  const Count& count = graph.add_pass<Count>(
+      "vir_sampling_count",
+      [&](PassBuilder& b, Count& d) {
+        for (SetRead r : reads) {
+          b.read(r.counters, Use::IndirectBuffer, Stage::DrawIndirect);
+          r.counters = b.read(r.counters, Use::StorageRead, Stage::Compute);
+          r.points = b.read(r.points, Use::StorageRead, Stage::Compute);
+          d.sets.push_back(r);
+        }
+        d.counts = b.write(clear.counts, Use::StorageWrite, Stage::Compute);
+      },
+      [this, view_buffer, base, arena](const Count& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, count_);
+        for (const SetRead& r : d.sets) {
+          const std::array<DescriptorWrite, 4> writes = {
+              buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
+              buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
+              buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->points),
+              image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.counts).handle).view,
+                               VK_IMAGE_LAYOUT_GENERAL)};
+          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_layout_, 0, splat_descriptors_, writes,
+                           arena);
+          shader::SplatPush push = base;
+          push.offset = glm::vec4(r.offset, 0.0f);
+          push.views.x = 0.0f;  // view 0
+          push.source.y = static_cast<float>(r.set->capacity);
+          vkCmdPushConstants(cmd, splat_layout_, kVirStages, 0, sizeof(push), &push);
+          const auto level = static_cast<uint32_t>(base.source.x);
+          vkCmdDispatchIndirect(cmd, r.set->counters.buffer, (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
+        }
+      });
+  return count.counts;
 }
 
 void VirPoints::end_frame(const fg::FrameGraph& graph) {

@@ -87,8 +87,12 @@ class VirPoints {
   // Adds the passes above and returns the maps. `views` is the slot's
   // ShadowView buffer (host-written before submission). The slot's previous
   // frame has finished: its counters are read first.
-  fg::ImageHandle add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
-                             const SceneInputs& scene, std::span<const TriangleDraw> draws, const Buffer& views);
+  struct Outputs {
+    fg::ImageHandle maps;
+    fg::ImageHandle counts;  // points per texel of view 0 (r32ui, 1 layer), with VirSettings::sampling_view
+  };
+  Outputs add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const SceneInputs& scene,
+                     std::span<const TriangleDraw> draws, const Buffer& views);
 
   // After compile: the imported point buffers' end states, for next frame.
   void end_frame(const fg::FrameGraph& graph);
@@ -101,6 +105,14 @@ class VirPoints {
 
  private:
   struct PointSet;
+  // A set as one frame's splat reads it.
+  struct SetRead {
+    fg::BufferHandle counters, points;
+    const PointSet* set = nullptr;
+    glm::vec3 offset{0.0f};  // set origin minus this frame's camera
+  };
+  fg::ImageHandle add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
+                             const shader::SplatPush& base, DescriptorArena* arena);
   explicit VirPoints(Device& device);
   Status create_pipelines();
   void read_counters(PointSet& set, uint32_t slot);
@@ -116,6 +128,7 @@ class VirPoints {
   VkPipelineLayout point_layout_ = VK_NULL_HANDLE, splat_layout_ = VK_NULL_HANDLE;
   VkPipeline generate_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
   VkPipeline splat_ = VK_NULL_HANDLE;
+  VkPipeline count_ = VK_NULL_HANDLE;  // vir_count.comp, the sampling-rate view
   // The graphics-pipeline generator and splat; null where the device lacks their features.
   std::unique_ptr<VirGraphics> graphics_;
   Status graphics_support_ = Ok{};

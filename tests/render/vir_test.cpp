@@ -266,6 +266,52 @@ TEST_F(VirTest, DeterminismAcrossRunsAndThreads) {
   }
 }
 
+// The sampling-rate view (Fig. 5.4) of view 0: at the views' own level the
+// texels the rasterizer covers hold one point (black) or more (cyan), none
+// without (red); at level 2, four times too coarse, red takes over. Counts of
+// each colour are compared, not an image: they are the view's meaning.
+struct SamplingColours {
+  size_t ideal = 0, under = 0, over = 0, empty = 0, outside = 0;
+};
+SamplingColours count_colours(const std::vector<uint8_t>& rgba) {
+  SamplingColours c;
+  for (size_t i = 0; i + 3 < rgba.size(); i += 4) {
+    const uint8_t r = rgba[i], g = rgba[i + 1], b = rgba[i + 2];
+    if (r == 0 && g == 0 && b == 0) ++c.ideal;
+    else if (r > 200 && g < 60) ++c.under;
+    else if (r < 60 && g > 200 && b > 200) ++c.over;
+    else if (r > 240 && g > 240 && b > 240) ++c.empty;
+    else ++c.outside;
+  }
+  return c;
+}
+
+TEST_F(VirTest, SamplingRateViewShowsUnderAndOversampling) {
+  for (uint32_t lod : {0u, 2u}) {
+    ShadowSettings s = vir_settings(4, 256);
+    s.vir.sampling_view = 1;
+    s.vir.lod = lod;
+    auto loop = make_loop(s);
+    ASSERT_TRUE(loop);
+    ASSERT_TRUE(loop->render_offscreen().ok());
+    uint32_t size = 0;
+    const std::vector<uint8_t> view = loop->read_sampling_view(&size);
+    ASSERT_EQ(size, 256u);
+    ASSERT_EQ(view.size(), size_t{256} * 256 * 4);
+    const SamplingColours c = count_colours(view);
+    std::printf("level %u: ideal %zu, under %zu, over %zu, empty %zu, points outside the raster coverage %zu\n", lod,
+                c.ideal, c.under, c.over, c.empty, c.outside);
+    const size_t covered = c.ideal + c.under + c.over;
+    ASSERT_GT(covered, 10000u);
+    if (lod == 0) {
+      EXPECT_EQ(c.under, 0u) << "no covered texel without a point at the views' level";
+      EXPECT_GT(c.over, c.ideal) << "density 1.5: most texels get two or more";
+    } else {
+      EXPECT_GT(c.under, covered / 2) << "level 2 has a sixteenth of the points";
+    }
+  }
+}
+
 // Settings the engine cannot honour are refused with the reason.
 TEST_F(VirTest, BadSettingsAreRefused) {
   auto loop = make_loop(vir_settings());

@@ -47,6 +47,28 @@ float round_tangent(float t, bool up) {
   return static_cast<float>((up ? std::ceil(t * 16.0f) : std::floor(t * 16.0f)) / 16.0f);
 }
 
+// What the rate depends on in this frame's views, rounded (quantize_down,
+// round_tangent) so that views refitted to moving bounds keep cached points:
+// the finest texel per unit depth, the nearest near plane, and the union of
+// the views' tangent ranges.
+struct RateInputs {
+  float texel = 0.0f, near = 0.0f;
+  glm::vec4 tangents{0.0f};  // xy min, zw max
+};
+RateInputs rate_inputs(const AreaShadowPacket& area) {
+  double texel = 1e30, near = 1e30;
+  glm::vec2 tan_min(1e30f), tan_max(-1e30f);
+  for (const shader::ShadowView& v : area.views) {
+    texel = std::min(texel, static_cast<double>(std::min(v.range.z, v.range.w)) / area.settings.resolution);
+    near = std::min(near, static_cast<double>(v.range.x));
+    tan_min = glm::min(tan_min, glm::vec2(v.tangents.x, v.tangents.y));
+    tan_max = glm::max(tan_max, glm::vec2(v.tangents.z, v.tangents.w));
+  }
+  return {static_cast<float>(quantize_down(texel)), static_cast<float>(quantize_down(near)),
+          glm::vec4(round_tangent(tan_min.x, false), round_tangent(tan_min.y, false), round_tangent(tan_max.x, true),
+                    round_tangent(tan_max.y, true))};
+}
+
 uint64_t next_power_of_two(uint64_t x) { return std::bit_ceil(std::max<uint64_t>(x, 1)); }
 
 void compute_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src, VkAccessFlags2 src_access,
@@ -287,7 +309,7 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   // edge samples; records and tiles: big triangles. First sized from the
   // triangle count and the point capacity, then by what the counters asked.
   const uint64_t candidate_capacity =
-      sized(set.wanted_candidates, std::max<uint64_t>(triangles * vir.levels, capacity) * 2, sizeof(glm::uvec4));
+      sized(set.wanted_candidates, std::max<uint64_t>(triangles * vir.levels * 2, capacity / 4), sizeof(glm::uvec4));
   const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), 4 * sizeof(glm::vec4));
   const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
   const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
@@ -331,18 +353,14 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
 
   // The rate's inputs: the finest texel of any view (per unit depth), the
   // nearest near plane, the light's rectangle. All relative to the origin.
-  double texel = 1e30, near = 1e30;
-  for (const shader::ShadowView& v : area.views) {
-    texel = std::min(texel, static_cast<double>(std::min(v.range.z, v.range.w)) / area.settings.resolution);
-    near = std::min(near, static_cast<double>(v.range.x));
-  }
+  const RateInputs inputs = rate_inputs(area);
   shader::VirParams params{};
   const lights::AreaLightShape& shape = area.shape;
-  params.light_center = glm::vec4(glm::vec3(glm::dvec3(shape.center) - set.origin), static_cast<float>(quantize_down(near)));
+  params.light_center = glm::vec4(glm::vec3(glm::dvec3(shape.center) - set.origin), inputs.near);
   params.light_u = glm::vec4(shape.axis_u(), 0.5f * shape.width);
   params.light_v = glm::vec4(shape.axis_v(), 0.5f * shape.height);
   params.light_normal = glm::vec4(shape.normal(), vir.conservative ? 1.0f : 0.0f);
-  params.sampling = glm::vec4(static_cast<float>(quantize_down(texel)), vir.density, static_cast<float>(vir.levels),
+  params.sampling = glm::vec4(inputs.texel, vir.density, static_cast<float>(vir.levels),
                               vir.centre_rate ? 1.0f : 0.0f);
   params.capacity = glm::vec4(static_cast<float>(set.capacity), static_cast<float>(set.candidate_capacity),
                               static_cast<float>(set.record_capacity), static_cast<float>(set.hash_size));
@@ -357,14 +375,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
     params.corners_x[k] = glm::dot(corner, axes.right);
     params.corners_y[k] = glm::dot(corner, axes.up);
   }
-  // Rounded outwards like the rate's inputs, so refitted views keep the key.
-  glm::vec2 tan_min(1e30f), tan_max(-1e30f);
-  for (const shader::ShadowView& v : area.views) {
-    tan_min = glm::min(tan_min, glm::vec2(v.tangents.x, v.tangents.y));
-    tan_max = glm::max(tan_max, glm::vec2(v.tangents.z, v.tangents.w));
-  }
-  params.tangents = glm::vec4(round_tangent(tan_min.x, false), round_tangent(tan_min.y, false),
-                              round_tangent(tan_max.x, true), round_tangent(tan_max.y, true));
+  params.tangents = inputs.tangents;
   std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
 
   std::array<fg::BufferHandle, 6> handles;
@@ -490,22 +501,11 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const FramePacke
 
   // What the points depend on: the light, the views' finest texel and
   // nearest plane (rounded, see quantize_down), the settings and the draws.
-  double texel = 1e30, near = 1e30;
-  for (const shader::ShadowView& v : area.views) {
-    texel = std::min(texel, static_cast<double>(std::min(v.range.z, v.range.w)) / settings.resolution);
-    near = std::min(near, static_cast<double>(v.range.x));
-  }
+  const RateInputs inputs = rate_inputs(area);
   auto base_key = [&] {
-    uint64_t h = lights::hash_combine(0x5649520000000000ull, std::bit_cast<uint64_t>(quantize_down(texel)));
-    h = lights::hash_combine(h, std::bit_cast<uint64_t>(quantize_down(near)));
-    glm::vec2 tan_min(1e30f), tan_max(-1e30f);
-    for (const shader::ShadowView& v : area.views) {
-      tan_min = glm::min(tan_min, glm::vec2(v.tangents.x, v.tangents.y));
-      tan_max = glm::max(tan_max, glm::vec2(v.tangents.z, v.tangents.w));
-    }
-    for (float t : {round_tangent(tan_min.x, false), round_tangent(tan_min.y, false), round_tangent(tan_max.x, true),
-                    round_tangent(tan_max.y, true)})
-      h = lights::hash_combine(h, std::bit_cast<uint32_t>(t));
+    uint64_t h = lights::hash_combine(0x5649520000000000ull, std::bit_cast<uint32_t>(inputs.texel));
+    h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.near));
+    for (int i = 0; i < 4; ++i) h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.tangents[i]));
     for (float f : {area.shape.center.x, area.shape.center.y, area.shape.center.z, area.shape.orientation.x,
                     area.shape.orientation.y, area.shape.orientation.z, area.shape.orientation.w, area.shape.width,
                     area.shape.height, vir.density, vir.cull_cell})

@@ -50,7 +50,7 @@ Status RunRecorder::finish(render::FrameLoop& loop) {
   }
   std::printf("%s", stats_.pass_table().c_str());
   if (loop.packet().area_light && loop.packet().area.technique == render::ShadowTechnique::Vir)
-    std::printf("%s\n", render::describe(loop.point_stats()).c_str());
+    std::printf("%s\n", points::describe(loop.point_stats()).c_str());
   return Ok{};
 }
 

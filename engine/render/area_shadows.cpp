@@ -71,7 +71,7 @@ Result<std::unique_ptr<AreaShadows>> AreaShadows::create(Device& device, VkPipel
                                                          uint32_t frames_in_flight) {
   std::unique_ptr<AreaShadows> shadows(new AreaShadows(device, draw_layout, draw_descriptors));
   if (Status status = shadows->create_pipelines(); !status) return status.error();
-  auto vir = VirPoints::create(device, frames_in_flight);
+  auto vir = points::VirPoints::create(device, frames_in_flight);
   if (!vir) return vir.error();
   shadows->vir_ = std::move(vir.value());
   shadows->compare_linear_ = make_sampler(device, VK_FILTER_LINEAR, true);
@@ -222,7 +222,7 @@ Status AreaShadows::check_settings(const ShadowSettings& settings) const {
   }
   const bool vir = settings.technique == ShadowTechnique::Vir;
   if (vir)
-    if (Status fits = vir_->check_settings(settings); !fits) return fits;
+    if (Status fits = vir_->check_settings(settings.vir); !fits) return fits;
   ImageCreateInfo info;
   info.format = vir ? VK_FORMAT_R32_UINT : kShadowFormat;
   info.extent = {settings.resolution, settings.resolution};
@@ -345,7 +345,7 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
 fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
                                         fg::ImageHandle depth, const SceneInputs& scene, uint32_t width,
                                         uint32_t height, const DrawScene& draw,
-                                        std::span<const TriangleDraw> triangles, bool readback_maps) {
+                                        std::span<const points::TriangleDraw> triangles, bool readback_maps) {
   PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_passes: no light-sample views");
   PENUMBRA_ASSERT(packet.area.technique != ShadowTechnique::MvrLayered || layered_ != VK_NULL_HANDLE,
                   "AreaShadows::add_passes: mvr_layered without geometry shaders (check_settings says so)");
@@ -357,8 +357,14 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   release_layer_views(slots_.at(slot));
   write_slot(slot, packet, width, height);
   const bool vir = packet.area.technique == ShadowTechnique::Vir;
-  VirPoints::Outputs vir_outputs;
-  if (vir) vir_outputs = vir_->add_passes(graph, packet, slot, scene, triangles, slots_.at(slot).views);
+  points::VirPoints::Outputs vir_outputs;
+  if (vir) {
+    const AreaShadowPacket& area = packet.area;
+    const points::VirFrame frame{area.settings.vir, area.settings.resolution, area.shape, area.views,
+                                 glm::dvec3(packet.world.camera_position)};
+    vir_outputs = vir_->add_passes(graph, frame, slot, {scene.vertices, scene.indices, scene.skinned}, triangles,
+                                   slots_.at(slot).views);
+  }
   const fg::ImageHandle maps = vir ? vir_outputs.maps : add_shadow_map_pass(graph, packet, slot, scene, draw);
   slots_.at(slot).sampling_view_read = false;
   if (vir_outputs.counts.valid()) add_sampling_view(graph, packet, slot, scene, draw, vir_outputs.counts);

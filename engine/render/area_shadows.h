@@ -27,7 +27,7 @@
 #include "gpu/image.h"
 #include "render/components.h"
 #include "render/scene_inputs.h"
-#include "render/vir_points.h"
+#include "points/vir_points.h"
 
 namespace penumbra::render {
 
@@ -50,7 +50,7 @@ class AreaShadows {
   // `triangles` are the draws as VIR's point generation reads them.
   fg::ImageHandle add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, fg::ImageHandle depth,
                              const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw,
-                             std::span<const TriangleDraw> triangles, bool readback_maps = false);
+                             std::span<const points::TriangleDraw> triangles, bool readback_maps = false);
   // The maps of the last frame in `slot` that read them back, once it has
   // finished: V x R x R depths, layer-major, row 0 first. Empty texels are
   // 1.0 for rasterized maps and +inf for splatted ones (VIR).
@@ -61,7 +61,7 @@ class AreaShadows {
   std::vector<uint8_t> read_sampling_view(uint32_t slot, uint32_t* size) const;
   // After compile (persistent point buffers keep their state for next frame).
   void end_frame(const fg::FrameGraph& graph) { vir_->end_frame(graph); }
-  VirPoints& vir() { return *vir_; }
+  points::VirPoints& vir() { return *vir_; }
 
   // The views buffer of `slot` (the raster pipelines bind it at binding 2).
   const Buffer& views_buffer(uint32_t slot) const { return slots_.at(slot).views; }
@@ -107,7 +107,7 @@ class AreaShadows {
   VkPipelineLayout resolve_layout_ = VK_NULL_HANDLE;
   VkPipeline resolve_mvr_ = VK_NULL_HANDLE;
   VkPipeline resolve_vir_ = VK_NULL_HANDLE;  // reads r32ui splatted maps
-  std::unique_ptr<VirPoints> vir_;
+  std::unique_ptr<points::VirPoints> vir_;
   // resolve_pcss.comp specialized for (blocker, filter) sample counts, made on first use.
   VkPipeline pcss_pipeline(uint32_t blocker_samples, uint32_t filter_samples);
   VkShaderModule resolve_pcss_shader_ = VK_NULL_HANDLE;

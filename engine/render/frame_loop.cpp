@@ -176,7 +176,7 @@ std::vector<uint8_t> FrameLoop::read_sampling_view(uint32_t* size) {
   return renderer_->area_shadows().read_sampling_view(last_slot_, size);
 }
 
-const PointStats& FrameLoop::point_stats() {
+const points::PointStats& FrameLoop::point_stats() {
   backend_->wait_all();
   renderer_->area_shadows().vir().collect_stats();
   return renderer_->area_shadows().vir().stats();

@@ -76,7 +76,7 @@ class FrameLoop {
   // Waits, then VIR's sampling-rate view of the last frame (RGBA8, size x size), if it made one.
   std::vector<uint8_t> read_sampling_view(uint32_t* size);
   // Waits, then VIR's point counts as of the last frame.
-  const PointStats& point_stats();
+  const points::PointStats& point_stats();
 
   // Off and back on (the area light's technique returns to what it was).
   void set_shadows(bool enabled);

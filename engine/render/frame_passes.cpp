@@ -155,7 +155,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
                                            std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances) {
       draw_meshes(cmd, layout, packet, skinned, params, instances);
     };
-    std::vector<TriangleDraw> triangles;
+    std::vector<points::TriangleDraw> triangles;
     if (packet.area.technique == ShadowTechnique::Vir) {
       for (const DrawItem& item : packet.draws) {
         if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;

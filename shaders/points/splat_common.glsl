@@ -9,6 +9,16 @@ vec3 unpack_normal(uint bits) {
   return normalize(n);
 }
 
+// A texel is the rasterizer's when its centre lies on the surface. Points are
+// at most 1/density texels apart in any view, so a surface covering a texel
+// centre has a point within sqrt(1/2)/density texels of it: points farther
+// from every texel centre than that add coverage the rasterizer would not
+// (shadows a texel fatter at silhouettes) and are left out of that view.
+bool near_texel_centre(vec2 xy) {
+  vec2 d = fract(xy) - 0.5;
+  return dot(d, d) * push.offset.w * push.offset.w <= 0.5;
+}
+
 struct SplatTarget {
   ivec2 corner;     // first texel of the block
   int size;         // k: the block is k x k texels
@@ -52,6 +62,7 @@ bool splat_target(vec3 p, uint packed, mat4 view_proj, ShadowView view, bool foo
   if (!(xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && ndc.z >= 0.0 && ndc.z <= 1.0)) return false;
   target.depth_bits = floatBitsToUint(ndc.z);
   target.corner = ivec2(xy);
+  if (!footprints && !near_texel_centre(xy)) return false;
   if (footprints) {
     float spacing = unpackHalf2x16(packed & 0xFFFFu).x;
     float depth = dot(p - view.eye.xyz, view.axis.xyz);

@@ -39,6 +39,7 @@ void main() {
         vec3 ndc = clip.xyz / clip.w;
         vec2 xy = (ndc.xy * 0.5 + 0.5) * r;
         if (!(xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && ndc.z >= 0.0 && ndc.z <= 1.0)) continue;
+        if (!near_texel_centre(xy)) continue;
         uint bits = floatBitsToUint(ndc.z);
         ivec3 texel = ivec3(ivec2(xy), first_layer + int(v - first_view));
         if (imageLoad(maps, texel).r <= bits) continue;

@@ -354,7 +354,7 @@ TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
     if (technique == ShadowTechnique::Vir) {
       render(*loop);
       const std::vector<float> v = render(*loop);
-      const PointStats& stats = loop->point_stats();
+      const points::PointStats& stats = loop->point_stats();
       std::printf("light in a box, vir: %s\n", describe(stats).c_str());
       EXPECT_GT(stats.static_set.overflow(), 0u) << "an overflow must be reported, never silent";
       EXPECT_EQ(count_non_finite(v), 0u);

@@ -162,7 +162,7 @@ TEST_F(VirTest, OverflowIsReportedAndTheCapacityGrows) {
   auto fixed = make_loop(s);
   ASSERT_TRUE(fixed);
   maps_of(*fixed);
-  const PointStats& full = fixed->point_stats();
+  const points::PointStats& full = fixed->point_stats();
   std::printf("capacity 1000: %s\n", describe(full).c_str());
   EXPECT_GT(full.static_set.overflow(), 0u);
   EXPECT_EQ(full.static_set.points(0), 1000u);
@@ -173,7 +173,7 @@ TEST_F(VirTest, OverflowIsReportedAndTheCapacityGrows) {
   maps_of(*growing);
   EXPECT_GT(growing->point_stats().static_set.overflow(), 0u) << "the first frame still overflows";
   maps_of(*growing);  // made again, with room
-  const PointStats& grown = growing->point_stats();
+  const points::PointStats& grown = growing->point_stats();
   EXPECT_EQ(grown.static_set.overflow(), 0u) << describe(grown);
   EXPECT_GT(grown.static_set.capacity, 1000u);
   EXPECT_EQ(grown.static_set.generations, 2u);
@@ -212,7 +212,7 @@ TEST_F(VirTest, DegenerateAndNanTrianglesMakeNoPoints) {
   auto loop = make_loop(vir_settings(), asset);
   ASSERT_TRUE(loop);
   maps_of(*loop);
-  const PointStats& stats = loop->point_stats();
+  const points::PointStats& stats = loop->point_stats();
   std::printf("%s; degenerate %llu\n", describe(stats).c_str(),
               static_cast<unsigned long long>(stats.static_set.degenerate));
   EXPECT_EQ(stats.static_set.triangles, 4u);

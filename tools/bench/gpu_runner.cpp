@@ -152,14 +152,14 @@ class GpuRunner : public Runner {
   // frame, and (when asked) the native splat of the same points.
   Status measure_points(render::FrameLoop& loop, const BenchConfig& config, const render::ShadowSettings& settings,
                         RunResult& result) {
-    const render::PointStats& stats = loop.point_stats();
-    const render::PointSetStats& s = stats.static_set;
-    const render::PointSetStats& d = stats.dynamic_set;
+    const points::PointStats& stats = loop.point_stats();
+    const points::PointSetStats& s = stats.static_set;
+    const points::PointSetStats& d = stats.dynamic_set;
     auto total = [&](auto field) { return static_cast<double>((s.exists ? field(s) : 0) + (d.exists ? field(d) : 0)); };
     result.extra.emplace_back("points", static_cast<double>(stats.splatted_points()));
-    result.extra.emplace_back("points_culled", total([&](const render::PointSetStats& p) { return p.culled.at(stats.lod); }));
-    result.extra.emplace_back("points_overflow", total([](const render::PointSetStats& p) { return p.overflow(); }));
-    result.extra.emplace_back("sub_pixel_triangles", total([](const render::PointSetStats& p) { return p.sub_pixel; }));
+    result.extra.emplace_back("points_culled", total([&](const points::PointSetStats& p) { return p.culled.at(stats.lod); }));
+    result.extra.emplace_back("points_overflow", total([](const points::PointSetStats& p) { return p.overflow(); }));
+    result.extra.emplace_back("sub_pixel_triangles", total([](const points::PointSetStats& p) { return p.sub_pixel; }));
     result.extra.emplace_back("vir_memory_mb", static_cast<double>(stats.memory_bytes) / 1e6);
     if (config.holes) {
       loop.set_readback_shadow_maps(true);

@@ -1,4 +1,4 @@
-#include "render/vir_points.h"
+#include "points/vir_points.h"
 
 #include <algorithm>
 #include <bit>
@@ -17,9 +17,9 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
-#include "render/vir_graphics.h"
+#include "points/vir_graphics.h"
 
-namespace penumbra::render {
+namespace penumbra::points {
 namespace {
 
 using fg::PassBuilder;
@@ -55,11 +55,11 @@ struct RateInputs {
   float texel = 0.0f, near = 0.0f;
   glm::vec4 tangents{0.0f};  // xy min, zw max
 };
-RateInputs rate_inputs(const AreaShadowPacket& area) {
+RateInputs rate_inputs(const VirFrame& frame) {
   double texel = 1e30, near = 1e30;
   glm::vec2 tan_min(1e30f), tan_max(-1e30f);
-  for (const shader::ShadowView& v : area.views) {
-    texel = std::min(texel, static_cast<double>(std::min(v.range.z, v.range.w)) / area.settings.resolution);
+  for (const shader::ShadowView& v : frame.views) {
+    texel = std::min(texel, static_cast<double>(std::min(v.range.z, v.range.w)) / frame.resolution);
     near = std::min(near, static_cast<double>(v.range.x));
     tan_min = glm::min(tan_min, glm::vec2(v.tangents.x, v.tangents.y));
     tan_max = glm::max(tan_max, glm::vec2(v.tangents.z, v.tangents.w));
@@ -227,8 +227,7 @@ Status VirPoints::create_pipelines() {
   return Ok{};
 }
 
-Status VirPoints::check_settings(const ShadowSettings& settings) const {
-  const VirSettings& vir = settings.vir;
+Status VirPoints::check_settings(const VirSettings& vir) const {
   if (vir.levels < 1 || vir.levels > PENUMBRA_MAX_POINT_LEVELS)
     return Error{"vir: levels must be 1.." + std::to_string(PENUMBRA_MAX_POINT_LEVELS) + ", not " +
                  std::to_string(vir.levels)};
@@ -344,18 +343,17 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
 }
 
 std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::FrameGraph& graph, PointSet& set,
-                                                                        const FramePacket& packet, uint32_t slot,
-                                                                        const SceneInputs& scene,
+                                                                        const VirFrame& frame, uint32_t slot,
+                                                                        const TriangleSources& scene,
                                                                         std::vector<TriangleDraw> draws, bool dynamic) {
-  const AreaShadowPacket& area = packet.area;
-  const VirSettings& vir = area.settings.vir;
-  set.origin = glm::dvec3(packet.world.camera_position);
+  const VirSettings& vir = frame.vir;
+  set.origin = frame.camera_position;
 
   // The rate's inputs: the finest texel of any view (per unit depth), the
   // nearest near plane, the light's rectangle. All relative to the origin.
-  const RateInputs inputs = rate_inputs(area);
+  const RateInputs inputs = rate_inputs(frame);
   shader::VirParams params{};
-  const lights::AreaLightShape& shape = area.shape;
+  const lights::AreaLightShape& shape = frame.shape;
   params.light_center = glm::vec4(glm::vec3(glm::dvec3(shape.center) - set.origin), inputs.near);
   params.light_u = glm::vec4(shape.axis_u(), 0.5f * shape.width);
   params.light_v = glm::vec4(shape.axis_v(), 0.5f * shape.height);
@@ -387,7 +385,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
     set.ids[i] = handles[i].id;
   }
   struct Generation {
-    SceneInputs scene;
+    TriangleSources scene;
     std::array<fg::BufferHandle, 6> out;
   };
   PointSet* s = &set;
@@ -403,7 +401,6 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
         d.scene = scene;
         d.scene.vertices = b.read(scene.vertices, Use::StorageRead, stages);
         d.scene.indices = b.read(scene.indices, Use::StorageRead, stages);
-        d.scene.uniforms = {};
         for (fg::BufferHandle& h : d.scene.skinned) h = b.read(h, Use::StorageRead, stages);
         for (size_t i = 0; i < handles.size(); ++i) d.out[i] = b.write(handles[i], Use::StorageWrite, stages);
         b.side_effect();  // the points are kept for later frames, which the graph cannot see
@@ -490,25 +487,23 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   return {pass.out[0], pass.out[1]};
 }
 
-VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
-                                         const SceneInputs& scene, std::span<const TriangleDraw> draws,
+VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
+                                         const TriangleSources& scene, std::span<const TriangleDraw> draws,
                                          const Buffer& views) {
-  const AreaShadowPacket& area = packet.area;
-  const ShadowSettings& settings = area.settings;
-  const VirSettings& vir = settings.vir;
+  const VirSettings& vir = frame.vir;
+  const lights::AreaLightShape& shape = frame.shape;
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   for (auto& set : sets_) read_counters(*set, slot);
 
   // What the points depend on: the light, the views' finest texel and
   // nearest plane (rounded, see quantize_down), the settings and the draws.
-  const RateInputs inputs = rate_inputs(area);
+  const RateInputs inputs = rate_inputs(frame);
   auto base_key = [&] {
     uint64_t h = lights::hash_combine(0x5649520000000000ull, std::bit_cast<uint32_t>(inputs.texel));
     h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.near));
     for (int i = 0; i < 4; ++i) h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.tangents[i]));
-    for (float f : {area.shape.center.x, area.shape.center.y, area.shape.center.z, area.shape.orientation.x,
-                    area.shape.orientation.y, area.shape.orientation.z, area.shape.orientation.w, area.shape.width,
-                    area.shape.height, vir.density, vir.cull_cell})
+    for (float f : {shape.center.x, shape.center.y, shape.center.z, shape.orientation.x, shape.orientation.y,
+                    shape.orientation.z, shape.orientation.w, shape.width, shape.height, vir.density, vir.cull_cell})
       h = lights::hash_combine(h, std::bit_cast<uint32_t>(f));
     for (uint32_t u : {vir.levels, static_cast<uint32_t>(vir.centre_rate), static_cast<uint32_t>(vir.coherence_culling),
                        static_cast<uint32_t>(vir.conservative),
@@ -547,12 +542,12 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const FramePacke
       continue;
     }
     set.key = keys[s];
-    generated[s] = add_generation(graph, set, packet, slot, scene, split[s], s == 1);
+    generated[s] = add_generation(graph, set, frame, slot, scene, split[s], s == 1);
   }
 
   // The maps: cleared to +inf (lit), then every point into every view.
-  const auto view_count = static_cast<uint32_t>(area.views.size());
-  const uint32_t resolution = settings.resolution;
+  const auto view_count = static_cast<uint32_t>(frame.views.size());
+  const uint32_t resolution = frame.resolution;
   struct Clear { fg::ImageHandle maps; };
   const Clear& clear = graph.add_pass<Clear>(
       "vir_clear_maps",
@@ -600,7 +595,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const FramePacke
     if (split[s].empty() || !set.valid) continue;
     SetRead r;
     r.set = &set;
-    r.offset = glm::vec3(set.origin - glm::dvec3(packet.world.camera_position));
+    r.offset = glm::vec3(set.origin - frame.camera_position);
     if (generated[s]) {
       r.counters = generated[s]->first;
       r.points = generated[s]->second;
@@ -792,4 +787,4 @@ std::vector<glm::uvec4> VirPoints::read_points(bool dynamic_set, uint32_t level)
   return out;
 }
 
-}  // namespace penumbra::render
+}  // namespace penumbra::points

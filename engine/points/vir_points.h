@@ -25,11 +25,12 @@
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
 #include "gpu/image.h"
-#include "render/components.h"
-#include "render/scene_inputs.h"
+#include "lights/area_light.h"
+#include "points/vir_settings.h"
+#include "shared/shadow_types.h"
 #include "shared/point_types.h"
 
-namespace penumbra::render {
+namespace penumbra::points {
 
 // Every stage of VIR's pipeline layouts (compute passes, the raster generator
 // and the geometry-shader splat share them); push constants name all of them.
@@ -75,6 +76,22 @@ std::string describe(const PointStats& stats);
 
 class VirGraphics;
 
+// The triangles' buffers as this frame's graph knows them: the static vertex
+// and index buffers, and GpuSkinning's outputs by mesh id.
+struct TriangleSources {
+  fg::BufferHandle vertices, indices;
+  std::vector<fg::BufferHandle> skinned;
+};
+
+// What one frame's light asks of VIR.
+struct VirFrame {
+  const VirSettings& vir;
+  uint32_t resolution = 0;                   // R of the views
+  const lights::AreaLightShape& shape;
+  std::span<const shader::ShadowView> views; // camera-relative
+  glm::dvec3 camera_position{0.0};           // world
+};
+
 class VirPoints {
  public:
   static Result<std::unique_ptr<VirPoints>> create(Device& device, uint32_t frames_in_flight);
@@ -82,7 +99,7 @@ class VirPoints {
   VirPoints(const VirPoints&) = delete;
   VirPoints& operator=(const VirPoints&) = delete;
 
-  Status check_settings(const ShadowSettings& settings) const;
+  Status check_settings(const VirSettings& vir) const;
 
   // Adds the passes above and returns the maps. `views` is the slot's
   // ShadowView buffer (host-written before submission). The slot's previous
@@ -91,7 +108,7 @@ class VirPoints {
     fg::ImageHandle maps;
     fg::ImageHandle counts;  // points per texel of view 0 (r32ui, 1 layer), with VirSettings::sampling_view
   };
-  Outputs add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const SceneInputs& scene,
+  Outputs add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot, const TriangleSources& scene,
                      std::span<const TriangleDraw> draws, const Buffer& views);
 
   // After compile: the imported point buffers' end states, for next frame.
@@ -119,8 +136,8 @@ class VirPoints {
   void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles);
   // Returns this frame's versions of the set's counters and points.
   std::pair<fg::BufferHandle, fg::BufferHandle> add_generation(fg::FrameGraph& graph, PointSet& set,
-                                                               const FramePacket& packet, uint32_t slot,
-                                                               const SceneInputs& scene,
+                                                               const VirFrame& frame, uint32_t slot,
+                                                               const TriangleSources& scene,
                                                                std::vector<TriangleDraw> draws, bool dynamic);
 
   Device& device_;
@@ -142,4 +159,4 @@ class VirPoints {
   uint32_t frames_in_flight_ = 1;
 };
 
-}  // namespace penumbra::render
+}  // namespace penumbra::points

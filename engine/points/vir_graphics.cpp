@@ -1,4 +1,4 @@
-#include "render/vir_graphics.h"
+#include "points/vir_graphics.h"
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 #include "gpu/shader.h"
 #include "shared/point_types.h"
 
-namespace penumbra::render {
+namespace penumbra::points {
 namespace {
 
 // A rendering scope of side x side pixels without attachments: the passes
@@ -106,4 +106,4 @@ void VirGraphics::splat(VkCommandBuffer cmd, VkBuffer counters, uint32_t level, 
   vkCmdEndRendering(cmd);
 }
 
-}  // namespace penumbra::render
+}  // namespace penumbra::points

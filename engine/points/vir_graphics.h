@@ -19,7 +19,7 @@
 #include "core/result.h"
 #include "gpu/device.h"
 
-namespace penumbra::render {
+namespace penumbra::points {
 
 class VirGraphics {
  public:
@@ -58,4 +58,4 @@ class VirGraphics {
   uint32_t grid_size_ = 0;
 };
 
-}  // namespace penumbra::render
+}  // namespace penumbra::points

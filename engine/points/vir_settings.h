@@ -1,0 +1,50 @@
+#pragma once
+// How VIR makes its points and splats them (docs/ARCHITECTURE.md, "VIR
+// points"); on the light entity, inside render::ShadowSettings.
+#include <cstdint>
+
+namespace penumbra::points {
+
+// How VIR makes its points and splats them.
+enum class PointGenerator : uint8_t {
+  Compute,  // vir_generate.comp: each triangle sampled in its plane by one invocation (tiles for big ones)
+  Raster,   // the dissertation's: geometry shader, rasterizer (emulated conservative), fragments append
+};
+enum class SplatMethod : uint8_t {
+  Parallel,        // method 9: one traversal of the points, every view
+  Serial,          // one view per traversal
+  Partial,         // K views per traversal
+  GeometryShader,  // method 10: a geometry shader copies each point to up to 32 views, fragments write
+};
+
+struct VirSettings {
+  PointGenerator generator = PointGenerator::Compute;
+  SplatMethod splat = SplatMethod::Parallel;
+  uint32_t views_per_traversal = 8;  // K of SplatMethod::Partial
+  // Serial and partial: splat into a K-layer scratch image and copy it into
+  // the V-layer array after each traversal (the accumulation-buffer methods).
+  bool accumulate = false;
+  uint32_t levels = 3;      // LoD levels made in one traversal: R, R/2, R/4 ...
+  uint32_t lod = 0;         // the level the views splat (0 matches R)
+  float density = 1.5f;     // samples per texel along the finest direction
+  bool centre_rate = false; // rate from the light's centre only; the splat's footprint covers the rest
+  bool footprint = true;    // k x k blocks where a point's spacing exceeds a texel
+  // Conservative sampling: also the samples whose cell overlaps the triangle,
+  // clamped onto it (closes edges; makes shadows up to a texel fatter).
+  bool conservative = true;
+  bool coherence_culling = true;
+  float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
+  uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows
+  bool grow_capacity = true;
+  // Reuse points while geometry and light hold still; off makes them every
+  // frame (the benchmark times generation, as if everything moved).
+  bool cache_points = true;
+  // The sampling-rate view of view 0 (the dissertation's Fig. 5.4): 0 off,
+  // 1 basic (ideal / under / over), 2 oversampling as a ramp.
+  uint32_t sampling_view = 0;
+  float normal_offset_texels = 1.0f;   // replace the MVR biases: splatted depth has no raster bias
+  float depth_bias = 0.001f;
+  float slope_bias_texels = 1.0f;      // the receiver moves towards each sample by this many texels x tan(angle)
+};
+
+}  // namespace penumbra::points

@@ -18,8 +18,8 @@ gtest_discover_tests(bench_driver_tests PROPERTIES LABELS unit)
 # configuration runs, is compared with the ray-traced reference and lands in
 # the CSV. Times are recorded, never asserted.
 add_test(NAME bench_quick
-  COMMAND penumbra-bench --quick --validate --techniques mvr,mvr_layered,mvr_multiview,pcss --views 1,4
-          --out ${CMAKE_BINARY_DIR}/bench-quick)
+  COMMAND penumbra-bench --quick --validate --techniques mvr,mvr_layered,mvr_multiview,pcss,vir --views 1,4
+          --splat parallel,gs --native-splat --out ${CMAKE_BINARY_DIR}/bench-quick)
 set_tests_properties(bench_quick PROPERTIES LABELS gpu
-  PASS_REGULAR_EXPRESSION "bench: configs=7 ok=7 failed=0"
+  PASS_REGULAR_EXPRESSION "bench: configs=11 ok=11 failed=0"
   FAIL_REGULAR_EXPRESSION "VUID-|validation errors")

@@ -215,3 +215,33 @@ TEST(ExpandSweep, PcssVariantsArePcss) {
 
 }  // namespace
 }  // namespace penumbra::bench
+
+namespace penumbra::bench {
+namespace {
+
+// VIR's variants: every splat method and generator for each V and R; other
+// techniques ignore them. Bad method names are one-line errors.
+TEST(ExpandSweep, VirCrossesSplatMethodsAndGenerators) {
+  Result<SweepOptions> options = parse({"--techniques", "mvr,vir", "--views", "8", "--res", "512", "--splat",
+                                        "parallel,partial:4+acc,gs", "--vir", "compute,raster", "--vir-set",
+                                        "density=2"});
+  ASSERT_TRUE(options.ok()) << options.error().message;
+  const std::vector<BenchConfig> configs = expand_sweep(options.value());
+  ASSERT_EQ(configs.size(), 1u + 3u * 2u);
+  EXPECT_EQ(configs[0].technique, "mvr");
+  EXPECT_EQ(configs[0].splat, "parallel");
+  EXPECT_EQ(configs[1].technique, "vir");
+  EXPECT_EQ(configs[1].vir_generator, "compute");
+  EXPECT_EQ(configs[2].splat, "partial:4+acc");
+  EXPECT_EQ(configs[6].vir_generator, "raster");
+  EXPECT_EQ(configs[6].splat, "gs");
+  EXPECT_EQ(configs[6].vir_set, std::vector<std::string>{"density=2"});
+  EXPECT_NE(error_of({"--splat", "partial:"}).find("--splat partial:"), std::string::npos);
+  EXPECT_NE(error_of({"--splat", "gs+acc"}).find("--splat gs+acc"), std::string::npos);
+  EXPECT_NE(error_of({"--vir", "mesh"}).find("--vir mesh"), std::string::npos);
+  EXPECT_TRUE(valid_splat("partial:12+acc"));
+  EXPECT_FALSE(valid_splat("partial:0"));
+}
+
+}  // namespace
+}  // namespace penumbra::bench

@@ -71,9 +71,10 @@ std::string plan_text(const FrameGraph& graph) {
   for (const CulledPass& p : c.culled) {
     out += "  " + p.name + " (declared " + std::to_string(p.declaration) + "): " + p.reason + "\n";
   }
-  out += "\nskipped:\n";
-  if (s.skipped.empty()) out += "  none\n";
-  for (const CulledPass& p : s.skipped) out += "  " + p.name + ": " + p.reason + "\n";
+  if (!s.skipped.empty()) {  // only frames that skip something (older plans read the same)
+    out += "\nskipped:\n";
+    for (const CulledPass& p : s.skipped) out += "  " + p.name + ": " + p.reason + "\n";
+  }
   out += "\nresources:\n";
   for (const ResourceInfo& r : c.resources) out += "  " + describe_resource(r, s.resources[r.id]) + "\n";
   out += "\nfinal barriers:\n";

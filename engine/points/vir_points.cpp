@@ -416,8 +416,9 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
         vkCmdFillBuffer(cmd, s->counters.buffer, 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, s->hash.buffer, 0, s->hash_size * 4, 0);
         vkCmdFillBuffer(cmd, s->hash.buffer, s->hash_size * 4, s->hash_size * 4, ~0u);
-        compute_barrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        compute_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT |
+                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
         std::vector<DescriptorWrite> writes = {
             buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *params_buffer),
@@ -430,11 +431,9 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
             buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices),
             buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices)};
         const VkPipelineBindPoint bind_point = raster ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
-        if (raster)
-          raster->begin_generation(cmd);  // the dissertation's: geometry shader, rasterizer, fragments append
-        else
-          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
+        if (!raster) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
         VkBuffer bound = VK_NULL_HANDLE;
+        bool first_draw = true;
         for (const TriangleDraw& draw : draws) {
           const uint32_t triangles = draw.index_count / 3;
           if (triangles == 0) continue;
@@ -450,12 +449,24 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
           push.range = glm::vec4(as_float(draw.first_index), as_float(draw.index_count),
                                  as_float(static_cast<uint32_t>(draw.vertex_offset)), 0.0f);
           vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
-          if (raster)
+          if (raster) {
+            // The dissertation's form: geometry shader, rasterizer, fragments
+            // append. One rendering scope per draw with a barrier between:
+            // draws append to the same buffers (atomics, but the validation
+            // layer cannot tell), and no barrier may sit inside a scope.
+            if (!first_draw)
+              compute_barrier(cmd, VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                              VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                              VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            raster->begin_generation(cmd);
             raster->draw_generation(cmd, draw.index_count);
-          else
+            raster->end_generation(cmd);
+          } else {
             vkCmdDispatch(cmd, (triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
+          }
+          first_draw = false;
         }
-        if (raster) raster->end_generation(cmd);
         if (bound == VK_NULL_HANDLE || raster)
           bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
                            arena);
@@ -644,7 +655,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
         if (!gs) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
         if (scratch_fresh) {
           VkImageMemoryBarrier2 to_general{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-          to_general.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+          to_general.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
           to_general.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
           to_general.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
           to_general.newLayout = VK_IMAGE_LAYOUT_GENERAL;
@@ -655,6 +666,9 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
           info.pImageMemoryBarriers = &to_general;
           vkCmdPipelineBarrier2(cmd, &info);
         }
+        if (scratch)  // the maps' transition (by the graph, for compute) before the copies write them
+          compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT,
+                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
         const VkImageView target = scratch ? scratch->view : maps.view;
         for (uint32_t first = 0; first < view_count; first += group) {
           const uint32_t count = std::min(group, view_count - first);
@@ -663,7 +677,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
             empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
             const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
             vkCmdClearColorImage(cmd, scratch->image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &all);
-            compute_barrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+            compute_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                             VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                             VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -698,7 +712,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
             region.extent = {scratch_resolution_, scratch_resolution_, 1};
             vkCmdCopyImage(cmd, scratch->image, VK_IMAGE_LAYOUT_GENERAL, maps.image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
             compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                             VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
           }
         }

@@ -40,6 +40,20 @@ TEST_F(Culling, UnconsumedPassIsCulledWithReason) {
   EXPECT_EQ(reason(g, "shadow"), "nothing reads 'shadow_map' v1");
 }
 
+// A pass a system chose not to add (its output from an earlier frame holds)
+// is listed as skipped, with the reason, in the plan; reset() forgets it.
+TEST_F(Culling, SkippedPassesAreListedInThePlan) {
+  FrameGraph g;
+  g.skip_pass("vir_points_static", "cached points");
+  g.add_pass<One>("screenshot", [](PassBuilder& b, One&) { b.side_effect(); }, kNoExecute);
+  ASSERT_TRUE(g.compile().ok());
+  EXPECT_NE(plan_text(g).find("skipped:\n  vir_points_static: cached points\n"), std::string::npos) << plan_text(g);
+  g.reset();
+  g.add_pass<One>("screenshot", [](PassBuilder& b, One&) { b.side_effect(); }, kNoExecute);
+  ASSERT_TRUE(g.compile().ok());
+  EXPECT_EQ(plan_text(g).find("skipped:"), std::string::npos) << "a frame without skips prints no section";
+}
+
 TEST_F(Culling, SideEffectPassSurvives) {
   FrameGraph g;
   g.add_pass<One>("screenshot", [](PassBuilder& b, One&) { b.side_effect(); }, kNoExecute);

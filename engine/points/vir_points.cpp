@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "fg_vulkan/vulkan_backend.h"
+#include "gpu/barrier.h"
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
@@ -73,15 +74,8 @@ uint64_t next_power_of_two(uint64_t x) { return std::bit_ceil(std::max<uint64_t>
 
 void compute_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src, VkAccessFlags2 src_access,
                      VkPipelineStageFlags2 dst, VkAccessFlags2 dst_access) {
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = src;
-  barrier.srcAccessMask = src_access;
-  barrier.dstStageMask = dst;
-  barrier.dstAccessMask = dst_access;
-  VkDependencyInfo info{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  info.memoryBarrierCount = 1;
-  info.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &info);
+  const VkMemoryBarrier2 barrier = memory_barrier(src, src_access, dst, dst_access);
+  pipeline_barrier(cmd, {}, {}, std::span(&barrier, 1));
 }
 
 // Compute writes → the next compute dispatch and indirect arguments.
@@ -654,17 +648,10 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
         const VkPipelineBindPoint bind_point = gs ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
         if (!gs) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
         if (scratch_fresh) {
-          VkImageMemoryBarrier2 to_general{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-          to_general.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-          to_general.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-          to_general.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-          to_general.newLayout = VK_IMAGE_LAYOUT_GENERAL;
-          to_general.image = scratch->image;
-          to_general.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
-          VkDependencyInfo info{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-          info.imageMemoryBarrierCount = 1;
-          info.pImageMemoryBarriers = &to_general;
-          vkCmdPipelineBarrier2(cmd, &info);
+          const VkImageMemoryBarrier2 to_general =
+              image_barrier(*scratch, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+          pipeline_barrier(cmd, std::span(&to_general, 1));
         }
         if (scratch)  // the maps' transition (by the graph, for compute) before the copies write them
           compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT,

@@ -349,8 +349,6 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   shader::VirParams params{};
   const lights::AreaLightShape& shape = frame.shape;
   params.light_center = glm::vec4(glm::vec3(glm::dvec3(shape.center) - set.origin), inputs.near);
-  params.light_u = glm::vec4(shape.axis_u(), 0.5f * shape.width);
-  params.light_v = glm::vec4(shape.axis_v(), 0.5f * shape.height);
   params.light_normal = glm::vec4(shape.normal(), vir.conservative ? 1.0f : 0.0f);
   params.sampling = glm::vec4(inputs.texel, vir.density, static_cast<float>(vir.levels),
                               vir.centre_rate ? 1.0f : 0.0f);

@@ -12,6 +12,7 @@
 #include "gpu/vk_check.h"
 #include "lights/poisson_disk.h"
 #include "render/mesh_shapes.h"
+#include "render/readback_pass.h"
 
 namespace penumbra::render {
 namespace {
@@ -417,34 +418,12 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
 
 void AreaShadows::add_maps_readback(fg::FrameGraph& graph, uint32_t slot, fg::ImageHandle maps, bool splatted) {
   const fg::ImageDesc desc = graph.desc(maps);
-  const VkDeviceSize bytes = VkDeviceSize{desc.width} * desc.height * desc.layers * sizeof(float);
-  Buffer& host = slots_.at(slot).maps_readback;
-  if (!host.buffer || host.size < bytes) {
-    if (host.buffer) destroy_buffer(device_, host);
-    host = create_buffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    name_object(device_, host.buffer, "shadow_maps_readback");
-  }
   maps_readback_desc_ = desc;
-  fg::BufferHandle target = graph.import_buffer("shadow_maps_host", {bytes}, fg_vulkan::physical_handle(host),
-                                                fg::ResourceState::undefined());
-  struct Copy { fg::ImageHandle maps; fg::BufferHandle host; };
-  const Copy& copy = graph.add_pass<Copy>(
-      "shadow_maps_readback",
-      [&](PassBuilder& b, Copy& d) {
-        d.maps = b.read(maps, Use::TransferSrc);
-        d.host = b.write(target, Use::TransferDst);
-      },
-      [desc, splatted](const Copy& d, PassContext& ctx) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {splatted ? VkImageAspectFlags{VK_IMAGE_ASPECT_COLOR_BIT}
-                                            : VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT},
-                                   0, 0, desc.layers};
-        region.imageExtent = {desc.width, desc.height, 1};
-        vkCmdCopyImageToBuffer(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.maps).handle).image,
-                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer_of(ctx.buffer(d.host).handle).buffer, 1,
-                               &region);
-      });
-  graph.read_back(copy.host);
+  ensure_readback_buffer(device_, slots_.at(slot).maps_readback,
+                         VkDeviceSize{desc.width} * desc.height * desc.layers * sizeof(float), "shadow_maps_readback");
+  // Float bits either way: D32 depths, or VIR's depth bits in r32ui texels.
+  add_image_readback(graph, "shadow_maps_readback", maps, slots_.at(slot).maps_readback,
+                     splatted ? VK_IMAGE_ASPECT_COLOR_BIT : VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
 std::vector<float> AreaShadows::read_maps(uint32_t slot) const {
@@ -508,33 +487,11 @@ void AreaShadows::add_sampling_view(fg::FrameGraph& graph, const FramePacket& pa
         vkCmdDispatch(cmd, (resolution + 7) / 8, (resolution + 7) / 8, 1);
       });
   Slot& s = slots_.at(slot);
-  const VkDeviceSize bytes = VkDeviceSize{resolution} * resolution * 4;
-  if (!s.sampling_view_readback.buffer || s.sampling_view_readback.size < bytes) {
-    if (s.sampling_view_readback.buffer) destroy_buffer(device_, s.sampling_view_readback);
-    s.sampling_view_readback = create_buffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    name_object(device_, s.sampling_view_readback.buffer, "sampling_view_readback");
-  }
+  ensure_readback_buffer(device_, s.sampling_view_readback, VkDeviceSize{resolution} * resolution * 4,
+                         "sampling_view_readback");
   s.sampling_view_read = true;
   s.sampling_view_size = resolution;
-  fg::BufferHandle host = graph.import_buffer("sampling_view_host", {bytes},
-                                              fg_vulkan::physical_handle(s.sampling_view_readback),
-                                              fg::ResourceState::undefined());
-  struct Copy { fg::ImageHandle view; fg::BufferHandle host; };
-  const Copy& copy = graph.add_pass<Copy>(
-      "sampling_view_readback",
-      [&](PassBuilder& b, Copy& d) {
-        d.view = b.read(colour.view, Use::TransferSrc);
-        d.host = b.write(host, Use::TransferDst);
-      },
-      [resolution](const Copy& d, PassContext& ctx) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {resolution, resolution, 1};
-        vkCmdCopyImageToBuffer(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.view).handle).image,
-                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer_of(ctx.buffer(d.host).handle).buffer, 1,
-                               &region);
-      });
-  graph.read_back(copy.host);
+  add_image_readback(graph, "sampling_view_readback", colour.view, s.sampling_view_readback);
 }
 
 std::vector<uint8_t> AreaShadows::read_sampling_view(uint32_t slot, uint32_t* size) const {

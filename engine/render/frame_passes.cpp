@@ -9,6 +9,7 @@
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
 #include "render/area_shadows.h"
+#include "render/readback_pass.h"
 #include "render/renderer.h"
 
 namespace penumbra::render {
@@ -237,26 +238,8 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
 
   if (output.readback_visibility && area_shadow) {
     const VkDeviceSize bytes = VkDeviceSize{width} * height * sizeof(float);
-    ensure_host_buffer(device_, visibility_readbacks_.at(slot), bytes, "visibility_readback");
-    BufferHandle host = graph.import_buffer("visibility_host", {bytes},
-                                            physical_handle(visibility_readbacks_.at(slot)),
-                                            fg::ResourceState::undefined());
-    struct VisibilityReadback { ImageHandle visibility; BufferHandle host; };
-    const VisibilityReadback& copy = graph.add_pass<VisibilityReadback>(
-        "visibility_readback",
-        [&](PassBuilder& b, VisibilityReadback& d) {
-          d.visibility = b.read(visibility, Use::TransferSrc);
-          d.host = b.write(host, Use::TransferDst);
-        },
-        [width, height](const VisibilityReadback& d, PassContext& ctx) {
-          VkBufferImageCopy region{};
-          region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-          region.imageExtent = {width, height, 1};
-          vkCmdCopyImageToBuffer(ctx.backend<VulkanBackend>().command_buffer(),
-                                 image_of(ctx.image(d.visibility).handle).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                 buffer_of(ctx.buffer(d.host).handle).buffer, 1, &region);
-        });
-    graph.read_back(copy.host);
+    ensure_readback_buffer(device_, visibility_readbacks_.at(slot), bytes, "visibility_readback");
+    add_image_readback(graph, "visibility_readback", visibility, visibility_readbacks_.at(slot));
   }
 
   if (output.swapchain_image) {
@@ -294,25 +277,8 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
   }
 
   const VkDeviceSize bytes = VkDeviceSize{width} * height * 4;
-  ensure_host_buffer(device_, readbacks_.at(slot), bytes, "readback");
-  BufferHandle host = graph.import_buffer("readback", {bytes}, physical_handle(readbacks_.at(slot)),
-                                          fg::ResourceState::undefined());
-  struct Readback { ImageHandle color; BufferHandle host; };
-  const Readback& readback = graph.add_pass<Readback>(
-      "readback",
-      [&](PassBuilder& b, Readback& d) {
-        d.color = b.read(shade_pass.color, Use::TransferSrc);
-        d.host = b.write(host, Use::TransferDst);
-      },
-      [width, height](const Readback& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {width, height, 1};
-        vkCmdCopyImageToBuffer(cmd, image_of(ctx.image(d.color).handle).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               buffer_of(ctx.buffer(d.host).handle).buffer, 1, &region);
-      });
-  graph.read_back(readback.host);
+  ensure_readback_buffer(device_, readbacks_.at(slot), bytes, "readback");
+  add_image_readback(graph, "readback", shade_pass.color, readbacks_.at(slot));
 }
 
 }  // namespace penumbra::render

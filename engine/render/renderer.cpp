@@ -163,16 +163,6 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   name_object(device_, indices_.buffer, "mesh_indices");
 }
 
-void Renderer::ensure_host_buffer(Device& device, Buffer& buffer, VkDeviceSize size, const char* name) {
-  if (buffer.buffer && buffer.size == size) return;
-  if (buffer.buffer) {
-    vkDeviceWaitIdle(device.device);  // only on a size change
-    destroy_buffer(device, buffer);
-  }
-  buffer = create_buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-  name_object(device, buffer.buffer, name);
-}
-
 std::vector<float> Renderer::readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const {
   const Buffer& buffer = visibility_readbacks_.at(slot);
   const size_t count = size_t{width} * height;

@@ -96,7 +96,6 @@ class Renderer {
   explicit Renderer(Device& device) : device_(device) {}
   Status create_pipelines();
   void upload_meshes(const std::vector<MeshData>& meshes);
-  static void ensure_host_buffer(Device& device, Buffer& buffer, VkDeviceSize size, const char* name);
   void draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
                    std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances) const;
 

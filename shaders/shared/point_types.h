@@ -16,8 +16,6 @@ namespace penumbra::shader {
 // relative to the set's origin (the camera position when it was generated).
 PENUMBRA_STRUCT(VirParams) {
   vec4 light_center;  // xyz: the light's centre; w: the nearest view's near plane
-  vec4 light_u;       // xyz: unit axis of the rectangle's width; w: half width
-  vec4 light_v;       // xyz: unit axis of the rectangle's height; w: half height
   vec4 light_normal;  // xyz: the direction the light shines (every view's axis); w: 1 for conservative sampling
   // x: finest view texel per unit depth (min over views and axes), y: density
   // (samples per texel footprint), z: LoD levels, w: rate mode (0 worst case
@@ -54,7 +52,7 @@ PENUMBRA_STRUCT(SplatPush) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(VirParams) == 12 * 16, "VirParams: twelve vec4");
+static_assert(sizeof(VirParams) == 10 * 16, "VirParams: ten vec4");
 static_assert(sizeof(VirDrawPush) == 96, "VirDrawPush: one mat4 and two vec4");
 static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 }  // namespace penumbra::shader

@@ -14,6 +14,8 @@ penumbra_shaders(penumbra_shaders SOURCES
   shadow/resolve_pcss.comp
   shadow/resolve_vir.comp
   points/vir_generate.comp
+  points/vir_split.comp
+  points/vir_split_args.comp
   points/vir_tiles.comp
   points/vir_cull.comp
   points/vir_args.comp

@@ -1,5 +1,6 @@
 #include "gpu/buffer.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "gpu/barrier.h"
@@ -17,20 +18,23 @@ uint32_t find_memory_type(const Device& device, uint32_t type_bits, VkMemoryProp
   return 0;
 }
 
-Status check_buffer_limits(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage) {
+Status check_buffer_limits(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                           VkDeviceSize binding_range) {
   const DeviceLimits& limits = device.limits;
   if (size == 0) return Error{"buffer size is 0"};
   if (limits.maxBufferSize && size > limits.maxBufferSize)
     return Error{"buffer of " + std::to_string(size) + " bytes exceeds maxBufferSize (" +
                  std::to_string(limits.maxBufferSize) + ")"};
-  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && size > limits.maxStorageBufferRange)
-    return Error{"storage buffer of " + std::to_string(size) + " bytes exceeds maxStorageBufferRange (" +
+  const VkDeviceSize bound = binding_range ? std::min(binding_range, size) : size;
+  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && bound > limits.maxStorageBufferRange)
+    return Error{"storage buffer binding of " + std::to_string(bound) + " bytes exceeds maxStorageBufferRange (" +
                  std::to_string(limits.maxStorageBufferRange) + " bytes); split it or use an image array"};
   return Ok{};
 }
 
-Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible) {
-  Status fits = check_buffer_limits(device, size, usage);
+Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible,
+                     VkDeviceSize binding_range) {
+  Status fits = check_buffer_limits(device, size, usage, binding_range);
   PENUMBRA_ASSERT(fits.ok(), "create_buffer: " + fits.error().message);
 
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};

@@ -25,13 +25,17 @@ struct Buffer {
 uint32_t find_memory_type(const Device& device, uint32_t type_bits, VkMemoryPropertyFlags required);
 
 // Error when a buffer of `size` with `usage` breaks a device limit:
-// maxBufferSize, or maxStorageBufferRange for storage buffers (which are
-// bound whole). For sizes that come from user input; create_buffer asserts the same.
-Status check_buffer_limits(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage);
+// maxBufferSize, or maxStorageBufferRange for storage buffers. A storage
+// buffer is bound whole unless `binding_range` says how much of it one
+// descriptor binds at most (a buffer of several ranges may then be larger).
+// For sizes that come from user input; create_buffer asserts the same.
+Status check_buffer_limits(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                           VkDeviceSize binding_range = 0);
 
 // host_visible: HOST_VISIBLE|HOST_COHERENT and mapped; else DEVICE_LOCAL.
 // Size 0 or a size past a limit is a programmer error (asserts, naming the limit).
-Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
+Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible,
+                     VkDeviceSize binding_range = 0);
 void destroy_buffer(const Device& device, Buffer& buffer);
 
 // Copies `size` bytes into `buffer` at `offset`: memcpy when mapped, else

@@ -109,7 +109,8 @@ std::string describe(const PointStats& stats) {
     out += std::string(" ") + name + " " + std::to_string(s.points(stats.lod)) + " from " + std::to_string(s.triangles) +
            " triangles (sub/peri/supra-pixel " + std::to_string(s.sub_pixel) + "/" + std::to_string(s.peri_pixel) + "/" +
            std::to_string(s.supra_pixel) + ", culled " + std::to_string(s.culled.at(stats.lod)) + ", overflow " +
-           std::to_string(s.overflow()) + ", made " + std::to_string(s.generations) + "x);";
+           std::to_string(s.overflow()) + ", split " + std::to_string(s.split_levels) + " levels, made " +
+           std::to_string(s.generations) + "x);";
   };
   set("static", stats.static_set);
   set("dynamic", stats.dynamic_set);
@@ -128,16 +129,20 @@ struct VirPoints::PointSet {
   glm::dvec3 origin{0.0};    // positions are relative to it
   uint32_t levels = 0;
   uint64_t capacity = 0, candidate_capacity = 0, record_capacity = 0, tile_capacity = 0, hash_size = 0;
+  uint64_t piece_capacity = 0;  // per split queue
+  // Split levels the next generation runs: all of them at first, then what
+  // the last one used (each level costs two dispatches and their barriers).
+  uint32_t split_levels = PENUMBRA_SPLIT_DEPTH;
   // Raised after an overflow, each for what was asked of it.
-  uint64_t wanted_points = 0, wanted_candidates = 0, wanted_records = 0, wanted_tiles = 0;
-  Buffer counters, points, candidates, records, tiles, hash;
+  uint64_t wanted_points = 0, wanted_candidates = 0, wanted_records = 0, wanted_tiles = 0, wanted_pieces = 0;
+  Buffer counters, points, candidates, records, tiles, hash, pieces;
   std::vector<Buffer> params;    // per slot, host visible
   std::vector<Buffer> readback;  // per slot: the counters after generation
   std::vector<bool> pending;     // per slot: readback holds counters not read yet
-  std::array<fg::ResourceState, 6> states{};  // counters, points, candidates, records, tiles, hash
-  std::array<fg::ResourceId, 6> ids{};
+  std::array<fg::ResourceState, 7> states{};  // counters, points, candidates, records, tiles, hash, pieces
+  std::array<fg::ResourceId, 7> ids{};
   PointSetStats stats;
-  std::array<Buffer*, 6> buffers() { return {&counters, &points, &candidates, &records, &tiles, &hash}; }
+  std::array<Buffer*, 7> buffers() { return {&counters, &points, &candidates, &records, &tiles, &hash, &pieces}; }
 };
 
 VirPoints::VirPoints(Device& device) : device_(device) {}
@@ -182,7 +187,8 @@ VirPoints::~VirPoints() {
   }
   if (scratch_.image) destroy_image(device_, scratch_);
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
-  for (VkPipeline p : {generate_, tiles_, cull_, args_, splat_, count_}) vkDestroyPipeline(device_.device, p, nullptr);
+  for (VkPipeline p : {generate_, split_, split_args_, tiles_, cull_, args_, splat_, count_})
+    vkDestroyPipeline(device_.device, p, nullptr);
   vkDestroyPipelineLayout(device_.device, point_layout_, nullptr);
   vkDestroyPipelineLayout(device_.device, splat_layout_, nullptr);
   destroy_descriptor_layout(device_, point_descriptors_);
@@ -194,7 +200,9 @@ Status VirPoints::create_pipelines() {
   // (VirGraphics) share these layouts.
   const VkShaderStageFlags compute = kVirStages;
   std::vector<DescriptorBinding> bindings;
-  for (uint32_t b = 0; b <= 8; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1});
+  // 0-8 as vir_common.glsl names them; 9-11 levels 1-3 of the points (2 is
+  // level 0); 12 the split queues (vir_split.glsl).
+  for (uint32_t b = 0; b <= 12; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1});
   point_descriptors_ = create_descriptor_layout(device_, bindings);
   const VkPushConstantRange point_push{compute, 0, sizeof(shader::VirDrawPush)};
   point_layout_ = create_pipeline_layout(device_, std::span(&point_descriptors_.layout, 1), std::span(&point_push, 1));
@@ -209,7 +217,8 @@ Status VirPoints::create_pipelines() {
   splat_layout_ = create_pipeline_layout(device_, std::span(&splat_descriptors_.layout, 1), std::span(&splat_push, 1));
 
   struct Named { const char* file; VkPipeline* pipeline; VkPipelineLayout layout; };
-  for (const Named& n : {Named{"vir_generate.comp", &generate_, point_layout_}, Named{"vir_tiles.comp", &tiles_, point_layout_},
+  for (const Named& n : {Named{"vir_generate.comp", &generate_, point_layout_}, Named{"vir_split.comp", &split_, point_layout_},
+                         Named{"vir_split_args.comp", &split_args_, point_layout_}, Named{"vir_tiles.comp", &tiles_, point_layout_},
                          Named{"vir_cull.comp", &cull_, point_layout_}, Named{"vir_args.comp", &args_, point_layout_},
                          Named{"vir_splat.comp", &splat_, splat_layout_}, Named{"vir_count.comp", &count_, splat_layout_}}) {
     auto shader = load_shader(device_, n.file);
@@ -236,8 +245,9 @@ Status VirPoints::check_settings(const VirSettings& vir) const {
     return Error{std::string(vir.generator == PointGenerator::Raster ? "vir: the raster point generator"
                                                                       : "vir: the geometry-shader splat") +
                  " needs features this device lacks (" + graphics_support_.error().message + ")"};
-  const VkDeviceSize point_bytes = VkDeviceSize{vir.point_capacity} * vir.levels * sizeof(glm::uvec4);
-  if (Status fits = check_buffer_limits(device_, point_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT); !fits)
+  const VkDeviceSize level_bytes = VkDeviceSize{vir.point_capacity} * sizeof(glm::uvec4);
+  if (Status fits = check_buffer_limits(device_, level_bytes * vir.levels, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, level_bytes);
+      !fits)
     return Error{"vir: " + std::to_string(vir.point_capacity) + " points per level: " + fits.error().message};
   return Ok{};
 }
@@ -269,6 +279,14 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
   s.behind = c[PENUMBRA_COUNTER_BEHIND];
   s.clamped = c[PENUMBRA_COUNTER_CLAMPED];
   s.probe_full = c[PENUMBRA_COUNTER_PROBE_FULL];
+  s.pieces = c[PENUMBRA_COUNTER_PIECES];
+  s.piece_capacity = set.piece_capacity;
+  s.split_levels = c[PENUMBRA_COUNTER_SPLIT_DEEPEST];
+  // A part that wanted to split deeper than this generation ran: run every
+  // level from now on and make the set again (it holds right but too many points).
+  const bool capped = c[PENUMBRA_COUNTER_SPLIT_CAPPED] > 0;
+  set.split_levels = capped ? PENUMBRA_SPLIT_DEPTH : std::min<uint32_t>(s.split_levels, PENUMBRA_SPLIT_DEPTH);
+  if (capped) set.valid = false;
   // An overflow is reported (stats) and, when allowed, fixed for the next
   // generation: the set is made again with room for what was asked.
   auto grow = [&](uint64_t asked, uint64_t capacity, uint64_t& wanted) {
@@ -280,7 +298,10 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
   grow(s.candidates, set.candidate_capacity, set.wanted_candidates);
   grow(s.records, set.record_capacity, set.wanted_records);
   grow(s.tiles, set.tile_capacity, set.wanted_tiles);
-  if (s.overflow() > 0) set.valid = false;
+  grow(s.pieces, set.piece_capacity, set.wanted_pieces);
+  // Parts that found their queue full were sampled whole: nothing is lost,
+  // but the set is denser than it need be until the queues have grown.
+  if (s.overflow() > 0 || s.pieces > s.piece_capacity) set.valid = false;
 }
 
 void VirPoints::collect_stats() {
@@ -291,13 +312,17 @@ void VirPoints::collect_stats() {
 }
 
 void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles) {
-  // Every buffer is bound whole, so each stays within maxStorageBufferRange.
+  // Every buffer but the points is bound whole, so each stays within
+  // maxStorageBufferRange; the points are bound one level at a time, so each
+  // level may fill it (and all of them maxBufferSize).
   const uint64_t range = device_.limits.maxStorageBufferRange;
   const bool grow = vir.grow_capacity;
   auto sized = [&](uint64_t wanted, uint64_t initial, uint64_t item_bytes) {
     return std::min(std::max(initial, grow ? wanted : 0), range / item_bytes);
   };
-  const uint64_t capacity = sized(set.wanted_points, vir.point_capacity, sizeof(glm::uvec4) * vir.levels);
+  uint64_t capacity = sized(set.wanted_points, vir.point_capacity, sizeof(glm::uvec4));
+  if (const uint64_t most = device_.limits.maxBufferSize; most)
+    capacity = std::min(capacity, most / (sizeof(glm::uvec4) * vir.levels));
   // Candidates: centroids of sub-pixel triangles at every level plus clamped
   // edge samples; records and tiles: big triangles. First sized from the
   // triangle count and the point capacity, then by what the counters asked.
@@ -306,9 +331,11 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), 4 * sizeof(glm::vec4));
   const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
   const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
+  // Split parts: two queues of three vec4 each.
+  const uint64_t piece_capacity = sized(set.wanted_pieces, 4096, 2 * 3 * sizeof(glm::vec4));
   if (set.points.buffer && set.capacity == capacity && set.levels == vir.levels &&
       set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity &&
-      set.tile_capacity == tile_capacity)
+      set.tile_capacity == tile_capacity && set.piece_capacity == piece_capacity)
     return;
   vkDeviceWaitIdle(device_.device);  // rare (a new scene, settings or an overflow); earlier frames may use them
   for (Buffer* b : set.buffers())
@@ -318,11 +345,13 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
                                storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                false);
-  set.points = create_buffer(device_, capacity * vir.levels * sizeof(glm::uvec4), storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, false);
+  set.points = create_buffer(device_, capacity * vir.levels * sizeof(glm::uvec4), storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                             false, capacity * sizeof(glm::uvec4));
   set.candidates = create_buffer(device_, candidate_capacity * sizeof(glm::uvec4), storage, false);
   set.records = create_buffer(device_, record_capacity * 4 * sizeof(glm::vec4), storage, false);
   set.tiles = create_buffer(device_, tile_capacity * sizeof(glm::uvec2), storage, false);
   set.hash = create_buffer(device_, hash_size * 2 * sizeof(uint32_t), storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  set.pieces = create_buffer(device_, piece_capacity * 2 * 3 * sizeof(glm::vec4), storage, false);
   const char* prefix = set.dynamic ? "vir_dynamic_" : "vir_static_";
   name_object(device_, set.points.buffer, (std::string(prefix) + "points").c_str());
   name_object(device_, set.counters.buffer, (std::string(prefix) + "counters").c_str());
@@ -330,10 +359,17 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   set.candidate_capacity = candidate_capacity;
   set.record_capacity = record_capacity;
   set.tile_capacity = tile_capacity;
+  set.piece_capacity = piece_capacity;
   set.hash_size = hash_size;
   set.levels = vir.levels;
   set.states.fill(fg::ResourceState::undefined());
   set.valid = false;
+}
+
+DescriptorWrite VirPoints::level_descriptor(uint32_t binding, const PointSet& set, uint32_t level) const {
+  const VkDeviceSize bytes = set.capacity * sizeof(glm::uvec4);
+  const uint32_t bound = level < set.levels ? level : 0;  // an alias for the shaders' unused bindings
+  return buffer_descriptor(device_, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.points, bound * bytes, bytes);
 }
 
 std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::FrameGraph& graph, PointSet& set,
@@ -357,8 +393,8 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   params.culling = glm::vec4(vir.coherence_culling ? 1.0f : 0.0f, vir.cull_cell, static_cast<float>(set.tile_capacity),
                              static_cast<float>(kHashProbes));
   const lights::ViewAxes axes = lights::light_view_axes(shape.normal());
-  params.view_right = glm::vec4(axes.right, 0.0f);
-  params.view_up = glm::vec4(axes.up, 0.0f);
+  params.view_right = glm::vec4(axes.right, static_cast<float>(set.piece_capacity));
+  params.view_up = glm::vec4(axes.up, static_cast<float>(set.split_levels));
   for (int k = 0; k < 4; ++k) {
     const glm::vec3 corner = (k & 1 ? 0.5f : -0.5f) * shape.width * shape.axis_u() +
                              (k & 2 ? 0.5f : -0.5f) * shape.height * shape.axis_v();
@@ -368,8 +404,8 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   params.tangents = inputs.tangents;
   std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
 
-  std::array<fg::BufferHandle, 6> handles;
-  const char* names[6] = {"counters", "points", "candidates", "records", "tiles", "hash"};
+  std::array<fg::BufferHandle, 7> handles;
+  const char* names[7] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces"};
   const std::string prefix = dynamic ? "vir_dynamic_" : "vir_static_";
   auto buffers = set.buffers();
   for (size_t i = 0; i < handles.size(); ++i) {
@@ -378,7 +414,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   }
   struct Generation {
     TriangleSources scene;
-    std::array<fg::BufferHandle, 6> out;
+    std::array<fg::BufferHandle, 7> out;
   };
   PointSet* s = &set;
   const Buffer* params_buffer = &set.params.at(slot);
@@ -397,8 +433,8 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
         for (size_t i = 0; i < handles.size(); ++i) d.out[i] = b.write(handles[i], Use::StorageWrite, stages);
         b.side_effect();  // the points are kept for later frames, which the graph cannot see
       },
-      [this, s, params_buffer, readback, arena, raster, draws = std::move(draws), to_origin](const Generation& d,
-                                                                                               PassContext& ctx) {
+      [this, s, params_buffer, readback, arena, raster, draws = std::move(draws), to_origin,
+       split_levels = set.split_levels](const Generation& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         std::vector<const Buffer*> skinned;
         for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&buffer_of(ctx.buffer(h).handle));
@@ -415,13 +451,17 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
         std::vector<DescriptorWrite> writes = {
             buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *params_buffer),
             buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->counters),
-            buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->points),
+            level_descriptor(2, *s, 0),
             buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->candidates),
             buffer_descriptor(device_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->records),
             buffer_descriptor(device_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->tiles),
             buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->hash),
             buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices),
-            buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices)};
+            buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices),
+            level_descriptor(9, *s, 1),
+            level_descriptor(10, *s, 2),
+            level_descriptor(11, *s, 3),
+            buffer_descriptor(device_, 12, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->pieces)};
         const VkPipelineBindPoint bind_point = raster ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
         if (!raster) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
         VkBuffer bound = VK_NULL_HANDLE;
@@ -468,6 +508,19 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
           vkCmdDispatch(cmd, 1, 1, 1);
           after_compute(cmd);
         };
+        // The split levels, breadth first: parts of depth d are read from
+        // queue (d - 1) % 2 and split into the other. Levels nobody split
+        // into dispatch no groups.
+        for (uint32_t depth = 1; depth <= split_levels; ++depth) {
+          const std::array<uint32_t, 2> push = {depth, (depth - 1) % 2};
+          after_compute(cmd);
+          vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), push.data());
+          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_args_);
+          vkCmdDispatch(cmd, 1, 1, 1);
+          after_compute(cmd);
+          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_);
+          vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_SPLIT_DISPATCH * sizeof(uint32_t));
+        }
         args();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_);
         vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_TILE_DISPATCH * sizeof(uint32_t));
@@ -667,21 +720,20 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                             VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
           }
+          const auto level = static_cast<uint32_t>(base.source.x);
           for (const SetRead& r : d.sets) {
             const std::array<DescriptorWrite, 4> writes = {
                 buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
                 buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
-                buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->points),
+                level_descriptor(2, *r.set, level),
                 image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, target, VK_IMAGE_LAYOUT_GENERAL)};
             bind_descriptors(device_, cmd, bind_point, splat_layout_, 0, splat_descriptors_, writes, arena);
             shader::SplatPush push = base;
             push.offset = glm::vec4(r.offset, base.offset.w);
             push.views.x = static_cast<float>(first);
             push.views.y = static_cast<float>(count);
-            push.source.y = static_cast<float>(r.set->capacity);
             push.source.z = scratch ? 0.0f : static_cast<float>(first);
             vkCmdPushConstants(cmd, splat_layout_, kVirStages, 0, sizeof(push), &push);
-            const uint32_t level = static_cast<uint32_t>(base.source.x);
             if (gs)
               graphics_->splat(cmd, r.set->counters.buffer, level, static_cast<uint32_t>(base.views.z));
             else
@@ -744,11 +796,12 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
       [this, view_buffer, base, arena](const Count& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, count_);
+        const auto level = static_cast<uint32_t>(base.source.x);
         for (const SetRead& r : d.sets) {
           const std::array<DescriptorWrite, 4> writes = {
               buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
               buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
-              buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->points),
+              level_descriptor(2, *r.set, level),
               image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.counts).handle).view,
                                VK_IMAGE_LAYOUT_GENERAL)};
           bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_layout_, 0, splat_descriptors_, writes,
@@ -756,9 +809,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
           shader::SplatPush push = base;
           push.offset = glm::vec4(r.offset, 0.0f);
           push.views.x = 0.0f;  // view 0
-          push.source.y = static_cast<float>(r.set->capacity);
           vkCmdPushConstants(cmd, splat_layout_, kVirStages, 0, sizeof(push), &push);
-          const auto level = static_cast<uint32_t>(base.source.x);
           vkCmdDispatchIndirect(cmd, r.set->counters.buffer, (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
         }
       });

@@ -57,6 +57,8 @@ struct PointSetStats {
   std::array<uint64_t, PENUMBRA_MAX_POINT_LEVELS> culled{};     // by spatial-coherence culling
   uint64_t candidates = 0, candidate_capacity = 0;
   uint64_t records = 0, record_capacity = 0, tiles = 0, tile_capacity = 0;
+  uint64_t pieces = 0, piece_capacity = 0;  // parts of split triangles: the most one level asked for, per queue
+  uint32_t split_levels = 0;                 // the deepest level steep big triangles were split to
   uint64_t triangles = 0, sub_pixel = 0, peri_pixel = 0, supra_pixel = 0;
   uint64_t degenerate = 0, behind = 0, clamped = 0, probe_full = 0;
   uint64_t points(uint32_t level) const { return std::min<uint64_t>(appended.at(level), capacity); }
@@ -134,6 +136,8 @@ class VirPoints {
   Status create_pipelines();
   void read_counters(PointSet& set, uint32_t slot);
   void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles);
+  // Binding `binding` to level `level` of the set's points (levels are ranges of one buffer).
+  DescriptorWrite level_descriptor(uint32_t binding, const PointSet& set, uint32_t level) const;
   // Returns this frame's versions of the set's counters and points.
   std::pair<fg::BufferHandle, fg::BufferHandle> add_generation(fg::FrameGraph& graph, PointSet& set,
                                                                const VirFrame& frame, uint32_t slot,
@@ -143,7 +147,7 @@ class VirPoints {
   Device& device_;
   DescriptorLayout point_descriptors_, splat_descriptors_;
   VkPipelineLayout point_layout_ = VK_NULL_HANDLE, splat_layout_ = VK_NULL_HANDLE;
-  VkPipeline generate_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
+  VkPipeline generate_ = VK_NULL_HANDLE, split_ = VK_NULL_HANDLE, split_args_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
   VkPipeline splat_ = VK_NULL_HANDLE;
   VkPipeline count_ = VK_NULL_HANDLE;  // vir_count.comp, the sampling-rate view
   // The graphics-pipeline generator and splat; null where the device lacks their features.

@@ -12,6 +12,6 @@ layout(push_constant, std430) uniform Push { SplatPush push; };
 layout(location = 0) flat out uvec4 out_point;
 
 void main() {
-  out_point = points[uint(push.source.x) * uint(push.source.y) + uint(gl_VertexIndex)];
+  out_point = points[gl_VertexIndex];
   gl_Position = vec4(0.0, 0.0, 0.0, 1.0);  // the geometry shader places the fragments
 }

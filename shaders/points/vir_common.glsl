@@ -6,12 +6,19 @@
 
 layout(set = 0, binding = 0, std430) readonly buffer Params { VirParams params; };
 layout(set = 0, binding = 1, std430) buffer Counters { uint counters[]; };
-// Level-major: level l's points start at l * capacity. xyz: position bits
-// (relative to the set's origin), w: pack_point.
-layout(set = 0, binding = 2, std430) buffer Points { uvec4 points[]; };
+// One binding per LoD level, each a range of the set's point buffer, so that
+// every level may fill maxStorageBufferRange. xyz: position bits (relative
+// to the set's origin), w: pack_point. Levels past `levels` alias level 0's
+// range and are never written.
+layout(set = 0, binding = 2, std430) writeonly buffer Points0 { uvec4 points0[]; };
+layout(set = 0, binding = 9, std430) writeonly buffer Points1 { uvec4 points1[]; };
+layout(set = 0, binding = 10, std430) writeonly buffer Points2 { uvec4 points2[]; };
+layout(set = 0, binding = 11, std430) writeonly buffer Points3 { uvec4 points3[]; };
 layout(set = 0, binding = 3, std430) buffer Candidates { uvec4 candidates[]; };
-// Four vec4 per big triangle: (p0, h0), (t, nu bits), (b, nv bits), (P1.x, P2.x, P2.y, normal bits).
-layout(set = 0, binding = 4, std430) buffer Records { vec4 records[]; };
+// Four uvec4 per big triangle, as bits: (p0, h0), (t, nu), (b, nv), (P1.x,
+// P2.x, P2.y, normal bits | grid levels << 16). Bits, not floats: an integer
+// in a float's bits is a denormal, which a driver may flush to zero.
+layout(set = 0, binding = 4, std430) buffer Records { uvec4 records[]; };
 layout(set = 0, binding = 5, std430) buffer Tiles { uvec2 tiles[]; };
 // Spatial-coherence hash: [0, T) cell keys, [T, 2T) the smallest candidate key per cell.
 layout(set = 0, binding = 6, std430) buffer Hash { uint hash_table[]; };
@@ -37,7 +44,13 @@ uint pack_point(float spacing, uint normal_bits, uint level) {
 
 void append_point(uint level, vec3 p, uint packed) {
   uint index = atomicAdd(counters[PENUMBRA_COUNTER_APPENDED + level], 1u);
-  if (index < point_capacity()) points[level * point_capacity() + index] = uvec4(floatBitsToUint(p), packed);
+  if (index >= point_capacity()) return;  // counted: the overflow is reported
+  uvec4 point = uvec4(floatBitsToUint(p), packed);
+  // A branch, not an array of bindings: level need not be uniform.
+  if (level == 0u) points0[index] = point;
+  else if (level == 1u) points1[index] = point;
+  else if (level == 2u) points2[index] = point;
+  else points3[index] = point;
 }
 
 void append_candidate(uint level, vec3 p, uint packed) {
@@ -58,21 +71,21 @@ float plane_stretch(vec3 t, vec3 b, vec2 q) {
   return sqrt(0.5 * (trace + sqrt(max(trace * trace - 4.0 * det * det, 0.0))));
 }
 
-// The worst stretch over the triangle and every view centre on the light:
-// the stretch is convex in q, and q over the triangle and the rectangle is
-// the hull of the vertex-corner pairs, so the maximum is at one of them
-// (exact). No view sees past the union of the views' tangent ranges, and the
-// stretch over that box peaks at its corners, so the smaller of the two
-// bounds holds (it caps walls that run up to the light's plane). Rate mode 1
+// The worst stretch over a convex polygon (the visible part of a triangle,
+// see visible_polygon) and every view centre on the light: the stretch is
+// convex in q, and for each view centre q maps the polygon to a polygon, so
+// the maximum is at a vertex-corner pair (exact). No view sees past the
+// union of the views' tangent ranges, and the stretch over that box peaks at
+// its corners, so the smaller of the two bounds holds. Rate mode 1
 // evaluates the light's centre only and leaves the rest to the splat's
 // perspective footprint.
-float worst_stretch(vec3 p[3], vec3 t, vec3 b, float near) {
+float worst_stretch(vec3 poly[PENUMBRA_VISIBLE_VERTICES], uint count, vec3 t, vec3 b) {
   vec3 c = params.light_center.xyz;
   bool centre_only = params.sampling.w > 0.5;
   float hull = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    vec3 d = p[i] - c;
-    float z = max(dot(d, params.light_normal.xyz), near);
+  for (uint i = 0u; i < count; ++i) {
+    vec3 d = poly[i] - c;
+    float z = dot(d, params.light_normal.xyz);  // >= near: the polygon is clipped there
     vec2 x = vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz));
     if (centre_only) {
       hull = max(hull, plane_stretch(t, b, x / z));
@@ -110,6 +123,59 @@ bool outside_every_view(vec3 p[3]) {
     all_out = bvec4(all_out.x && out_i.x, all_out.y && out_i.y, all_out.z && out_i.z, all_out.w && out_i.w);
   }
   return any(all_out);
+}
+
+// Signed distances of a point to the five planes that bound what any view
+// can see: the near plane and the four sides of the union of the views'
+// frusta (as in outside_every_view). Inside where all are >= 0.
+float visible_side(vec3 q, int plane) {
+  vec3 d = q - params.light_center.xyz;
+  float z = dot(d, params.light_normal.xyz);
+  vec2 x = vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz));
+  vec4 box = params.tangents;
+  if (plane == 0) return z - params.light_center.w;
+  if (plane == 1) return max(max(params.corners_x.x, params.corners_x.y), max(params.corners_x.z, params.corners_x.w)) + z * box.z - x.x;
+  if (plane == 2) return x.x - min(min(params.corners_x.x, params.corners_x.y), min(params.corners_x.z, params.corners_x.w)) - z * box.x;
+  if (plane == 3) return max(max(params.corners_y.x, params.corners_y.y), max(params.corners_y.z, params.corners_y.w)) + z * box.w - x.y;
+  return x.y - min(min(params.corners_y.x, params.corners_y.y), min(params.corners_y.z, params.corners_y.w)) - z * box.y;
+}
+
+// The part of a triangle some view can see: the triangle clipped by the five
+// planes of visible_side (Sutherland-Hodgman), as a convex polygon of up to
+// 8 vertices; returns their count (0: nothing visible). A wall that runs up
+// to the light's plane is then rated by the depth where the views start to
+// see it, not by the near plane, which would ask for millions of points no
+// view can see.
+uint visible_polygon(vec3 p[3], out vec3 poly[PENUMBRA_VISIBLE_VERTICES]) {
+  poly[0] = p[0];
+  poly[1] = p[1];
+  poly[2] = p[2];
+  for (int i = 3; i < PENUMBRA_VISIBLE_VERTICES; ++i) poly[i] = vec3(0.0);
+  uint count = 3u;
+  for (int plane = 0; plane < 5; ++plane) {
+    float sides[PENUMBRA_VISIBLE_VERTICES];
+    bool all_in = true;
+    for (uint i = 0u; i < count; ++i) {
+      sides[i] = visible_side(poly[i], plane);
+      all_in = all_in && sides[i] >= 0.0;
+    }
+    if (all_in) continue;  // the common case: nothing to clip
+    vec3 clipped[PENUMBRA_VISIBLE_VERTICES];
+    uint kept = 0u;
+    for (uint i = 0u; i < count; ++i) {
+      uint j = i + 1u == count ? 0u : i + 1u;
+      bool in_i = sides[i] >= 0.0, in_j = sides[j] >= 0.0;
+      if (in_i && kept < uint(PENUMBRA_VISIBLE_VERTICES)) clipped[kept++] = poly[i];
+      if (in_i != in_j && kept < uint(PENUMBRA_VISIBLE_VERTICES)) {
+        float a = sides[i] / (sides[i] - sides[j]);
+        clipped[kept++] = mix(poly[i], poly[j], a);
+      }
+    }
+    count = kept;
+    for (uint i = 0u; i < count; ++i) poly[i] = clipped[i];
+    if (count == 0u) return 0u;
+  }
+  return count;
 }
 
 // 2D closest point of triangle (0,0), (p1x,0), p2 to s (p2.y > 0).

@@ -15,12 +15,11 @@ layout(push_constant, std430) uniform Push { SplatPush push; };
 
 void main() {
   uint level = uint(push.source.x);
-  uint capacity = uint(push.source.y);
   uint count = counters[PENUMBRA_COUNTER_SPLAT_DISPATCH + 4u * level + 3u];
   uint stride = gl_NumWorkGroups.x * PENUMBRA_SPLAT_GROUP_SIZE;
   float r = push.views.z;
   for (uint index = gl_GlobalInvocationID.x; index < count; index += stride) {
-    vec3 p = uintBitsToFloat(points[level * capacity + index].xyz) + push.offset.xyz;
+    vec3 p = uintBitsToFloat(points[index].xyz) + push.offset.xyz;
     vec4 clip = views[uint(push.views.x)].view_proj * vec4(p, 1.0);
     if (!(clip.w > 0.0)) continue;
     vec3 ndc = clip.xyz / clip.w;

@@ -22,14 +22,13 @@ layout(push_constant, std430) uniform Push { SplatPush push; };
 
 void main() {
   uint level = uint(push.source.x);
-  uint capacity = uint(push.source.y);
   uint count = counters[PENUMBRA_COUNTER_SPLAT_DISPATCH + 4u * level + 3u];
   uint first_view = uint(push.views.x), view_count = uint(push.views.y);
   int first_layer = int(push.source.z);
   uint stride = gl_NumWorkGroups.x * PENUMBRA_SPLAT_GROUP_SIZE;
   bool footprints = push.views.w > 0.5;
   for (uint index = gl_GlobalInvocationID.x; index < count; index += stride) {
-    uvec4 point = points[level * capacity + index];
+    uvec4 point = points[index];
     vec3 p = uintBitsToFloat(point.xyz) + push.offset.xyz;
     if (!footprints) {  // one texel per view: the common case, kept lean
       float r = push.views.z;

@@ -13,14 +13,15 @@ void main() {
   for (uint tile = gl_WorkGroupID.x; tile < tile_count; tile += gl_NumWorkGroups.x) {
     uvec2 entry = tiles[tile];
     if (entry.x >= record_capacity) continue;
-    vec4 r0 = records[entry.x * 4u], r1 = records[entry.x * 4u + 1u];
-    vec4 r2 = records[entry.x * 4u + 2u], r3 = records[entry.x * 4u + 3u];
-    uint nu = floatBitsToUint(r1.w), nv = floatBitsToUint(r2.w);
+    uvec4 r0 = records[entry.x * 4u], r1 = records[entry.x * 4u + 1u];
+    uvec4 r2 = records[entry.x * 4u + 2u], r3 = records[entry.x * 4u + 3u];
+    uint nu = r1.w, nv = r2.w;
     uint tiles_u = (nu + PENUMBRA_TILE_SIZE) / PENUMBRA_TILE_SIZE;
     uint i = (entry.y % tiles_u) * PENUMBRA_TILE_SIZE + gl_LocalInvocationID.x;
     uint j = (entry.y / tiles_u) * PENUMBRA_TILE_SIZE + gl_LocalInvocationID.y;
     if (i > nu || j > nv) continue;
-    uint bits = floatBitsToUint(r3.w);
-    process_sample(r0.xyz, r1.xyz, r2.xyz, r3.x, r3.yz, r0.w, i, j, bits & 0xFFFFu, bits >> 16);
+    vec3 shape = uintBitsToFloat(r3.xyz);
+    process_sample(uintBitsToFloat(r0.xyz), uintBitsToFloat(r1.xyz), uintBitsToFloat(r2.xyz), shape.x, shape.yz,
+                   uintBitsToFloat(r0.w), i, j, r3.w & 0xFFFFu, r3.w >> 16);
   }
 }

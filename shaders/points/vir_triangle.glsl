@@ -10,6 +10,7 @@ struct VirTriangle {
   float p1x;          // P1 = (p1x, 0), P2 = p2 in that basis
   vec2 p2;
   float twice_area;
+  float zmin, zmax;   // light depth range of the part some view sees
   float rate;         // samples per world unit
   float h0;           // level-0 spacing
   float area_samples; // level-0 samples inside the triangle
@@ -24,7 +25,7 @@ bool finite(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
 // degenerate or behind, when it has no samples.
 // Parts of a split triangle pass count = false.
 bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
-  tri = VirTriangle(vec3(0.0), vec3(0.0), vec3(0.0), 0.0, vec2(0.0), 0.0, 0.0, 0.0, 0.0, 0u, 0u, 0u, 0u);
+  tri = VirTriangle(vec3(0.0), vec3(0.0), vec3(0.0), 0.0, vec2(0.0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0u, 0u, 0u, 0u);
   vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
   vec3 cross_product = cross(e1, e2);
   float twice_area = length(cross_product);
@@ -38,11 +39,23 @@ bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
   float near = params.light_center.w;
   vec3 f = params.light_normal.xyz, c = params.light_center.xyz;
   float zmax = max(max(dot(p[0] - c, f), dot(p[1] - c, f)), dot(p[2] - c, f));
-  if (!(zmax > near) || outside_every_view(p)) {  // before every view's near plane, or beside every frustum
+  vec3 visible[PENUMBRA_VISIBLE_VERTICES];
+  uint visible_count = 0u;
+  // Before every view's near plane, or beside every frustum (the cheap tests first).
+  if (zmax > near && !outside_every_view(p)) visible_count = visible_polygon(p, visible);
+  if (visible_count == 0u) {
     if (count) atomicAdd(counters[PENUMBRA_COUNTER_BEHIND], 1u);
     return false;
   }
-  float zmin = max(min(min(dot(p[0] - c, f), dot(p[1] - c, f)), dot(p[2] - c, f)), near);
+  float zmin = 3.4e38, zmax_visible = 0.0;
+  for (uint i = 0u; i < visible_count; ++i) {
+    float z = dot(visible[i] - c, f);
+    zmin = min(zmin, z);
+    zmax_visible = max(zmax_visible, z);
+  }
+  zmin = max(zmin, near);  // clipping rounds
+  tri.zmin = zmin;
+  tri.zmax = zmax_visible;
 
   vec3 n = cross_product / twice_area;
   float len1 = length(e1);
@@ -57,7 +70,7 @@ bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
   tri.normal_bits = pack_normal(n);
   // Samples per world unit: the finest texel any view has on this triangle,
   // times the density (samples per texel).
-  tri.rate = params.sampling.y * worst_stretch(p, t, b, near) / (zmin * params.sampling.x);
+  tri.rate = params.sampling.y * worst_stretch(visible, visible_count, t, b) / (zmin * params.sampling.x);
   return true;
 }
 

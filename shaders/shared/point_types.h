@@ -29,8 +29,8 @@ PENUMBRA_STRUCT(VirParams) {
   vec4 culling;
   // The views' frame (lights::light_view_axes): every view's tangents are
   // measured along these, from its own eye on the rectangle.
-  vec4 view_right;  // xyz
-  vec4 view_up;     // xyz
+  vec4 view_right;  // xyz; w: parts per split queue (capacity)
+  vec4 view_up;     // xyz; w: split levels this generation runs (<= PENUMBRA_SPLIT_DEPTH)
   vec4 corners_x;   // the rectangle's four corners along view_right, relative to its centre
   vec4 corners_y;   // ... along view_up
   vec4 tangents;    // the union of the views' tangent ranges: xy min, zw max
@@ -47,7 +47,7 @@ PENUMBRA_STRUCT(VirDrawPush) {
 PENUMBRA_STRUCT(SplatPush) {
   vec4 offset;  // xyz: set origin minus this frame's camera (added to every point); w: unused
   vec4 views;   // x: first view, y: view count of this traversal, z: resolution, w: 1 for perspective footprints
-  vec4 source;  // x: level, y: point capacity per level, z: first layer of the target image, w: unused
+  vec4 source;  // x: level (its points are bound from index 0), y: unused, z: first layer of the target image, w: unused
   vec4 unused;
 };
 
@@ -59,6 +59,8 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 #endif
 
 #define PENUMBRA_MAX_POINT_LEVELS 4
+// A triangle clipped by five planes (vir_common.glsl, visible_polygon) has at most 8 vertices.
+#define PENUMBRA_VISIBLE_VERTICES 8
 // Counters (uint) of one point set, in one storage buffer:
 #define PENUMBRA_COUNTER_APPENDED 0      // [level]: points appended (may exceed capacity: overflow)
 #define PENUMBRA_COUNTER_CULLED 4        // [level]: candidates removed by spatial-coherence culling
@@ -73,11 +75,18 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 #define PENUMBRA_COUNTER_PROBE_FULL 16   // candidates kept because the hash probes found no slot
 #define PENUMBRA_COUNTER_BEHIND 17       // triangles no view sees (before the near plane or beside every frustum): no points
 #define PENUMBRA_COUNTER_CLAMPED 18      // triangles sampled coarser than asked (more than 16384 samples a side)
+#define PENUMBRA_COUNTER_PIECES 19       // the most parts of split triangles one level asked for (may exceed capacity)
 #define PENUMBRA_COUNTER_DISPATCH 20     // [3]: indirect dispatch over candidates
 #define PENUMBRA_COUNTER_TILE_DISPATCH 24  // [3]: indirect dispatch over tiles
 #define PENUMBRA_COUNTER_SPLAT_DISPATCH 28 // [level][4]: indirect dispatch over each level's points, then the count
 #define PENUMBRA_COUNTER_DRAW 44         // [level][4]: vkCmdDrawIndirect (points, 1, 0, 0) for the geometry-shader splat
-#define PENUMBRA_COUNTER_COUNT 60
+#define PENUMBRA_COUNTER_QUEUE 60       // [2]: parts in each split queue (vir_split.glsl)
+#define PENUMBRA_COUNTER_SPLIT_DISPATCH 64 // [3]: indirect dispatch over the queue vir_split.comp reads
+#define PENUMBRA_COUNTER_SPLIT_DEEPEST 68 // the deepest level parts were queued for
+#define PENUMBRA_COUNTER_SPLIT_CAPPED 69  // parts that would have split again past this generation's levels
+#define PENUMBRA_COUNTER_COUNT 72
+// Steep big triangles are split at most this many times (vir_split.glsl).
+#define PENUMBRA_SPLIT_DEPTH 12
 
 #define PENUMBRA_VIR_GROUP_SIZE 64
 #define PENUMBRA_SPLAT_GROUP_SIZE 64

@@ -104,6 +104,10 @@ TEST_F(DeviceTest, LimitChecksNameTheLimit) {
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   ASSERT_FALSE(too_big.ok());
   EXPECT_NE(too_big.error().message.find("maxStorageBufferRange"), std::string::npos) << too_big.error().message;
+  // Bound in ranges that each fit, the same buffer is fine; one range too big is not.
+  const VkDeviceSize range = device().limits.maxStorageBufferRange;
+  EXPECT_TRUE(check_buffer_limits(device(), 2 * range, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, range).ok());
+  EXPECT_FALSE(check_buffer_limits(device(), 2 * range, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, range + 16).ok());
 
   ImageCreateInfo layers;
   layers.format = VK_FORMAT_R32_UINT;

@@ -348,9 +348,11 @@ TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
     // light's plane, where the views' texels shrink to nothing at the edges
     // of their 85-degree frusta (a wall there is magnified 11 times), and
     // view-independent points must be that dense for every view: measured
-    // 5.4 M points asked for, against the 2.8 M per level a 128 MiB storage
-    // buffer holds with 3 levels. The overflow is counted, the capacity grows
-    // to that limit, and the floor reads 0.66 lit (docs/BENCHMARKS.md).
+    // 22 M points asked for at level 0, against the 8.4 M one level's
+    // binding holds (128 MiB maxStorageBufferRange). The overflow is
+    // counted, the capacity grows to that limit, and the floor stays partly
+    // lit (docs/BENCHMARKS.md). Sampling that follows the magnification's
+    // direction (dense down the wall, not along it) is what would fit it.
     if (technique == ShadowTechnique::Vir) {
       render(*loop);
       const std::vector<float> v = render(*loop);
@@ -381,6 +383,50 @@ TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
     // box's top (PCSS: lit as outside the view before the tangent-plane test).
     EXPECT_LE(brightest, 0.02f);
   }
+}
+
+// 3b. VIR on a wall that runs through the light's plane: its near end is
+// split again and again (vir_split.glsl), and every part must make its
+// points. Watertight against MVR's maps of the same frame. Measured before
+// the split went breadth first: lavapipe cut the depth-first walk short
+// (its 65,535-iteration loop limit) and a box's walls lost two thirds of
+// their texels.
+TEST_F(ShadowStress, VirWallThroughTheLightPlaneIsWatertight) {
+  SceneBuilder b;
+  b.ground(5.0f)
+      .quad(glm::vec3(-1.5f, 2.0f, 0.0f), glm::vec3(0.0f, 2.0f, 0.0f), glm::vec3(0.0f, 0.0f, 2.0f))
+      .light(glm::vec3(0.0f, 2.0f, 0.0f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(3.0f, 3.0f, 6.0f), glm::vec3(-1.0f, 1.5f, 0.0f));
+  const std::shared_ptr<const scene::Asset> asset = b.build();
+  std::vector<std::vector<float>> maps;
+  points::PointStats vir_stats;
+  for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Vir}) {
+    FrameLoopOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.scene_asset = asset;
+    options.shadow_settings = settings_for(technique, 8, 256);
+    options.readback_shadow_maps = true;
+    auto loop = FrameLoop::create(device(), options);
+    ASSERT_TRUE(loop.ok()) << loop.error().message;
+    for (int frame = 0; frame < 2; ++frame) ASSERT_TRUE(loop.value()->render_offscreen().ok());
+    maps.push_back(loop.value()->read_shadow_maps());
+    if (technique == ShadowTechnique::Vir) vir_stats = loop.value()->point_stats();
+  }
+  ASSERT_EQ(maps[0].size(), maps[1].size());
+  uint64_t covered = 0, holes = 0;
+  for (size_t i = 0; i < maps[0].size(); ++i) {
+    if (!(maps[0][i] < 1.0f)) continue;
+    ++covered;
+    holes += !std::isfinite(maps[1][i]);
+  }
+  std::printf("wall through the light plane, vir: %s; %llu of %llu covered texels are holes\n",
+              describe(vir_stats).c_str(), static_cast<unsigned long long>(holes),
+              static_cast<unsigned long long>(covered));
+  EXPECT_GT(vir_stats.static_set.pieces, 0u) << "the wall must have been split";
+  EXPECT_EQ(vir_stats.static_set.overflow(), 0u);
+  EXPECT_GT(covered, maps[0].size() / 4);
+  EXPECT_LE(holes, covered / 1000) << "every part of the split wall makes its points";
 }
 
 // 4. Receivers behind or on the light's plane: a wall through it, a light

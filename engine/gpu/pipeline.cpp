@@ -84,6 +84,15 @@ VkPipeline create_graphics_pipeline(const Device& device, VkPipelineLayout layou
   raster.frontFace = info.front_face;
   raster.depthBiasEnable = info.depth_bias;
   raster.lineWidth = 1.0f;
+  VkPipelineRasterizationConservativeStateCreateInfoEXT conservative{
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_CONSERVATIVE_STATE_CREATE_INFO_EXT};
+  if (info.conservative_overestimate) {
+    PENUMBRA_ASSERT(device.extensions.conservative_rasterization,
+                    "create_graphics_pipeline: conservative rasterization needs VK_EXT_conservative_rasterization");
+    conservative.conservativeRasterizationMode = VK_CONSERVATIVE_RASTERIZATION_MODE_OVERESTIMATE_EXT;
+    conservative.extraPrimitiveOverestimationSize = 0.0f;
+    raster.pNext = &conservative;
+  }
 
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = info.samples;

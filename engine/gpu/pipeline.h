@@ -36,6 +36,9 @@ struct GraphicsPipelineInfo {
   uint32_t view_mask = 0;    // multiview: one bit per view, at most maxMultiviewViewCount
   bool alpha_blend = false;  // src-alpha over dst on every color attachment
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  // Overestimating conservative rasterization: a fragment for every pixel the
+  // primitive touches. Needs VK_EXT_conservative_rasterization (asserted).
+  bool conservative_overestimate = false;
 };
 
 // Asserts on misuse (a feature not enabled, too many views or attachments).

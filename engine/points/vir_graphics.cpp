@@ -58,16 +58,24 @@ Result<std::unique_ptr<VirGraphics>> VirGraphics::create(Device& device, VkPipel
     modules[i] = shader.value();
   }
 
-  // G reaches vir_raster.geom as specialization constant 0 (the other stages
-  // have none, so they ignore it).
-  const VkSpecializationMapEntry grid_entry{0, 0, sizeof(uint32_t)};
-  const VkSpecializationInfo grid{1, &grid_entry, sizeof(uint32_t), &vir->grid_size_};
+  // G and whether the rasterizer is conservative reach vir_raster.geom as
+  // specialization constants 0 and 1 (the other stages have none, so they
+  // ignore them). With VK_EXT_conservative_rasterization the geometry shader
+  // draws the triangle itself and the rasterizer overestimates it; without,
+  // it draws the triangle dilated by half a cell (the emulation). Either way
+  // every cell the triangle touches gets a fragment, and the fragment shader's
+  // test keeps the same samples as the compute generator.
+  vir->hardware_conservative_ = device.extensions.conservative_rasterization;
+  const std::array<uint32_t, 2> constants = {vir->grid_size_, vir->hardware_conservative_ ? 1u : 0u};
+  const std::array<VkSpecializationMapEntry, 2> entries = {{{0, 0, sizeof(uint32_t)}, {1, 4, sizeof(uint32_t)}}};
+  const VkSpecializationInfo grid{2, entries.data(), sizeof(constants), constants.data()};
   GraphicsPipelineInfo raster;
   raster.vertex = modules[0];
   raster.geometry = modules[1];
   raster.fragment = modules[2];
   raster.specialization = &grid;
-  raster.cull_mode = VK_CULL_MODE_NONE;  // the quad's winding carries no meaning
+  raster.cull_mode = VK_CULL_MODE_NONE;  // the winding carries no meaning here
+  raster.conservative_overestimate = vir->hardware_conservative_;
   vir->raster_ = create_graphics_pipeline(device, point_layout, raster);
   name_object(device, vir->raster_, "vir_raster");
 

@@ -3,8 +3,10 @@
 //
 //   raster generator  vir_raster.vert/.geom/.frag: the geometry shader does
 //                     vir_generate.comp's per-triangle setup and draws the
-//                     triangle's level-0 grid as a quad of a G x G viewport;
-//                     each fragment is one sample (same points as compute).
+//                     triangle in its level-0 grid's pixels of a G x G
+//                     viewport, conservatively (VK_EXT_conservative_rasterization,
+//                     or dilated by half a cell without it); each fragment is
+//                     one sample (same points as compute).
 //   GS splat          splat_gs.vert/.geom/.frag (the dissertation's method 10):
 //                     one point primitive per point and view, whose fragment
 //                     writes the k x k block (same maps as vir_splat.comp).
@@ -36,6 +38,9 @@ class VirGraphics {
   // have a side (fewer than vir_generate.comp's 16384 where the device's
   // framebuffer or viewport is smaller).
   uint32_t grid_size() const { return grid_size_; }
+  // The rasterizer overestimates (VK_EXT_conservative_rasterization); false:
+  // the geometry shader dilates the triangle instead.
+  bool hardware_conservative() const { return hardware_conservative_; }
 
   // Generation, with set 0 bound on point_layout as for vir_generate.comp:
   // begin, then per draw push VirDrawPush (range x, y, z as for the compute
@@ -56,6 +61,7 @@ class VirGraphics {
   Device& device_;
   VkPipeline raster_ = VK_NULL_HANDLE, splat_ = VK_NULL_HANDLE;
   uint32_t grid_size_ = 0;
+  bool hardware_conservative_ = false;
 };
 
 }  // namespace penumbra::points

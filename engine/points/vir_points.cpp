@@ -328,7 +328,8 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   // triangle count and the point capacity, then by what the counters asked.
   const uint64_t candidate_capacity =
       sized(set.wanted_candidates, std::max<uint64_t>(triangles * vir.levels * 2, capacity / 4), sizeof(glm::uvec4));
-  const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), 4 * sizeof(glm::vec4));
+  const uint64_t record_bytes = PENUMBRA_RECORD_VEC4S * sizeof(glm::vec4);
+  const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), record_bytes);
   const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
   const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
   // Split parts: two queues of three vec4 each.
@@ -348,7 +349,7 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   set.points = create_buffer(device_, capacity * vir.levels * sizeof(glm::uvec4), storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                              false, capacity * sizeof(glm::uvec4));
   set.candidates = create_buffer(device_, candidate_capacity * sizeof(glm::uvec4), storage, false);
-  set.records = create_buffer(device_, record_capacity * 4 * sizeof(glm::vec4), storage, false);
+  set.records = create_buffer(device_, record_capacity * record_bytes, storage, false);
   set.tiles = create_buffer(device_, tile_capacity * sizeof(glm::uvec2), storage, false);
   set.hash = create_buffer(device_, hash_size * 2 * sizeof(uint32_t), storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   set.pieces = create_buffer(device_, piece_capacity * 2 * 3 * sizeof(glm::vec4), storage, false);

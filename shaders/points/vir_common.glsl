@@ -15,9 +15,10 @@ layout(set = 0, binding = 9, std430) writeonly buffer Points1 { uvec4 points1[];
 layout(set = 0, binding = 10, std430) writeonly buffer Points2 { uvec4 points2[]; };
 layout(set = 0, binding = 11, std430) writeonly buffer Points3 { uvec4 points3[]; };
 layout(set = 0, binding = 3, std430) buffer Candidates { uvec4 candidates[]; };
-// Four uvec4 per big triangle, as bits: (p0, h0), (t, nu), (b, nv), (P1.x,
-// P2.x, P2.y, normal bits | grid levels << 16). Bits, not floats: an integer
-// in a float's bits is a denormal, which a driver may flush to zero.
+// PENUMBRA_RECORD_VEC4S uvec4 per big triangle, as bits: (p0, nu), (t, nv),
+// (b, normal bits | grid levels << 16), (P1, P2), (h0.xy, 0, 0). Bits, not
+// floats: an integer in a float's bits is a denormal, which a driver may
+// flush to zero.
 layout(set = 0, binding = 4, std430) buffer Records { uvec4 records[]; };
 layout(set = 0, binding = 5, std430) buffer Tiles { uvec2 tiles[]; };
 // Spatial-coherence hash: [0, T) cell keys, [T, 2T) the smallest candidate key per cell.
@@ -71,82 +72,82 @@ float plane_stretch(vec3 t, vec3 b, vec2 q) {
   return sqrt(0.5 * (trace + sqrt(max(trace * trace - 4.0 * det * det, 0.0))));
 }
 
+// How far one in-plane direction d moves the image per unit of view depth,
+// at image-plane tangent q (one column of plane_stretch's map).
+float column_stretch(vec3 d, vec2 q) {
+  return length(vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz)) - q * dot(d, params.light_normal.xyz));
+}
+
+// A point in the light's frame: x along view_right and y along view_up from
+// the light's centre, z its depth along the light's normal. The visibility
+// tests and the rate work in it (each vertex is transformed once).
+vec3 light_frame(vec3 p) {
+  vec3 d = p - params.light_center.xyz;
+  return vec3(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz), dot(d, params.light_normal.xyz));
+}
+
 // The worst stretch over a convex polygon (the visible part of a triangle,
-// see visible_polygon) and every view centre on the light: the stretch is
-// convex in q, and for each view centre q maps the polygon to a polygon, so
-// the maximum is at a vertex-corner pair (exact). No view sees past the
-// union of the views' tangent ranges, and the stretch over that box peaks at
-// its corners, so the smaller of the two bounds holds. Rate mode 1
-// evaluates the light's centre only and leaves the rest to the splat's
-// perspective footprint.
-float worst_stretch(vec3 poly[PENUMBRA_VISIBLE_VERTICES], uint count, vec3 t, vec3 b) {
-  vec3 c = params.light_center.xyz;
+// see visible_polygon, in the light's frame) and every view centre on the
+// light: the stretch is convex in q, and for each view centre q maps the
+// polygon to a polygon, so the maximum is at a vertex-corner pair (exact). No
+// view sees past the union of the views' tangent ranges, and the stretch over
+// that box peaks at its corners, so the smaller of the two bounds holds. Rate
+// mode 1 evaluates the light's centre only and leaves the rest to the splat's
+// perspective footprint. worst.x is the stretch; with `columns`, yz are the
+// same for the two columns of the map along the plane basis t, b (each convex
+// in q too), else 0.
+vec3 worst_stretch(vec3 poly[PENUMBRA_VISIBLE_VERTICES], uint count, vec3 t, vec3 b, bool columns) {
   bool centre_only = params.sampling.w > 0.5;
-  float hull = 0.0;
+  vec3 hull = vec3(0.0);
   for (uint i = 0u; i < count; ++i) {
-    vec3 d = poly[i] - c;
-    float z = dot(d, params.light_normal.xyz);  // >= near: the polygon is clipped there
-    vec2 x = vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz));
-    if (centre_only) {
-      hull = max(hull, plane_stretch(t, b, x / z));
-      continue;
-    }
-    for (int k = 0; k < 4; ++k) {
-      vec2 corner = vec2(params.corners_x[k], params.corners_y[k]);
-      hull = max(hull, plane_stretch(t, b, (x - corner) / z));
+    for (int k = 0; k < (centre_only ? 1 : 4); ++k) {
+      vec2 corner = centre_only ? vec2(0.0) : vec2(params.corners_x[k], params.corners_y[k]);
+      vec2 q = (poly[i].xy - corner) / poly[i].z;  // z >= near: the polygon is clipped there
+      hull.x = max(hull.x, plane_stretch(t, b, q));
+      if (columns) hull.yz = max(hull.yz, vec2(column_stretch(t, q), column_stretch(b, q)));
     }
   }
   vec4 box = params.tangents;
-  float frustum = max(max(plane_stretch(t, b, box.xy), plane_stretch(t, b, box.zw)),
-                      max(plane_stretch(t, b, box.xw), plane_stretch(t, b, box.zy)));
+  vec3 frustum = vec3(0.0);
+  for (int k = 0; k < 4; ++k) {
+    vec2 q = vec2((k & 1) != 0 ? box.z : box.x, (k & 2) != 0 ? box.w : box.y);
+    frustum.x = max(frustum.x, plane_stretch(t, b, q));
+    if (columns) frustum.yz = max(frustum.yz, vec2(column_stretch(t, q), column_stretch(b, q)));
+  }
   return min(hull, frustum);
 }
 
-// True when no view can see any part of the triangle: all three vertices lie
-// beyond one side of the union of the views' frusta (each view looks from a
-// point of the rectangle within its tangent range, so a visible point p at
-// depth z has x - z tan_max <= the rectangle's largest x, and so on).
-bool outside_every_view(vec3 p[3]) {
-  vec3 c = params.light_center.xyz;
-  vec4 box = params.tangents;
-  vec2 corner_min = vec2(min(min(params.corners_x.x, params.corners_x.y), min(params.corners_x.z, params.corners_x.w)),
-                         min(min(params.corners_y.x, params.corners_y.y), min(params.corners_y.z, params.corners_y.w)));
-  vec2 corner_max = vec2(max(max(params.corners_x.x, params.corners_x.y), max(params.corners_x.z, params.corners_x.w)),
-                         max(max(params.corners_y.x, params.corners_y.y), max(params.corners_y.z, params.corners_y.w)));
-  bvec4 all_out = bvec4(true);
-  for (int i = 0; i < 3; ++i) {
-    vec3 d = p[i] - c;
-    float z = dot(d, params.light_normal.xyz);
-    vec2 x = vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz));
-    bvec4 out_i = bvec4(x.x - z * box.z > corner_max.x, x.y - z * box.w > corner_max.y,
-                        x.x - z * box.x < corner_min.x, x.y - z * box.y < corner_min.y);
-    all_out = bvec4(all_out.x && out_i.x, all_out.y && out_i.y, all_out.z && out_i.z, all_out.w && out_i.w);
-  }
-  return any(all_out);
+// The light rectangle's extent in the light's frame: xy its smallest corner, zw its largest.
+vec4 rectangle_extent() {
+  return vec4(min(min(params.corners_x.x, params.corners_x.y), min(params.corners_x.z, params.corners_x.w)),
+              min(min(params.corners_y.x, params.corners_y.y), min(params.corners_y.z, params.corners_y.w)),
+              max(max(params.corners_x.x, params.corners_x.y), max(params.corners_x.z, params.corners_x.w)),
+              max(max(params.corners_y.x, params.corners_y.y), max(params.corners_y.z, params.corners_y.w)));
 }
 
-// Signed distances of a point to the five planes that bound what any view
-// can see: the near plane and the four sides of the union of the views'
-// frusta (as in outside_every_view). Inside where all are >= 0.
-float visible_side(vec3 q, int plane) {
-  vec3 d = q - params.light_center.xyz;
-  float z = dot(d, params.light_normal.xyz);
-  vec2 x = vec2(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz));
+// Signed distances of a point (light frame) to the five planes that bound
+// what any view can see: the near plane and the four sides of the union of
+// the views' frusta (each view looks from a point of the rectangle within its
+// tangent range, so a visible point at depth z has x - z tan_max <= the
+// rectangle's largest x, and so on). Inside where all are >= 0.
+float visible_side(vec3 q, int plane, vec4 extent) {
   vec4 box = params.tangents;
-  if (plane == 0) return z - params.light_center.w;
-  if (plane == 1) return max(max(params.corners_x.x, params.corners_x.y), max(params.corners_x.z, params.corners_x.w)) + z * box.z - x.x;
-  if (plane == 2) return x.x - min(min(params.corners_x.x, params.corners_x.y), min(params.corners_x.z, params.corners_x.w)) - z * box.x;
-  if (plane == 3) return max(max(params.corners_y.x, params.corners_y.y), max(params.corners_y.z, params.corners_y.w)) + z * box.w - x.y;
-  return x.y - min(min(params.corners_y.x, params.corners_y.y), min(params.corners_y.z, params.corners_y.w)) - z * box.y;
+  if (plane == 0) return q.z - params.light_center.w;
+  if (plane == 1) return extent.z + q.z * box.z - q.x;
+  if (plane == 2) return q.x - extent.x - q.z * box.x;
+  if (plane == 3) return extent.w + q.z * box.w - q.y;
+  return q.y - extent.y - q.z * box.y;
 }
 
-// The part of a triangle some view can see: the triangle clipped by the five
-// planes of visible_side (Sutherland-Hodgman), as a convex polygon of up to
-// 8 vertices; returns their count (0: nothing visible). A wall that runs up
-// to the light's plane is then rated by the depth where the views start to
-// see it, not by the near plane, which would ask for millions of points no
-// view can see.
+// The part of a triangle (light frame) some view can see: the triangle
+// clipped by the five planes of visible_side (Sutherland-Hodgman), as a
+// convex polygon of up to 8 vertices; returns their count (0: nothing
+// visible, also when all three vertices lie beyond one plane). A wall that
+// runs up to the light's plane is then rated by the depth where the views
+// start to see it, not by the near plane, which would ask for millions of
+// points no view can see.
 uint visible_polygon(vec3 p[3], out vec3 poly[PENUMBRA_VISIBLE_VERTICES]) {
+  vec4 extent = rectangle_extent();
   poly[0] = p[0];
   poly[1] = p[1];
   poly[2] = p[2];
@@ -154,12 +155,14 @@ uint visible_polygon(vec3 p[3], out vec3 poly[PENUMBRA_VISIBLE_VERTICES]) {
   uint count = 3u;
   for (int plane = 0; plane < 5; ++plane) {
     float sides[PENUMBRA_VISIBLE_VERTICES];
-    bool all_in = true;
+    bool all_in = true, all_out = true;
     for (uint i = 0u; i < count; ++i) {
-      sides[i] = visible_side(poly[i], plane);
+      sides[i] = visible_side(poly[i], plane, extent);
       all_in = all_in && sides[i] >= 0.0;
+      all_out = all_out && sides[i] < 0.0;
     }
     if (all_in) continue;  // the common case: nothing to clip
+    if (all_out) return 0u;
     vec3 clipped[PENUMBRA_VISIBLE_VERTICES];
     uint kept = 0u;
     for (uint i = 0u; i < count; ++i) {
@@ -178,22 +181,21 @@ uint visible_polygon(vec3 p[3], out vec3 poly[PENUMBRA_VISIBLE_VERTICES]) {
   return count;
 }
 
-// 2D closest point of triangle (0,0), (p1x,0), p2 to s (p2.y > 0).
+// 2D closest point of the triangle (0, 0), p1, p2 to s.
 vec2 closest_on_segment(vec2 s, vec2 a, vec2 b) {
   vec2 ab = b - a;
   float t = clamp(dot(s - a, ab) / max(dot(ab, ab), 1e-30), 0.0, 1.0);
   return a + t * ab;
 }
-bool inside_triangle(vec2 s, float p1x, vec2 p2) {
-  // Edge functions of the counter-clockwise triangle.
-  float e0 = s.y;                                                  // edge p0 -> p1
-  float e1 = (p2.x - p1x) * (s.y) - (p2.y) * (s.x - p1x);          // p1 -> p2
-  float e2 = (0.0 - p2.x) * (s.y - p2.y) - (0.0 - p2.y) * (s.x - p2.x);  // p2 -> p0
-  return e0 >= 0.0 && e1 >= 0.0 && e2 >= 0.0;
+float edge_function(vec2 a, vec2 b, vec2 s) { return (b.x - a.x) * (s.y - a.y) - (b.y - a.y) * (s.x - a.x); }
+// The counter-clockwise triangle (0, 0), p1, p2.
+bool inside_triangle(vec2 s, vec2 p1, vec2 p2) {
+  return edge_function(vec2(0.0), p1, s) >= 0.0 && edge_function(p1, p2, s) >= 0.0 &&
+         edge_function(p2, vec2(0.0), s) >= 0.0;
 }
-vec2 closest_on_triangle(vec2 s, float p1x, vec2 p2) {
-  vec2 a = closest_on_segment(s, vec2(0.0), vec2(p1x, 0.0));
-  vec2 b = closest_on_segment(s, vec2(p1x, 0.0), p2);
+vec2 closest_on_triangle(vec2 s, vec2 p1, vec2 p2) {
+  vec2 a = closest_on_segment(s, vec2(0.0), p1);
+  vec2 b = closest_on_segment(s, p1, p2);
   vec2 c = closest_on_segment(s, p2, vec2(0.0));
   vec2 best = a;
   if (dot(b - s, b - s) < dot(best - s, best - s)) best = b;
@@ -201,28 +203,33 @@ vec2 closest_on_triangle(vec2 s, float p1x, vec2 p2) {
   return best;
 }
 
-// Sample (i, j) of a triangle's level-0 grid (spacing h0, origin (umin, 0) in
-// the plane basis t, b at p0), at every level whose coarser grid holds it.
-// Conservative rasterization, emulated: a sample counts when its cell (h_l
-// wide, centred on it) overlaps the triangle, and the point is the sample
-// clamped onto the triangle. Samples inside are the triangle's own; clamped
-// ones duplicate the neighbour's edge and go to culling. Levels from
-// grid_levels on see the triangle as sub-pixel and get its centroid instead.
-void process_sample(vec3 p0, vec3 t, vec3 b, float p1x, vec2 p2, float h0, uint i, uint j, uint normal_bits,
+// Sample (i, j) of a triangle's level-0 grid (spacing h0 along t and b, from
+// the corner of the triangle's bounding box in the plane basis t, b at p0),
+// at every level whose coarser grid holds it. Conservative rasterization,
+// emulated: a sample counts when its cell (h_l wide, centred on it) overlaps
+// the triangle, and the point is the sample clamped onto the triangle.
+// Samples inside are the triangle's own; clamped ones duplicate the
+// neighbour's edge and go to culling. Levels from grid_levels on see the
+// triangle as sub-pixel and get its centroid instead.
+void process_sample(vec3 p0, vec3 t, vec3 b, vec2 p1, vec2 p2, vec2 h0, uint i, uint j, uint normal_bits,
                     uint grid_levels) {
-  float umin = min(0.0, p2.x);
-  vec2 s = vec2(umin + float(i) * h0, float(j) * h0);
-  bool inside = inside_triangle(s, p1x, p2);
-  vec2 q = inside ? s : closest_on_triangle(s, p1x, p2);
+  vec2 corner = min(vec2(0.0), min(p1, p2));
+  vec2 s = corner + vec2(float(i), float(j)) * h0;
+  bool inside = inside_triangle(s, p1, p2);
+  // Nearest in units of the cell, so that the test below sees an
+  // anisotropic cell as the square it is in grid units.
+  vec2 q = inside ? s : closest_on_triangle(s / h0, p1 / h0, p2 / h0) * h0;
   vec2 gap = abs(q - s);
   vec3 p = p0 + t * q.x + b * q.y;
   for (uint level = 0u; level < grid_levels; ++level) {
     uint step = 1u << level;
     if ((i % step) != 0u || (j % step) != 0u) break;  // coarser levels hold fewer samples
-    float h = h0 * float(step);
-    if (max(gap.x, gap.y) > 0.5 * h) continue;
+    vec2 h = h0 * float(step);
+    if (any(greaterThan(gap, 0.5 * h))) continue;
     if (!inside && params.light_normal.w < 0.5) continue;  // conservative sampling off: the triangle's own samples only
-    uint packed = pack_point(h, normal_bits, 0u);
+    // The finer spacing: culling bins by it (vir_cull.comp). Footprints
+    // (rate mode 1) read it too, and that mode samples isotropically.
+    uint packed = pack_point(min(h.x, h.y), normal_bits, 0u);
     if (inside)
       append_point(level, p, packed);
     else

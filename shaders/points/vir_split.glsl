@@ -64,7 +64,7 @@ void sample_triangle(vec3 p[3], VirTriangle plane);
 void process_piece(vec3 p[3], uint depth, uint queue) {
   VirTriangle plane;
   if (!triangle_plane(p, plane, depth == 0u)) return;
-  bool steep_and_big = 0.5 * plane.twice_area * plane.rate * plane.rate > kSplitSamples && plane.zmax > 1.5 * plane.zmin;
+  bool steep_and_big = plane.area_samples > kSplitSamples && plane.zmax > 1.5 * plane.zmin;
   // The host runs as many split levels as the last generation needed (none
   // for most scenes); a part that would split past them is counted, and the
   // set is made again with every level.
@@ -86,13 +86,12 @@ void sample_triangle(vec3 p[3], VirTriangle plane) {
   if (tri.grid_levels == 0u) return;
 
   vec3 t = tri.t, b = tri.b;
-  float p1x = tri.p1x, h0 = tri.h0;
-  vec2 p2 = tri.p2;
+  vec2 p1 = tri.p1, p2 = tri.p2, h0 = tri.h0;
   uint nu = tri.nu, nv = tri.nv, normal_bits = tri.normal_bits, grid_levels = tri.grid_levels;
   uint samples = (nu + 1u) * (nv + 1u);
   if (samples <= PENUMBRA_BIG_TRIANGLE_SAMPLES) {
     for (uint j = 0u; j <= nv; ++j)
-      for (uint i = 0u; i <= nu; ++i) process_sample(p[0], t, b, p1x, p2, h0, i, j, normal_bits, grid_levels);
+      for (uint i = 0u; i <= nu; ++i) process_sample(p[0], t, b, p1, p2, h0, i, j, normal_bits, grid_levels);
     return;
   }
   uint record = atomicAdd(counters[PENUMBRA_COUNTER_RECORDS], 1u);
@@ -100,10 +99,12 @@ void sample_triangle(vec3 p[3], VirTriangle plane) {
   uint tile_count = tiles_u * tiles_v;
   uint first_tile = atomicAdd(counters[PENUMBRA_COUNTER_TILES], tile_count);
   if (record >= uint(params.capacity.z)) return;  // counted: records past capacity are reported as overflow
-  records[record * 4u + 0u] = uvec4(floatBitsToUint(p[0]), floatBitsToUint(h0));
-  records[record * 4u + 1u] = uvec4(floatBitsToUint(t), nu);
-  records[record * 4u + 2u] = uvec4(floatBitsToUint(b), nv);
-  records[record * 4u + 3u] = uvec4(floatBitsToUint(vec3(p1x, p2)), normal_bits | (grid_levels << 16));
+  uint at = record * PENUMBRA_RECORD_VEC4S;
+  records[at + 0u] = uvec4(floatBitsToUint(p[0]), nu);
+  records[at + 1u] = uvec4(floatBitsToUint(t), nv);
+  records[at + 2u] = uvec4(floatBitsToUint(b), normal_bits | (grid_levels << 16));
+  records[at + 3u] = floatBitsToUint(vec4(p1, p2));
+  records[at + 4u] = uvec4(floatBitsToUint(h0), 0u, 0u);
   uint tile_capacity = uint(params.culling.z);
   for (uint k = 0u; k < tile_count && first_tile + k < tile_capacity; ++k) tiles[first_tile + k] = uvec2(record, k);
 }

@@ -13,15 +13,16 @@ void main() {
   for (uint tile = gl_WorkGroupID.x; tile < tile_count; tile += gl_NumWorkGroups.x) {
     uvec2 entry = tiles[tile];
     if (entry.x >= record_capacity) continue;
-    uvec4 r0 = records[entry.x * 4u], r1 = records[entry.x * 4u + 1u];
-    uvec4 r2 = records[entry.x * 4u + 2u], r3 = records[entry.x * 4u + 3u];
-    uint nu = r1.w, nv = r2.w;
+    uint at = entry.x * PENUMBRA_RECORD_VEC4S;
+    uvec4 r0 = records[at], r1 = records[at + 1u], r2 = records[at + 2u];
+    vec4 shape = uintBitsToFloat(records[at + 3u]);
+    vec2 h0 = uintBitsToFloat(records[at + 4u].xy);
+    uint nu = r0.w, nv = r1.w;
     uint tiles_u = (nu + PENUMBRA_TILE_SIZE) / PENUMBRA_TILE_SIZE;
     uint i = (entry.y % tiles_u) * PENUMBRA_TILE_SIZE + gl_LocalInvocationID.x;
     uint j = (entry.y / tiles_u) * PENUMBRA_TILE_SIZE + gl_LocalInvocationID.y;
     if (i > nu || j > nv) continue;
-    vec3 shape = uintBitsToFloat(r3.xyz);
-    process_sample(uintBitsToFloat(r0.xyz), uintBitsToFloat(r1.xyz), uintBitsToFloat(r2.xyz), shape.x, shape.yz,
-                   uintBitsToFloat(r0.w), i, j, r3.w & 0xFFFFu, r3.w >> 16);
+    process_sample(uintBitsToFloat(r0.xyz), uintBitsToFloat(r1.xyz), uintBitsToFloat(r2.xyz), shape.xy, shape.zw, h0,
+                   i, j, r2.w & 0xFFFFu, r2.w >> 16);
   }
 }

@@ -6,13 +6,11 @@
 // Include after vir_common.glsl.
 
 struct VirTriangle {
-  vec3 p0, t, b;      // origin and unit basis of the triangle's plane
-  float p1x;          // P1 = (p1x, 0), P2 = p2 in that basis
-  vec2 p2;
+  vec3 p0, t, b;      // origin and unit basis of the triangle's plane (counter-clockwise about its normal)
+  vec2 p1, p2;        // P1, P2 in that basis (P0 is the origin)
   float twice_area;
   float zmin, zmax;   // light depth range of the part some view sees
-  float rate;         // samples per world unit
-  float h0;           // level-0 spacing
+  vec2 h0;            // level-0 spacing along t and b (world units)
   float area_samples; // level-0 samples inside the triangle
   uint normal_bits;
   uint grid_levels;   // levels sampled on the grid; the rest get the centroid
@@ -21,11 +19,11 @@ struct VirTriangle {
 
 bool finite(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
 
-// The triangle in its plane and its unclamped rate. False, counted as
+// The triangle in its plane and its unclamped spacing. False, counted as
 // degenerate or behind, when it has no samples.
 // Parts of a split triangle pass count = false.
 bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
-  tri = VirTriangle(vec3(0.0), vec3(0.0), vec3(0.0), 0.0, vec2(0.0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0u, 0u, 0u, 0u);
+  tri = VirTriangle(vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), 0.0, 0.0, 0.0, vec2(0.0), 0.0, 0u, 0u, 0u, 0u);
   vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
   vec3 cross_product = cross(e1, e2);
   float twice_area = length(cross_product);
@@ -37,40 +35,66 @@ bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
     return false;
   }
   float near = params.light_center.w;
-  vec3 f = params.light_normal.xyz, c = params.light_center.xyz;
-  float zmax = max(max(dot(p[0] - c, f), dot(p[1] - c, f)), dot(p[2] - c, f));
+  vec3 f = params.light_normal.xyz;
+  vec3 lf[3] = vec3[3](light_frame(p[0]), light_frame(p[1]), light_frame(p[2]));
   vec3 visible[PENUMBRA_VISIBLE_VERTICES];
-  uint visible_count = 0u;
-  // Before every view's near plane, or beside every frustum (the cheap tests first).
-  if (zmax > near && !outside_every_view(p)) visible_count = visible_polygon(p, visible);
+  // Before every view's near plane, or beside every frustum: no points.
+  uint visible_count = visible_polygon(lf, visible);
   if (visible_count == 0u) {
     if (count) atomicAdd(counters[PENUMBRA_COUNTER_BEHIND], 1u);
     return false;
   }
   float zmin = 3.4e38, zmax_visible = 0.0;
   for (uint i = 0u; i < visible_count; ++i) {
-    float z = dot(visible[i] - c, f);
-    zmin = min(zmin, z);
-    zmax_visible = max(zmax_visible, z);
+    zmin = min(zmin, visible[i].z);
+    zmax_visible = max(zmax_visible, visible[i].z);
   }
   zmin = max(zmin, near);  // clipping rounds
   tri.zmin = zmin;
   tri.zmax = zmax_visible;
 
   vec3 n = cross_product / twice_area;
-  float len1 = length(e1);
-  vec3 t = e1 / len1;
+  // Spacing: points must lie close enough that every texel centre of every
+  // view has one within sqrt(1/2)/density texels (splat_common.glsl). The
+  // image of a grid cell (h_t t, h_b b) at depth z is spanned by the two
+  // columns of the plane-to-image map; half its longer diagonal bounds the
+  // distance to the nearest point. Isotropic: h = texel z / (density sigma),
+  // sigma the map's largest stretch, on a grid along the first edge (whose
+  // samples then lie exactly on it, which the seams need). Anisotropic, for a
+  // triangle sloping away from the light: t along its lines of constant
+  // depth and b down its slope, h_t col_t = h_b col_b = sqrt(1/2) texel z /
+  // density, so the diagonal is at most the sum of the two columns; on a wall
+  // seen at grazing angles (col_b ~ 16, col_t ~ 1) that is 8 times fewer
+  // points. Whichever needs fewer samples is used (isotropic in rate mode 1,
+  // whose footprints assume it).
+  float unit = zmin * params.sampling.x / params.sampling.y;  // texel / density at the nearest depth
+  vec3 t = normalize(e1);
   vec3 b = cross(n, t);
+  vec3 worst = worst_stretch(visible, visible_count, t, b, false);  // x: sigma, basis-free
+  tri.p1 = vec2(length(e1), 0.0);
+  tri.h0 = vec2(unit / worst.x);
+  vec3 level_line = cross(n, f);
+  bool centre_only = params.sampling.w > 0.5;
+  // The level line's column is 1 (it has no depth), so anisotropy can only
+  // win where sigma > 2; sub-pixel triangles make their centroid either way.
+  bool worth_trying = worst.x > 2.0 && 0.5 * twice_area >= tri.h0.x * tri.h0.y;
+  if (worth_trying && dot(level_line, level_line) > 1e-6 && !centre_only) {
+    vec3 ta = normalize(level_line), ba = cross(n, ta);
+    vec3 columns = worst_stretch(visible, visible_count, ta, ba, true);
+    if (2.0 * columns.y * columns.z < worst.x * worst.x) {
+      t = ta;
+      b = ba;
+      tri.p1 = vec2(dot(e1, t), dot(e1, b));
+      tri.h0 = sqrt(0.5) * unit / max(columns.yz, vec2(1e-4 * worst.x));
+    }
+  }
   tri.p0 = p[0];
   tri.t = t;
   tri.b = b;
-  tri.p1x = len1;
   tri.p2 = vec2(dot(e2, t), dot(e2, b));
   tri.twice_area = twice_area;
   tri.normal_bits = pack_normal(n);
-  // Samples per world unit: the finest texel any view has on this triangle,
-  // times the density (samples per texel).
-  tri.rate = params.sampling.y * worst_stretch(visible, visible_count, t, b) / (zmin * params.sampling.x);
+  tri.area_samples = 0.5 * twice_area / (tri.h0.x * tri.h0.y);
   return true;
 }
 
@@ -78,22 +102,19 @@ bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
 // samples a side; `clamped` when that made it coarser than asked.
 VirTriangle triangle_grid(VirTriangle plane, float max_side, out bool clamped) {
   VirTriangle tri = plane;
-  float rate = tri.rate;
-  float h0 = 1.0 / rate;
-  float extent = max(max(tri.p1x, tri.p2.x) - min(0.0, tri.p2.x), tri.p2.y);
-  clamped = !(extent / h0 <= max_side);  // a triangle at the light's near plane; also catches an infinite rate
-  if (clamped) {
-    h0 = extent / max_side;
-    rate = 1.0 / h0;
-  }
-  if (!(0.5 * tri.twice_area * rate * rate <= PENUMBRA_MAX_TRIANGLE_SAMPLES)) {
-    rate = sqrt(PENUMBRA_MAX_TRIANGLE_SAMPLES / (0.5 * tri.twice_area));
-    h0 = 1.0 / rate;
+  vec2 corner = min(vec2(0.0), min(tri.p1, tri.p2));
+  vec2 extent = max(vec2(0.0), max(tri.p1, tri.p2)) - corner;
+  vec2 h0 = tri.h0;
+  // A triangle at the light's near plane; also catches an infinite rate (h0 0).
+  clamped = !(extent.x / h0.x <= max_side && extent.y / h0.y <= max_side);
+  if (clamped) h0 = max(h0, extent / max_side);
+  float samples = 0.5 * tri.twice_area / (h0.x * h0.y);
+  if (!(samples <= PENUMBRA_MAX_TRIANGLE_SAMPLES)) {
+    h0 *= sqrt(samples / PENUMBRA_MAX_TRIANGLE_SAMPLES);
     clamped = true;
   }
-  tri.rate = rate;
   tri.h0 = h0;
-  tri.area_samples = 0.5 * tri.twice_area * rate * rate;
+  tri.area_samples = 0.5 * tri.twice_area / (h0.x * h0.y);
   uint levels = level_count();
   // The first level at which the triangle covers less than one sample.
   uint grid_levels = 0u;
@@ -102,9 +123,8 @@ VirTriangle triangle_grid(VirTriangle plane, float max_side, out bool clamped) {
   if (grid_levels == 0u) return tri;
   // The level-0 grid, its extent rounded up to whole coarsest cells.
   uint round_to = 1u << (grid_levels - 1u);
-  float umin = min(0.0, tri.p2.x), umax = max(tri.p1x, tri.p2.x);
-  tri.nu = (uint(ceil((umax - umin) / h0)) + round_to - 1u) / round_to * round_to;
-  tri.nv = (uint(ceil(tri.p2.y / h0)) + round_to - 1u) / round_to * round_to;
+  tri.nu = (uint(ceil(extent.x / h0.x)) + round_to - 1u) / round_to * round_to;
+  tri.nv = (uint(ceil(extent.y / h0.y)) + round_to - 1u) / round_to * round_to;
   return tri;
 }
 
@@ -116,5 +136,5 @@ void triangle_centroids(vec3 p[3], VirTriangle tri) {
                      : tri.area_samples < 16.0 ? PENUMBRA_COUNTER_PERI : PENUMBRA_COUNTER_SUPRA], 1u);
   vec3 middle = (p[0] + p[1] + p[2]) / 3.0;
   for (uint level = tri.grid_levels; level < level_count(); ++level)
-    append_candidate(level, middle, pack_point(tri.h0 * float(1u << level), tri.normal_bits, 0u));
+    append_candidate(level, middle, pack_point(min(tri.h0.x, tri.h0.y) * float(1u << level), tri.normal_bits, 0u));
 }

@@ -92,6 +92,7 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 #define PENUMBRA_SPLAT_GROUP_SIZE 64
 #define PENUMBRA_TILE_SIZE 16            // big triangles are sampled in tiles of 16 x 16 samples
 #define PENUMBRA_BIG_TRIANGLE_SAMPLES 1024  // above this many samples a triangle goes to the tile pass
+#define PENUMBRA_RECORD_VEC4S 5          // a big triangle's record (vir_common.glsl, Records)
 // At most this many level-0 samples per triangle. A wall through the light's
 // plane would ask for hundreds of millions (its texels shrink to nothing at
 // the near plane) and take every other triangle's room; clamped triangles are

@@ -344,25 +344,24 @@ TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
   for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Pcss, ShadowTechnique::Vir}) {
     auto loop = make_loop(b.build(), settings_for(technique, 16, 256));
     ASSERT_TRUE(loop);
-    // VIR cannot hold this scene, and says so. The walls run up to the
-    // light's plane, where the views' texels shrink to nothing at the edges
-    // of their 85-degree frusta (a wall there is magnified 11 times), and
-    // view-independent points must be that dense for every view: measured
-    // 22 M points asked for at level 0, against the 8.4 M one level's
-    // binding holds (128 MiB maxStorageBufferRange). The overflow is
-    // counted, the capacity grows to that limit, and the floor stays partly
-    // lit (docs/BENCHMARKS.md). Sampling that follows the magnification's
-    // direction (dense down the wall, not along it) is what would fit it.
+    // VIR's hardest case: the walls run up to the light's plane, where the
+    // views' texels shrink to nothing at the edges of their 85-degree frusta
+    // (a wall there is magnified up to 16 times, but only down its slope).
+    // With isotropic sampling that asked for 22 M points at level 0, more
+    // than one level's 8.4 M; sampling dense down the slope and coarse along
+    // it (vir_triangle.glsl) needs 3.5 M. The first frame grows the
+    // capacity from its default and says so; the second is whole.
     if (technique == ShadowTechnique::Vir) {
       render(*loop);
-      const std::vector<float> v = render(*loop);
-      const points::PointStats& stats = loop->point_stats();
-      std::printf("light in a box, vir: %s\n", describe(stats).c_str());
-      EXPECT_GT(stats.static_set.overflow(), 0u) << "an overflow must be reported, never silent";
-      EXPECT_EQ(count_non_finite(v), 0u);
-      continue;
+      const points::PointStats& first = loop->point_stats();
+      std::printf("light in a box, vir, first frame: %s\n", describe(first).c_str());
+      EXPECT_GT(first.static_set.overflow(), 0u) << "an overflow must be reported, never silent";
     }
     const std::vector<float> v = render(*loop);
+    if (technique == ShadowTechnique::Vir) {
+      std::printf("light in a box, vir: %s\n", describe(loop->point_stats()).c_str());
+      EXPECT_EQ(loop->point_stats().static_set.overflow(), 0u);
+    }
     auto ref = make_reference(*loop);
     dump(std::string("in_box_") + shadow_technique_name(technique).data(), v, kWidth, kHeight);
     float brightest = 0.0f;

@@ -163,6 +163,16 @@ SceneBuilder box_on_ground(glm::vec3 translation = glm::vec3(0.0f), float scale 
   return b;
 }
 
+// A floor and a wall running through the light's plane beside the light.
+SceneBuilder wall_through_the_light_plane() {
+  SceneBuilder b;
+  b.ground(5.0f)
+      .quad(glm::vec3(-1.5f, 2.0f, 0.0f), glm::vec3(0.0f, 2.0f, 0.0f), glm::vec3(0.0f, 0.0f, 2.0f))
+      .light(glm::vec3(0.0f, 2.0f, 0.0f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(3.0f, 3.0f, 6.0f), glm::vec3(-1.0f, 1.5f, 0.0f));
+  return b;
+}
+
 ShadowSettings settings_for(ShadowTechnique technique, uint32_t views = 16, uint32_t resolution = 512) {
   ShadowSettings s;
   s.technique = technique;
@@ -391,12 +401,7 @@ TEST_F(ShadowStress, LightInsideAClosedBoxLightsNothingOutside) {
 // (its 65,535-iteration loop limit) and a box's walls lost two thirds of
 // their texels.
 TEST_F(ShadowStress, VirWallThroughTheLightPlaneIsWatertight) {
-  SceneBuilder b;
-  b.ground(5.0f)
-      .quad(glm::vec3(-1.5f, 2.0f, 0.0f), glm::vec3(0.0f, 2.0f, 0.0f), glm::vec3(0.0f, 0.0f, 2.0f))
-      .light(glm::vec3(0.0f, 2.0f, 0.0f), kDown, 1.0f, 1.0f)
-      .camera(glm::vec3(3.0f, 3.0f, 6.0f), glm::vec3(-1.0f, 1.5f, 0.0f));
-  const std::shared_ptr<const scene::Asset> asset = b.build();
+  const std::shared_ptr<const scene::Asset> asset = wall_through_the_light_plane().build();
   std::vector<std::vector<float>> maps;
   points::PointStats vir_stats;
   for (ShadowTechnique technique : {ShadowTechnique::Mvr, ShadowTechnique::Vir}) {
@@ -433,11 +438,7 @@ TEST_F(ShadowStress, VirWallThroughTheLightPlaneIsWatertight) {
 // floor's plane. Whatever the techniques make of those, no NaN or Inf, and
 // every value in [0, 1].
 TEST_F(ShadowStress, ReceiversBehindOrOnTheLightPlaneStayFinite) {
-  SceneBuilder wall;
-  wall.ground(5.0f)
-      .quad(glm::vec3(-1.5f, 2.0f, 0.0f), glm::vec3(0.0f, 2.0f, 0.0f), glm::vec3(0.0f, 0.0f, 2.0f))
-      .light(glm::vec3(0.0f, 2.0f, 0.0f), kDown, 1.0f, 1.0f)
-      .camera(glm::vec3(3.0f, 3.0f, 6.0f), glm::vec3(-1.0f, 1.5f, 0.0f));
+  SceneBuilder wall = wall_through_the_light_plane();
   SceneBuilder sideways;
   sideways.ground(5.0f)
       .box(glm::vec3(1.5f, 0.5f, 0.0f), glm::vec3(0.3f))

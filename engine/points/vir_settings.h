@@ -44,7 +44,11 @@ struct VirSettings {
   uint32_t sampling_view = 0;
   float normal_offset_texels = 1.0f;   // replace the MVR biases: splatted depth has no raster bias
   float depth_bias = 0.001f;
-  float slope_bias_texels = 1.0f;      // the receiver moves towards each sample by this many texels x tan(angle)
+  // The receiver moves towards each sample by this many texels x tan(angle).
+  // Measured RMSE (docs/BENCHMARKS.md, "Tuning VIR"): 0.5 is best of 0-2 on
+  // scene_2m (128 views, 1024^2: 0.0592 against 0.0607 at 1) and on scene_10k
+  // (32 views, 1024^2: 0.0542 against 0.0559).
+  float slope_bias_texels = 0.5f;
 };
 
 }  // namespace penumbra::points

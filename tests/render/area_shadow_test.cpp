@@ -39,9 +39,9 @@ constexpr double kMvrRmse = 0.075;
 // fail the MVR bound.
 // PCSS (16 + 16 samples): measured 0.076.
 constexpr double kPcssRmse = 0.10;
-// VIR, 32 views at 512^2 (density 1.5, slope bias 1): measured in the
-// comment below; splatted maps cover a little more than rasterized ones at
-// silhouettes (over-shadowing), so VIR sits above MVR.
+// VIR, 32 views at 512^2 (density 1.5, slope bias 0.5): measured 0.070
+// (0.073 with slope bias 1); splatted maps cover a little more than
+// rasterized ones at silhouettes (over-shadowing), so VIR sits above MVR.
 constexpr double kVirRmse = 0.085;
 
 ShadowSettings settings_for(ShadowTechnique technique, uint32_t views = 32, uint32_t resolution = 512) {

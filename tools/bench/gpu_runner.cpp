@@ -65,6 +65,8 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else if (name == "levels") vir.levels = static_cast<uint32_t>(value);
     else if (name == "lod") vir.lod = static_cast<uint32_t>(value);
     else if (name == "slope_bias") vir.slope_bias_texels = static_cast<float>(value);
+    else if (name == "normal_offset") vir.normal_offset_texels = static_cast<float>(value);
+    else if (name == "depth_bias") vir.depth_bias = static_cast<float>(value);
     else return Error{"penumbra-bench: --vir-set: unknown setting " + name};
   }
   return settings;

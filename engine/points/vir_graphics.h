@@ -38,9 +38,6 @@ class VirGraphics {
   // have a side (fewer than vir_generate.comp's 16384 where the device's
   // framebuffer or viewport is smaller).
   uint32_t grid_size() const { return grid_size_; }
-  // The rasterizer overestimates (VK_EXT_conservative_rasterization); false:
-  // the geometry shader dilates the triangle instead.
-  bool hardware_conservative() const { return hardware_conservative_; }
 
   // Generation, with set 0 bound on point_layout as for vir_generate.comp:
   // begin, then per draw push VirDrawPush (range x, y, z as for the compute
@@ -61,7 +58,7 @@ class VirGraphics {
   Device& device_;
   VkPipeline raster_ = VK_NULL_HANDLE, splat_ = VK_NULL_HANDLE;
   uint32_t grid_size_ = 0;
-  bool hardware_conservative_ = false;
+  bool hardware_conservative_ = false;  // the rasterizer overestimates; else vir_raster.geom dilates
 };
 
 }  // namespace penumbra::points

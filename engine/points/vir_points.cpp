@@ -332,8 +332,9 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), record_bytes);
   const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
   const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
-  // Split parts: two queues of three vec4 each.
-  const uint64_t piece_capacity = sized(set.wanted_pieces, 4096, 2 * 3 * sizeof(glm::vec4));
+  // Split parts: two queues of three vec4 (vertices) a part.
+  const uint64_t piece_bytes = 2 * 3 * sizeof(glm::vec4);
+  const uint64_t piece_capacity = sized(set.wanted_pieces, 4096, piece_bytes);
   if (set.points.buffer && set.capacity == capacity && set.levels == vir.levels &&
       set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity &&
       set.tile_capacity == tile_capacity && set.piece_capacity == piece_capacity)
@@ -352,7 +353,7 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   set.records = create_buffer(device_, record_capacity * record_bytes, storage, false);
   set.tiles = create_buffer(device_, tile_capacity * sizeof(glm::uvec2), storage, false);
   set.hash = create_buffer(device_, hash_size * 2 * sizeof(uint32_t), storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  set.pieces = create_buffer(device_, piece_capacity * 2 * 3 * sizeof(glm::vec4), storage, false);
+  set.pieces = create_buffer(device_, piece_capacity * piece_bytes, storage, false);
   const char* prefix = set.dynamic ? "vir_dynamic_" : "vir_static_";
   name_object(device_, set.points.buffer, (std::string(prefix) + "points").c_str());
   name_object(device_, set.counters.buffer, (std::string(prefix) + "counters").c_str());

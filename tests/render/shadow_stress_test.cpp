@@ -433,6 +433,32 @@ TEST_F(ShadowStress, VirWallThroughTheLightPlaneIsWatertight) {
   EXPECT_LE(holes, covered / 1000) << "every part of the split wall makes its points";
 }
 
+// 3c. The split levels adapt: a generation runs only as many as the last one
+// needed, and a part that wants to split deeper makes the set again with all
+// of them. Moving the light closer to the wall asks for deeper splits than
+// the far position used; after that the set must equal a fresh one made at
+// the near position (else the parts past the old depth stay too dense).
+TEST_F(ShadowStress, VirSplitLevelsGrowWhenTheLightMovesCloser) {
+  const std::shared_ptr<const scene::Asset> asset = wall_through_the_light_plane().build();
+  auto moving = make_loop(asset, settings_for(ShadowTechnique::Vir, 8, 256));
+  auto fresh = make_loop(asset, settings_for(ShadowTechnique::Vir, 8, 256));
+  ASSERT_TRUE(moving && fresh);
+  AreaLight& light = moving->registry().get<AreaLight>(moving->scene().light);
+  light.shape.center.x += 2.0f;  // 3.5 m from the wall
+  for (int frame = 0; frame < 3; ++frame) render(*moving);
+  const uint32_t far_levels = moving->point_stats().static_set.split_levels;
+  light.shape.center.x -= 2.0f;  // back to 1.5 m, where the fresh loop's light is
+  for (int frame = 0; frame < 4; ++frame) render(*moving);
+  for (int frame = 0; frame < 2; ++frame) render(*fresh);
+  const points::PointSetStats& a = moving->point_stats().static_set;
+  const points::PointSetStats& b = fresh->point_stats().static_set;
+  std::printf("split levels: far %u, near %u (fresh %u); points %llu against %llu\n", far_levels, a.split_levels,
+              b.split_levels, static_cast<unsigned long long>(a.points(0)), static_cast<unsigned long long>(b.points(0)));
+  ASSERT_LT(far_levels, b.split_levels) << "the test needs the near light to split deeper";
+  EXPECT_EQ(a.split_levels, b.split_levels);
+  EXPECT_EQ(a.points(0), b.points(0));
+}
+
 // 4. Receivers behind or on the light's plane: a wall through it, a light
 // shining sideways over a floor that runs on behind it, a light lying in the
 // floor's plane. Whatever the techniques make of those, no NaN or Inf, and

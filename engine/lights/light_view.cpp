@@ -125,6 +125,26 @@ glm::mat4 sample_view_projection(glm::vec3 eye, glm::vec3 light_direction, const
   return fit_light_view(eye, light_direction, receivers, near_min).view_proj;
 }
 
+FactoredProjection factor_projection(glm::vec3 eye, glm::vec3 direction, glm::vec2 tan_half_min,
+                                     glm::vec2 tan_half_max, float near_plane, float far_plane) {
+  // No check that far > near: a scene with NaN bounds gives NaN planes, and
+  // then NaN entries, which every splat bounds test rejects, as the matrix's.
+  const glm::vec3 axis = glm::normalize(direction);
+  FactoredProjection out;
+  out.axes = light_view_axes(axis);
+  out.eye = {glm::dot(eye, out.axes.right), glm::dot(eye, out.axes.up), glm::dot(eye, axis)};
+  // glm::frustumRH_ZO: NDC depth = f / (f - n) - f n / ((f - n) d); in double,
+  // as the matrix's own entries are rounded once.
+  const double n = near_plane, f = far_plane;
+  out.depth_scale = static_cast<float>(f / (f - n));
+  out.depth_offset = static_cast<float>(f * n / (f - n));
+  // u = (x / d - tan_min.x) / width; v = (tan_max.y - y / d) / height, since
+  // make_view flips clip y.
+  const glm::vec2 size = tan_half_max - tan_half_min;
+  out.tangent_map = {1.0f / size.x, -tan_half_min.x / size.x, -1.0f / size.y, tan_half_max.y / size.y};
+  return out;
+}
+
 glm::vec2 texel_world_size(const LightView& view, float depth, uint32_t resolution) {
   PENUMBRA_ASSERT(resolution > 0, "texel_world_size: zero resolution");
   return depth * (view.tan_half_max - view.tan_half_min) / static_cast<float>(resolution);

@@ -51,6 +51,24 @@ LightView fit_light_view(glm::vec3 eye, glm::vec3 light_direction, const Aabb& r
 // fit_light_view(...).view_proj.
 glm::mat4 sample_view_projection(glm::vec3 eye, glm::vec3 light_direction, const Aabb& receivers, float near_min);
 
+// A LightView's projection factored through the light frame (right, up, and
+// the direction it looks along), which all views of one light share: with q
+// = (p.right, p.up, p.direction) and e = q - eye, d = e.z is the view depth,
+// the image position in [0, 1)^2 is (e.x / d * tangent_map.x + tangent_map.y,
+// e.y / d * tangent_map.z + tangent_map.w) (y down, as Vulkan's framebuffer)
+// and the NDC depth depth_scale - depth_offset / d: view_proj's result for a
+// third of its arithmetic, once q is known (the VIR splat's inner loop).
+struct FactoredProjection {
+  ViewAxes axes;
+  glm::vec3 eye{0.0f};  // in the frame
+  float depth_scale = 1.0f;   // f / (f - n)
+  float depth_offset = 0.0f;  // f n / (f - n)
+  glm::vec4 tangent_map{1.0f, 0.0f, 1.0f, 0.0f};
+};
+// `eye` may be in any translated space (camera-relative); q must then be too.
+FactoredProjection factor_projection(glm::vec3 eye, glm::vec3 direction, glm::vec2 tan_half_min,
+                                     glm::vec2 tan_half_max, float near_plane, float far_plane);
+
 // World-space size of one shadow-map texel (x, y) at view depth `depth` for a
 // square map of `resolution` texels: the frustum's width at that depth / R.
 glm::vec2 texel_world_size(const LightView& view, float depth, uint32_t resolution);

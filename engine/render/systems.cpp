@@ -71,6 +71,19 @@ void extract_area_light(const AreaLight& light, const ShadowSettings& settings, 
   packet.uniforms.light_color = glm::vec4(light.color, light.ambient);
 }
 
+// The splat's form of view_proj (lights::factor_projection), from the
+// camera-relative eye.
+void factor_projection(shader::ShadowView& view) {
+  const glm::vec3 axis(view.axis);
+  const lights::FactoredProjection f =
+      lights::factor_projection(glm::vec3(view.eye), axis, glm::vec2(view.tangents.x, view.tangents.y),
+                                glm::vec2(view.tangents.z, view.tangents.w), view.range.x, view.range.y);
+  view.frame_right = glm::vec4(f.axes.right, f.depth_offset);
+  view.frame_up = glm::vec4(f.axes.up, 0.0f);
+  view.frame_eye = glm::vec4(f.eye, f.depth_scale);
+  view.tangent_map = f.tangent_map;
+}
+
 // World to camera-relative for everything the GPU reads, in double: M' = M T(c).
 void make_camera_relative(FramePacket& packet) {
   const glm::dvec3 c(packet.world.camera_position);
@@ -81,6 +94,7 @@ void make_camera_relative(FramePacket& packet) {
   for (shader::ShadowView& view : packet.area.views) {
     view.view_proj = glm::mat4(glm::dmat4(view.view_proj) * from_relative);
     view.eye = glm::vec4(glm::vec3(glm::dvec3(view.eye) - c), view.eye.w);
+    factor_projection(view);
   }
 }
 

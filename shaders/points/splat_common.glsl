@@ -46,21 +46,37 @@ float texels_per_unit(vec3 p, vec3 n, ShadowView view, float depth) {
   return stretch / (depth * texel);
 }
 
-// False when p falls outside the view. The bounds test is written so that a
-// NaN anywhere fails it.
-// `view` is read only for footprints.
-bool splat_target(vec3 p, uint packed, mat4 view_proj, ShadowView view, bool footprints, out SplatTarget target) {
+// A camera-relative position in the light frame every view of the light
+// shares (ShadowView's factored projection).
+vec3 to_light_frame(vec3 p, vec3 right, vec3 up, vec3 axis) {
+  return vec3(dot(p, right), dot(p, up), dot(p, axis));
+}
+
+// The texel position xy (in [0, r)^2) and NDC depth of the point whose light
+// frame position is q, in the view whose factored projection is eye, map and
+// depth_offset (ShadowView's frame_eye, tangent_map and frame_right.w): what
+// view_proj gives, with a third of its arithmetic. False outside the view;
+// written so that a NaN anywhere fails.
+bool project_to_view(vec3 q, vec4 eye, vec4 map, float depth_offset, float r, out vec2 xy, out float depth) {
+  vec3 e = q - eye.xyz;
+  float inverse_depth = 1.0 / e.z;
+  xy = vec2(e.x * inverse_depth * map.x + map.y, e.y * inverse_depth * map.z + map.w) * r;
+  depth = eye.w - depth_offset * inverse_depth;
+  return e.z > 0.0 && xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && depth >= 0.0 && depth <= 1.0;
+}
+
+// False when p falls outside the view.
+bool splat_target(vec3 p, uint packed, ShadowView view, bool footprints, out SplatTarget target) {
   target.resolution = int(push.views.z);
   target.size = 1;
   target.corner = ivec2(0);
   target.depth_bits = 0u;
-  vec4 clip = view_proj * vec4(p, 1.0);
-  if (!(clip.w > 0.0)) return false;
-  vec3 ndc = clip.xyz / clip.w;
   float r = push.views.z;
-  vec2 xy = (ndc.xy * 0.5 + 0.5) * r;
-  if (!(xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && ndc.z >= 0.0 && ndc.z <= 1.0)) return false;
-  target.depth_bits = floatBitsToUint(ndc.z);
+  vec2 xy;
+  float ndc_depth;
+  vec3 q = to_light_frame(p, view.frame_right.xyz, view.frame_up.xyz, view.axis.xyz);
+  if (!project_to_view(q, view.frame_eye, view.tangent_map, view.frame_right.w, r, xy, ndc_depth)) return false;
+  target.depth_bits = floatBitsToUint(ndc_depth);
   target.corner = ivec2(xy);
   if (!footprints && !near_texel_centre(xy)) return false;
   if (footprints) {

@@ -28,7 +28,7 @@ void main() {
   float r = push.views.z;
   for (uint v = first_view; v < first_view + view_count; ++v) {
     SplatTarget target;
-    if (!splat_target(p, point.w, views[v].view_proj, views[v], push.views.w > 0.5, target)) continue;
+    if (!splat_target(p, point.w, views[v], push.views.w > 0.5, target)) continue;
     out_block = ivec4(target.corner, target.size, first_layer + int(v - first_view));
     out_depth_bits = target.depth_bits;
     vec2 texel = vec2(clamp(target.corner, ivec2(0), ivec2(target.resolution - 1))) + 0.5;

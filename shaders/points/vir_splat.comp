@@ -27,19 +27,24 @@ void main() {
   int first_layer = int(push.source.z);
   uint stride = gl_NumWorkGroups.x * PENUMBRA_SPLAT_GROUP_SIZE;
   bool footprints = push.views.w > 0.5;
+  vec3 frame_right = views[first_view].frame_right.xyz;  // the same in every view
+  vec3 frame_up = views[first_view].frame_up.xyz;
+  vec3 frame_axis = views[first_view].axis.xyz;
   for (uint index = gl_GlobalInvocationID.x; index < count; index += stride) {
     uvec4 point = points[index];
     vec3 p = uintBitsToFloat(point.xyz) + push.offset.xyz;
     if (!footprints) {  // one texel per view: the common case, kept lean
+      // The light frame all views share: q once per point, then per view a
+      // third of the 4x4 product's arithmetic and loads.
       float r = push.views.z;
+      vec3 q = to_light_frame(p, frame_right, frame_up, frame_axis);
       for (uint v = first_view; v < first_view + view_count; ++v) {
-        vec4 clip = views[v].view_proj * vec4(p, 1.0);
-        if (!(clip.w > 0.0)) continue;
-        vec3 ndc = clip.xyz / clip.w;
-        vec2 xy = (ndc.xy * 0.5 + 0.5) * r;
-        if (!(xy.x >= 0.0 && xy.x < r && xy.y >= 0.0 && xy.y < r && ndc.z >= 0.0 && ndc.z <= 1.0)) continue;
+        vec2 xy;
+        float depth;
+        if (!project_to_view(q, views[v].frame_eye, views[v].tangent_map, views[v].frame_right.w, r, xy, depth))
+          continue;
         if (!near_texel_centre(xy)) continue;
-        uint bits = floatBitsToUint(ndc.z);
+        uint bits = floatBitsToUint(depth);
         ivec3 texel = ivec3(ivec2(xy), first_layer + int(v - first_view));
         if (imageLoad(maps, texel).r <= bits) continue;
         imageAtomicMin(maps, texel, bits);
@@ -48,7 +53,7 @@ void main() {
     }
     for (uint v = first_view; v < first_view + view_count; ++v) {
       SplatTarget target;
-      if (!splat_target(p, point.w, views[v].view_proj, views[v], true, target))
+      if (!splat_target(p, point.w, views[v], true, target))
         continue;
       int layer = first_layer + int(v - first_view);
       for (int y = 0; y < target.size; ++y)

@@ -16,6 +16,14 @@ PENUMBRA_STRUCT(ShadowView) {
   vec4 axis;   // xyz: the direction the view looks (unit); w: near plane
   vec4 range;  // x: near, y: far, z: frustum width per unit depth (tan_max - tan_min, x), w: the same along y
   vec4 tangents;  // xy: tan_min, zw: tan_max, in the view's right/up axes (lights::light_view_axes)
+  // The same projection factored through the light frame (right, up, axis),
+  // which every view of one light shares: a splat turns a point into the
+  // frame once and then needs only a subtraction, a division and three
+  // multiply-adds per view instead of a 4x4 product (render/systems.cpp).
+  vec4 frame_right;  // xyz: the frame's right axis; w: f n / (f - n); NDC depth = frame_eye.w - frame_right.w / d
+  vec4 frame_up;     // xyz: the frame's up axis; w: unused
+  vec4 frame_eye;    // xyz: the eye in the frame (dot with right, up, axis); w: f / (f - n)
+  vec4 tangent_map;  // image u = (x / d) * x + y, v = (y / d) * z + w, both in [0, 1) inside the view
 };
 
 // The resolve pass's parameters (uniform buffer).
@@ -29,7 +37,7 @@ PENUMBRA_STRUCT(ResolveUniforms) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(ShadowView) == 128, "ShadowView: one mat4 and four vec4");
+static_assert(sizeof(ShadowView) == 192, "ShadowView: one mat4 and eight vec4");
 static_assert(sizeof(ResolveUniforms) == 64 + 4 * 16 + 64 * 16, "ResolveUniforms: std140 without padding");
 }  // namespace penumbra::shader
 #endif

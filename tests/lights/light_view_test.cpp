@@ -129,5 +129,30 @@ TEST(FitLightView, BoundsBehindTheLightAreReportedNotFitted) {
   EXPECT_TRUE(std::isfinite(view.view_proj[0][0]));
 }
 
+// The factored form gives view_proj's image position and depth, for views
+// straight above, off to the side and along a slanted light, and for an eye
+// given camera-relative (points shifted the same way).
+TEST(FactorProjection, MatchesTheViewProjection) {
+  const glm::vec3 camera(3.0f, 1.5f, -2.0f);
+  for (const glm::vec3 direction : {glm::vec3(0.0f, -1.0f, 0.0f), glm::vec3(0.4f, -1.0f, 0.3f)}) {
+    for (const glm::vec3 eye : {glm::vec3(0.0f, 6.0f, -1.0f), glm::vec3(3.0f, 5.0f, 2.0f)}) {
+      const LightView view = fit_light_view(eye, direction, kReceivers, 0.05f);
+      const FactoredProjection f = factor_projection(eye - camera, direction, view.tan_half_min, view.tan_half_max,
+                                                     view.near_plane, view.far_plane);
+      const glm::vec3 axis = glm::normalize(direction);
+      for (const glm::vec3& p : corners_of(kReceivers)) {
+        const glm::vec3 ndc = project(view.view_proj, p);
+        const glm::vec3 r = p - camera;
+        const glm::vec3 e = glm::vec3(glm::dot(r, f.axes.right), glm::dot(r, f.axes.up), glm::dot(r, axis)) - f.eye;
+        const glm::vec2 image(e.x / e.z * f.tangent_map.x + f.tangent_map.y,
+                              e.y / e.z * f.tangent_map.z + f.tangent_map.w);
+        EXPECT_NEAR(image.x, ndc.x * 0.5f + 0.5f, kTolerance);
+        EXPECT_NEAR(image.y, ndc.y * 0.5f + 0.5f, kTolerance);
+        EXPECT_NEAR(f.depth_scale - f.depth_offset / e.z, ndc.z, kTolerance);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace penumbra::lights

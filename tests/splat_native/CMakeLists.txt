@@ -1,4 +1,4 @@
 add_executable(splat_native_tests native_splat_test.cpp)
-target_link_libraries(splat_native_tests PRIVATE penumbra::splat_native penumbra_test_support GTest::gtest_main)
+target_link_libraries(splat_native_tests PRIVATE penumbra::splat_native penumbra::lights penumbra_test_support GTest::gtest_main)
 penumbra_warnings(splat_native_tests)
 gtest_discover_tests(splat_native_tests PROPERTIES LABELS unit)

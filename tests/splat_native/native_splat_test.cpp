@@ -1,5 +1,7 @@
 #include "splat_native/native_splat.h"
 
+#include "lights/light_view.h"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -169,6 +171,115 @@ TEST(NativeSplat, WrongDepthSizeThrows) {
   const std::vector<glm::mat4> views(3, glm::mat4(1.0f));
   std::vector<uint32_t> depth(3 * 8 * 8 - 1);
   EXPECT_THROW(native_splat({points, views, 8}, depth, 1), std::invalid_argument);
+}
+
+// The factored path (what the GPU splat computes) on real light views: V
+// samples of a square light over a box of points, fitted as the renderer fits
+// them. It must agree with a plain single-threaded loop exactly, with any
+// thread count, and with the 4x4 matrix splat of the same views except for
+// texels a rounding apart.
+struct LightScene {
+  std::vector<glm::vec4> points;
+  std::vector<glm::mat4> view_proj;
+  std::vector<penumbra::tools::FactoredView> views;
+  penumbra::lights::ViewAxes axes;
+  glm::vec3 axis{0.0f, -1.0f, 0.0f};
+};
+
+LightScene light_scene(size_t point_count, size_t view_count) {
+  std::mt19937 rng(5u);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  LightScene scene;
+  for (size_t i = 0; i < point_count; ++i) {
+    scene.points.emplace_back(2.0f * unit(rng), unit(rng), 2.0f * unit(rng), 1.0f);
+  }
+  const penumbra::lights::Aabb receivers{{-2.0f, -1.0f, -2.0f}, {2.0f, 1.0f, 2.0f}};
+  const glm::vec3 direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.1f));
+  scene.axis = direction;
+  for (size_t v = 0; v < view_count; ++v) {
+    const glm::vec3 eye(0.5f * unit(rng), 4.0f, 0.5f * unit(rng));
+    const penumbra::lights::LightView fit = penumbra::lights::fit_light_view(eye, direction, receivers, 0.01f);
+    const penumbra::lights::FactoredProjection f = penumbra::lights::factor_projection(
+        eye, direction, fit.tan_half_min, fit.tan_half_max, fit.near_plane, fit.far_plane);
+    scene.axes = f.axes;
+    scene.view_proj.push_back(fit.view_proj);
+    scene.views.push_back({glm::vec4(f.eye, f.depth_scale), f.tangent_map, f.depth_offset});
+  }
+  return scene;
+}
+
+penumbra::tools::FactoredSplatInput factored_input(const LightScene& scene, uint32_t resolution) {
+  return {scene.points, scene.axes.right, scene.axes.up, scene.axis, scene.views, resolution};
+}
+
+void reference_factored_splat(const penumbra::tools::FactoredSplatInput& input, std::vector<uint32_t>& depth) {
+  const uint32_t r = input.resolution;
+  const float rf = static_cast<float>(r);
+  for (const glm::vec4& point : input.points) {
+    const glm::vec3 p(point);
+    const glm::vec3 q(glm::dot(p, input.right), glm::dot(p, input.up), glm::dot(p, input.axis));
+    for (size_t v = 0; v < input.views.size(); ++v) {
+      const glm::vec3 e = q - glm::vec3(input.views[v].eye);
+      if (!(e.z > 0.0f)) continue;
+      const float inverse_depth = 1.0f / e.z;
+      const glm::vec4& map = input.views[v].tangent_map;
+      const float x = (e.x * inverse_depth * map.x + map.y) * rf;
+      const float y = (e.y * inverse_depth * map.z + map.w) * rf;
+      const float z = input.views[v].eye.w - input.views[v].depth_offset * inverse_depth;
+      if (!(x >= 0.0f && x < rf && y >= 0.0f && y < rf && z >= 0.0f && z <= 1.0f)) continue;
+      const size_t index = (v * r + static_cast<size_t>(std::floor(y))) * r + static_cast<size_t>(std::floor(x));
+      depth[index] = std::min(depth[index], std::bit_cast<uint32_t>(z));
+    }
+  }
+}
+
+TEST(NativeSplat, FactoredMatchesItsReferenceAtAnyThreadCount) {
+  const LightScene scene = light_scene(20000, 6);
+  const auto input = factored_input(scene, 64);
+  std::vector<uint32_t> expected(6 * 64 * 64);
+  clear_depths(expected);
+  reference_factored_splat(input, expected);
+  ASSERT_GT(written_texels(expected), expected.size() / 4);
+  for (uint32_t threads : {1u, 2u, 3u}) {
+    std::vector<uint32_t> depth(expected.size());
+    clear_depths(depth);
+    native_splat(input, depth, threads);
+    EXPECT_EQ(depth, expected) << threads << " threads";
+  }
+}
+
+TEST(NativeSplat, FactoredAgreesWithTheMatrixSplat) {
+  const LightScene scene = light_scene(20000, 6);
+  constexpr uint32_t r = 128;
+  std::vector<uint32_t> factored(6 * r * r), matrix(6 * r * r);
+  clear_depths(factored);
+  clear_depths(matrix);
+  native_splat(factored_input(scene, r), factored, 2);
+  native_splat(NativeSplatInput{scene.points, scene.view_proj, r}, matrix, 2);
+  ASSERT_GT(written_texels(matrix), matrix.size() / 10);
+  // Depths differ in their last bits (another rounding order); coverage
+  // differs only where a point lies within a rounding of a texel edge, and
+  // then its neighbour's depth is as near.
+  size_t coverage_differs = 0;
+  float largest_difference = 0.0f;
+  for (size_t i = 0; i < matrix.size(); ++i) {
+    const bool in_factored = factored[i] != kNativeSplatClearDepth;
+    const bool in_matrix = matrix[i] != kNativeSplatClearDepth;
+    if (in_factored != in_matrix) {
+      ++coverage_differs;
+    } else if (in_factored) {
+      largest_difference = std::max(largest_difference,
+                                    std::abs(std::bit_cast<float>(factored[i]) - std::bit_cast<float>(matrix[i])));
+    }
+  }
+  EXPECT_LT(coverage_differs, matrix.size() / 1000) << coverage_differs << " of " << matrix.size() << " texels";
+  EXPECT_LT(largest_difference, 1e-3f);
+}
+
+TEST(NativeSplat, FactoredWrongDepthSizeThrows) {
+  const LightScene scene = light_scene(10, 2);
+  std::vector<uint32_t> depth(2 * 8 * 8 + 1);
+  EXPECT_THROW(native_splat(factored_input(scene, 8), depth, 1), std::invalid_argument);
 }
 
 }  // namespace

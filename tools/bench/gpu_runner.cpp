@@ -209,18 +209,37 @@ class GpuRunner : public Runner {
         for (const glm::uvec4& p : loop.renderer().area_shadows().vir().read_points(dynamic, stats.lod))
           points.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
       }
+      // The bound does what vir_splat.comp does: the factored projection
+      // (native_splat_ms); the 4x4 product per point and view is timed beside
+      // it (native_matrix_splat_ms).
+      const std::vector<shader::ShadowView>& views = loop.packet().area.views;
       std::vector<glm::mat4> view_proj;
-      for (const shader::ShadowView& v : loop.packet().area.views) view_proj.push_back(v.view_proj);
-      std::vector<uint32_t> depth(view_proj.size() * size_t{settings.resolution} * settings.resolution);
-      std::vector<double> ms;
-      for (int run = 0; run < 3; ++run) {
-        tools::clear_depths(depth);
-        const auto start = std::chrono::steady_clock::now();
-        tools::native_splat({points, view_proj, settings.resolution}, depth, 2);
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      std::vector<tools::FactoredView> factored;
+      for (const shader::ShadowView& v : views) {
+        view_proj.push_back(v.view_proj);
+        factored.push_back({v.frame_eye, v.tangent_map, v.frame_right.w});
       }
-      std::sort(ms.begin(), ms.end());
-      result.extra.emplace_back("native_splat_ms", ms[1]);
+      tools::FactoredSplatInput factored_input{points, {}, {}, {}, factored, settings.resolution};
+      if (!views.empty()) {
+        factored_input.right = glm::vec3(views[0].frame_right);
+        factored_input.up = glm::vec3(views[0].frame_up);
+        factored_input.axis = glm::vec3(views[0].axis);
+      }
+      std::vector<uint32_t> depth(views.size() * size_t{settings.resolution} * settings.resolution);
+      const auto median_of_3 = [&](const auto& input) {
+        std::vector<double> ms;
+        for (int run = 0; run < 3; ++run) {
+          tools::clear_depths(depth);
+          const auto start = std::chrono::steady_clock::now();
+          tools::native_splat(input, depth, 2);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(ms.begin(), ms.end());
+        return ms[1];
+      };
+      result.extra.emplace_back("native_splat_ms", median_of_3(factored_input));
+      result.extra.emplace_back("native_matrix_splat_ms",
+                                median_of_3(tools::NativeSplatInput{points, view_proj, settings.resolution}));
       result.extra.emplace_back("native_points", static_cast<double>(points.size()));
     }
     return Ok{};

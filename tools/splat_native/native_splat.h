@@ -1,6 +1,7 @@
 #pragma once
 // The "native bound" for the GPU point splat: a multithreaded CPU atomic-min splat of points into
-// many depth buffers. The GPU compute splat's throughput is compared against this in the same run.
+// many depth buffers. The GPU compute splat's throughput is compared against this in the same run,
+// against the factored form, which does the arithmetic vir_splat.comp does.
 
 #include <cstdint>
 #include <span>
@@ -29,5 +30,24 @@ void clear_depths(std::span<uint32_t> depth);
 // threads == 0 means std::thread::hardware_concurrency(). Throws std::invalid_argument when
 // depth.size() != views * R * R.
 void native_splat(const NativeSplatInput& input, std::span<uint32_t> depth, uint32_t threads);
+
+// The same splat through a light frame all views share (shader::ShadowView's factored projection,
+// what the GPU's vir_splat.comp computes): q = (p.right, p.up, p.axis) once per point, then per view
+// e = q - eye.xyz, skipped unless e.z > 0; u = e.x / e.z * map.x + map.y, v = e.y / e.z * map.z +
+// map.w; x = u * R, y = v * R; depth = eye.w - depth_offset / e.z; the same bounds and atomic min.
+struct FactoredView {
+  glm::vec4 eye;          // xyz: the eye in the frame; w: f / (f - n)
+  glm::vec4 tangent_map;  // image u, v from the tangents x / d, y / d (see above)
+  float depth_offset = 0.0f;  // f n / (f - n)
+};
+
+struct FactoredSplatInput {
+  std::span<const glm::vec4> points;  // xyz: position in the views' space; w ignored
+  glm::vec3 right{1.0f, 0.0f, 0.0f}, up{0.0f, 1.0f, 0.0f}, axis{0.0f, 0.0f, 1.0f};  // the frame
+  std::span<const FactoredView> views;
+  uint32_t resolution = 0;
+};
+
+void native_splat(const FactoredSplatInput& input, std::span<uint32_t> depth, uint32_t threads);
 
 }  // namespace penumbra::tools

@@ -18,6 +18,7 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
+#include "points/static_maps.h"
 #include "points/vir_graphics.h"
 
 namespace penumbra::points {
@@ -114,6 +115,7 @@ std::string describe(const PointStats& stats) {
   };
   set("static", stats.static_set);
   set("dynamic", stats.dynamic_set);
+  if (stats.static_map_splats > 0) out += " static maps splatted " + std::to_string(stats.static_map_splats) + "x;";
   char memory[64];
   std::snprintf(memory, sizeof(memory), " %.1f MB", static_cast<double>(stats.memory_bytes) / 1e6);
   return out + memory;
@@ -165,6 +167,7 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
     set->ids.fill(fg::kInvalidResource);
     vir->sets_[s] = std::move(set);
   }
+  vir->static_maps_ = std::make_unique<StaticMaps>(device);
   vir->graphics_support_ = VirGraphics::supported(device);
   if (vir->graphics_support_) {
     auto graphics = VirGraphics::create(device, vir->point_layout_, vir->splat_layout_);
@@ -186,6 +189,7 @@ VirPoints::~VirPoints() {
     for (Buffer& b : set->readback) destroy_buffer(device_, b);
   }
   if (scratch_.image) destroy_image(device_, scratch_);
+  static_maps_.reset();
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkPipeline p : {generate_, split_, split_args_, tiles_, cull_, args_, splat_, count_})
     vkDestroyPipeline(device_.device, p, nullptr);
@@ -241,6 +245,10 @@ Status VirPoints::check_settings(const VirSettings& vir) const {
   if (vir.splat == SplatMethod::Partial && vir.views_per_traversal == 0)
     return Error{"vir: partial splat needs at least one view per traversal"};
   if (vir.point_capacity == 0) return Error{"vir: point capacity must be positive"};
+  if (vir.resolve_stride > 8)
+    return Error{"vir: resolve stride must be 1..8 pixels (0: auto), not " + std::to_string(vir.resolve_stride)};
+  if (!(vir.resolve_blend_spread >= 0.0f) || !(vir.resolve_same_surface >= 0.0f))
+    return Error{"vir: the resolve's blend spread and surface tolerance must be non-negative"};
   if ((vir.generator == PointGenerator::Raster || vir.splat == SplatMethod::GeometryShader) && !graphics_)
     return Error{std::string(vir.generator == PointGenerator::Raster ? "vir: the raster point generator"
                                                                       : "vir: the geometry-shader splat") +
@@ -606,23 +614,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   // The maps: cleared to +inf (lit), then every point into every view.
   const auto view_count = static_cast<uint32_t>(frame.views.size());
   const uint32_t resolution = frame.resolution;
-  struct Clear { fg::ImageHandle maps; };
-  const Clear& clear = graph.add_pass<Clear>(
-      "vir_clear_maps",
-      [&](PassBuilder& b, Clear& d) {
-        fg::ImageDesc desc{resolution, resolution, view_count, fg::Format::R32UI};
-        desc.array_view = true;
-        d.maps = b.write(b.create_image("splat_maps", desc), Use::TransferDst);
-      },
-      [](const Clear& d, PassContext& ctx) {
-        VkClearColorValue empty{};
-        empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
-        const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
-        vkCmdClearColorImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.maps).handle).image,
-                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &empty, 1, &all);
-      });
-
-  // Views per traversal of the points, by method.
+  // Views per traversal of the points, by method: the accumulation methods'
+  // scratch holds one traversal's views.
   uint32_t group = view_count;
   const bool gs = vir.splat == SplatMethod::GeometryShader;
   if (gs) group = std::min(view_count, 32u);  // a geometry shader makes at most 32 copies per execution
@@ -666,11 +659,6 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
     }
     reads.push_back(r);
   }
-  struct Splat {
-    std::vector<SetRead> sets;
-    fg::ImageHandle maps;
-  };
-  const Buffer* view_buffer = &views;
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   shader::SplatPush base{};
   // With the worst-case rate every point is dense enough for every view, so
@@ -680,11 +668,103 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(resolution), footprints ? 1.0f : 0.0f);
   base.offset.w = vir.density;
   base.source = glm::vec4(static_cast<float>(vir.lod), 0.0f, 0.0f, 0.0f);
+  fg::ImageDesc maps_desc{resolution, resolution, view_count, fg::Format::R32UI};
+  maps_desc.array_view = true;
+
+  // The static set's own maps, kept while they hold (static_maps.h): the
+  // frame's maps start as their copy and only the dynamic points are splatted.
+  // Not with the accumulation methods: each traversal's scratch overwrites
+  // its layers of the maps, so they must see every point at once.
+  const bool keep_static_maps = vir.cache_points && vir.cache_static_maps && !accumulate && !reads.empty() &&
+                                reads.front().set == sets_[0].get();
+  fg::ImageHandle maps;
+  if (keep_static_maps) {
+    static_maps_->ensure(view_count, resolution);
+    shader::SplatPush static_push = base;
+    static_push.offset = glm::vec4(reads.front().offset, base.offset.w);
+    const uint64_t key = static_maps_key(sets_[0]->key, sets_[0]->generations, frame.views, static_push);
+    fg::ImageHandle kept = static_maps_->import(graph);
+    if (static_maps_->holds(key)) {
+      graph.skip_pass("vir_clear_static_maps", "static points and views unchanged: cached maps");
+      graph.skip_pass("vir_splat_static", "static points and views unchanged: cached maps");
+    } else {
+      kept = add_clear(graph, "vir_clear_static_maps", kept);
+      kept = add_splat(graph, "vir_splat_static", {reads.front()}, kept, frame, base, views, arena, true);
+      static_maps_->splatting(key);
+    }
+    const std::vector<SetRead> moving(reads.begin() + 1, reads.end());
+    if (moving.empty()) {
+      maps = kept;  // nothing else to splat: the resolve reads the kept maps themselves
+    } else {
+      struct Copy { fg::ImageHandle from, to; };
+      const Copy& copy = graph.add_pass<Copy>(
+          "vir_copy_static_maps",
+          [&](PassBuilder& b, Copy& d) {
+            d.from = b.read(kept, Use::TransferSrc);
+            d.to = b.write(graph.create_image("splat_maps", maps_desc), Use::TransferDst);
+          },
+          [view_count, resolution](const Copy& d, PassContext& ctx) {
+            VkImageCopy region{};
+            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, view_count};
+            region.dstSubresource = region.srcSubresource;
+            region.extent = {resolution, resolution, 1};
+            vkCmdCopyImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.from).handle).image,
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image_of(ctx.image(d.to).handle).image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+          });
+      maps = add_splat(graph, "vir_splat", moving, copy.to, frame, base, views, arena, false);
+    }
+  } else {
+    maps = add_clear(graph, "vir_clear_maps", graph.create_image("splat_maps", maps_desc));
+    maps = add_splat(graph, "vir_splat", reads, maps, frame, base, views, arena, false);
+  }
+
+  stats_.lod = vir.lod;
+  stats_.static_map_splats = static_maps_->splats();
+  stats_.memory_bytes = 0;
+  for (const auto& set : sets_)
+    for (Buffer* b : set->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
+  Outputs outputs{maps, {}};
+  if (vir.sampling_view != 0) outputs.counts = add_counts(graph, reads, views, base, arena);
+  return outputs;
+}
+
+fg::ImageHandle VirPoints::add_clear(fg::FrameGraph& graph, const char* name, fg::ImageHandle maps) {
+  struct Clear { fg::ImageHandle maps; };
+  const Clear& clear = graph.add_pass<Clear>(
+      name, [&](PassBuilder& b, Clear& d) { d.maps = b.write(maps, Use::TransferDst); },
+      [](const Clear& d, PassContext& ctx) {
+        VkClearColorValue empty{};
+        empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
+        const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
+        vkCmdClearColorImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.maps).handle).image,
+                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &empty, 1, &all);
+      });
+  return clear.maps;
+}
+
+fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, const std::vector<SetRead>& reads,
+                                     fg::ImageHandle into, const VirFrame& frame, const shader::SplatPush& base,
+                                     const Buffer& views, DescriptorArena* arena, bool keep) {
+  const VirSettings& vir = frame.vir;
+  const auto view_count = static_cast<uint32_t>(frame.views.size());
+  // Views per traversal of the points, by method (add_passes made the scratch).
+  uint32_t group = view_count;
+  const bool gs = vir.splat == SplatMethod::GeometryShader;
+  if (gs) group = std::min(view_count, 32u);  // a geometry shader makes at most 32 copies per execution
+  if (vir.splat == SplatMethod::Serial) group = 1;
+  if (vir.splat == SplatMethod::Partial) group = std::min(vir.views_per_traversal, view_count);
+  const bool accumulate = vir.accumulate && !gs && group < view_count;
+  const Buffer* view_buffer = &views;
+  struct Splat {
+    std::vector<SetRead> sets;
+    fg::ImageHandle maps;
+  };
   Image* scratch = accumulate ? &scratch_ : nullptr;
   const bool scratch_fresh = accumulate && scratch_fresh_;
   if (accumulate) scratch_fresh_ = false;
   const Splat& splat = graph.add_pass<Splat>(
-      "vir_splat",
+      name,
       [&](PassBuilder& b, Splat& d) {
         const Stage reads_in = gs ? Stage::Vertex : Stage::Compute;
         for (SetRead r : reads) {
@@ -693,7 +773,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
           r.points = b.read(r.points, Use::StorageRead, reads_in);
           d.sets.push_back(r);
         }
-        d.maps = b.write(clear.maps, Use::StorageWrite, gs ? Stage::Fragment : Stage::Compute);
+        d.maps = b.write(into, Use::StorageWrite, gs ? Stage::Fragment : Stage::Compute);
+        if (keep) b.side_effect();  // the kept maps serve later frames, which the graph cannot see
       },
       [this, view_buffer, arena, base, group, view_count, scratch, scratch_fresh, gs](const Splat& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
@@ -756,13 +837,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
           }
         }
       });
-  stats_.lod = vir.lod;
-  stats_.memory_bytes = 0;
-  for (const auto& set : sets_)
-    for (Buffer* b : set->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
-  Outputs outputs{splat.maps, {}};
-  if (vir.sampling_view != 0) outputs.counts = add_counts(graph, reads, views, base, arena);
-  return outputs;
+  return splat.maps;
 }
 
 fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
@@ -819,6 +894,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
 }
 
 void VirPoints::end_frame(const fg::FrameGraph& graph) {
+  static_maps_->end_frame(graph);
   for (auto& set : sets_)
     for (size_t i = 0; i < set->ids.size(); ++i) {
       if (set->ids[i] == fg::kInvalidResource) continue;

@@ -8,6 +8,14 @@
 //   vir_clear_maps                              → splat_maps (V layers, r32ui, +inf)
 //   vir_splat           point sets + V views    → splat_maps          (shadow_resolve reads them)
 //
+// With VirSettings::cache_static_maps the static points get maps of their own,
+// kept across frames like the point sets (static_maps.h says when they hold):
+//
+//   vir_clear_static_maps                       → vir_static_maps     (skipped while they hold)
+//   vir_splat_static    static set + V views    → vir_static_maps     (skipped while they hold)
+//   vir_copy_static_maps vir_static_maps        → splat_maps          (instead of vir_clear_maps)
+//   vir_splat           dynamic set + V views   → splat_maps
+//
 // Point sets live across frames (they are caches); the maps are a transient.
 // Each set holds `levels` LoD levels made in one traversal of the triangles;
 // the views splat level `lod`.
@@ -69,6 +77,7 @@ struct PointSetStats {
 struct PointStats {
   PointSetStats static_set, dynamic_set;
   uint32_t lod = 0;
+  uint64_t static_map_splats = 0;  // how often the cached static maps were splatted (cache_static_maps)
   uint64_t splatted_points() const { return static_set.points(lod) * static_set.exists + dynamic_set.points(lod) * dynamic_set.exists; }
   uint64_t memory_bytes = 0;  // point sets and their working buffers
 };
@@ -77,6 +86,7 @@ struct PointStats {
 std::string describe(const PointStats& stats);
 
 class VirGraphics;
+class StaticMaps;
 
 // The triangles' buffers as this frame's graph knows them: the static vertex
 // and index buffers, and GpuSkinning's outputs by mesh id.
@@ -130,6 +140,13 @@ class VirPoints {
     const PointSet* set = nullptr;
     glm::vec3 offset{0.0f};  // set origin minus this frame's camera
   };
+  // Clears `maps` to +inf (lit): pass `name`.
+  fg::ImageHandle add_clear(fg::FrameGraph& graph, const char* name, fg::ImageHandle maps);
+  // Splats every point of `reads` into every view of `maps`: pass `name`.
+  // `keep` marks the pass a side effect (its maps outlive the frame).
+  fg::ImageHandle add_splat(fg::FrameGraph& graph, const char* name, const std::vector<SetRead>& reads,
+                            fg::ImageHandle maps, const VirFrame& frame, const shader::SplatPush& base,
+                            const Buffer& views, DescriptorArena* arena, bool keep);
   fg::ImageHandle add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
                              const shader::SplatPush& base, DescriptorArena* arena);
   explicit VirPoints(Device& device);
@@ -159,6 +176,7 @@ class VirPoints {
   Image scratch_{};
   uint32_t scratch_layers_ = 0, scratch_resolution_ = 0;
   bool scratch_fresh_ = false;  // still in its creation layout
+  std::unique_ptr<StaticMaps> static_maps_;
   PointStats stats_;
   uint32_t frames_in_flight_ = 1;
 };

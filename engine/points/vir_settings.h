@@ -1,6 +1,7 @@
 #pragma once
 // How VIR makes its points and splats them (docs/ARCHITECTURE.md, "VIR
 // points"); on the light entity, inside render::ShadowSettings.
+#include <algorithm>
 #include <cstdint>
 
 namespace penumbra::points {
@@ -39,6 +40,11 @@ struct VirSettings {
   // Reuse points while geometry and light hold still; off makes them every
   // frame (the benchmark times generation, as if everything moved).
   bool cache_points = true;
+  // With cache_points: keep the static points' splatted maps while the static
+  // set, the views and the splat settings hold still, and each frame copy them
+  // and splat only the dynamic points over the copy (vir_splat_static is then
+  // skipped). Off splats every point every frame; the maps are the same bits.
+  bool cache_static_maps = true;
   // The sampling-rate view of view 0 (the dissertation's Fig. 5.4): 0 off,
   // 1 basic (ideal / under / over), 2 oversampling as a ramp.
   uint32_t sampling_view = 0;
@@ -49,6 +55,27 @@ struct VirSettings {
   // scene_2m (128 views, 1024^2: 0.0592 against 0.0607 at 1) and on scene_10k
   // (32 views, 1024^2: 0.0542 against 0.0559).
   float slope_bias_texels = 0.5f;
+  // The resolve (shaders/shadow/resolve_vir.comp) traces the V tests at every
+  // resolve_stride-th pixel in x and y only (1: every pixel; 0: the image
+  // height / 180, see resolve_stride() below). A pixel between
+  // takes the bilinear blend of the four traced around it when the five lie
+  // on one plane (inverse depths affine within resolve_same_surface,
+  // relative) and the four differ by at most resolve_blend_spread, and is
+  // traced itself otherwise. Penumbrae vary slowly, so most pixels blend;
+  // silhouettes and contact shadows, where neighbours differ, are traced.
+  uint32_t resolve_stride = 0;
+  float resolve_blend_spread = 0.25f;
+  float resolve_same_surface = 0.001f;
 };
+
+// The stride the resolve traces at for an image `height` pixels high. Auto
+// (0) keeps a traced pixel per 1/180 of the height: the screen angle a pixel
+// has at 320 x 180, where the accuracy tests trace every pixel; 960 x 540
+// traces every third (measured there against every pixel: docs in the test,
+// tests/render/vir_frame_cost_test.cpp).
+inline uint32_t resolve_stride(const VirSettings& vir, uint32_t height) {
+  if (vir.resolve_stride > 0) return vir.resolve_stride;
+  return height >= 360 ? std::min(height / 180, 8u) : 1u;
+}
 
 }  // namespace penumbra::points

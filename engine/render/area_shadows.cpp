@@ -59,6 +59,12 @@ void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resol
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
+// resolve_vir.comp's push constants.
+struct VirResolvePush {
+  float blend_spread = 0.0f;
+  float same_surface = 0.0f;
+};
+
 // The light's radius for PCSS's disk model of a rectangle: the radius of the
 // disk of the same area.
 float equal_area_radius(const lights::AreaLightShape& shape) {
@@ -103,13 +109,18 @@ AreaShadows::~AreaShadows() {
   vkDestroyPipeline(device_.device, sampling_view_, nullptr);
   vkDestroyPipelineLayout(device_.device, sampling_layout_, nullptr);
   destroy_descriptor_layout(device_, sampling_descriptors_);
-  for (VkPipeline p : {serial_, layered_, resolve_mvr_, resolve_vir_}) vkDestroyPipeline(device_.device, p, nullptr);
+  for (VkPipeline p : {serial_, layered_, resolve_mvr_}) vkDestroyPipeline(device_.device, p, nullptr);
+  for (auto& [stride, forms] : resolve_vir_)
+    for (VkPipeline p : {forms.trace, forms.fill, forms.edges}) vkDestroyPipeline(device_.device, p, nullptr);
+  if (resolve_vir_shader_) vkDestroyShaderModule(device_.device, resolve_vir_shader_, nullptr);
   for (auto& [counts, p] : resolve_pcss_) vkDestroyPipeline(device_.device, p, nullptr);
   if (resolve_pcss_shader_) vkDestroyShaderModule(device_.device, resolve_pcss_shader_, nullptr);
   for (VkPipeline p : multiview_) vkDestroyPipeline(device_.device, p, nullptr);
   if (multiview_vert_) vkDestroyShaderModule(device_.device, multiview_vert_, nullptr);
   vkDestroyPipelineLayout(device_.device, resolve_layout_, nullptr);
   destroy_descriptor_layout(device_, resolve_descriptors_);
+  vkDestroyPipelineLayout(device_.device, vir_resolve_layout_, nullptr);
+  destroy_descriptor_layout(device_, vir_resolve_descriptors_);
 }
 
 Status AreaShadows::create_pipelines() {
@@ -153,8 +164,16 @@ Status AreaShadows::create_pipelines() {
   resolve_layout_ = create_pipeline_layout(device_, std::span(&resolve_descriptors_.layout, 1), {});
   resolve_mvr_ = create_compute_pipeline(device_, resolve_layout_, resolve_mvr.value());
   name_object(device_, resolve_mvr_, "shadow_resolve_mvr");
-  resolve_vir_ = create_compute_pipeline(device_, resolve_layout_, resolve_vir.value());
-  name_object(device_, resolve_vir_, "shadow_resolve_vir");
+  {
+    std::array<DescriptorBinding, 8> vir_bindings{};
+    std::copy(bindings.begin(), bindings.end(), vir_bindings.begin());
+    vir_bindings[6] = {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1};
+    vir_bindings[7] = {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1};
+    vir_resolve_descriptors_ = create_descriptor_layout(device_, vir_bindings);
+    const VkPushConstantRange push{compute, 0, sizeof(VirResolvePush)};
+    vir_resolve_layout_ =
+        create_pipeline_layout(device_, std::span(&vir_resolve_descriptors_.layout, 1), std::span(&push, 1));
+  }
   {
     const std::array<DescriptorBinding, 3> sampling = {{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
                                                          {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
@@ -167,8 +186,9 @@ Status AreaShadows::create_pipelines() {
     sampling_view_ = create_compute_pipeline(device_, sampling_layout_, shader.value());
     vkDestroyShaderModule(device_.device, shader.value(), nullptr);
   }
-  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_vir})
+  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr})
     vkDestroyShaderModule(device_.device, s->value(), nullptr);
+  resolve_vir_shader_ = resolve_vir.value();  // specialized per stride on first use
   resolve_pcss_shader_ = resolve_pcss.value();  // specialized per sample count on first use
   if (device_.features.vulkan11.multiview) {
     auto multiview_vert = load_shader(device_, "shadow_multiview.vert");
@@ -191,6 +211,24 @@ VkPipeline AreaShadows::pcss_pipeline(uint32_t blocker_samples, uint32_t filter_
   pipeline = create_compute_pipeline(device_, resolve_layout_, resolve_pcss_shader_, &specialization);
   name_object(device_, pipeline, "shadow_resolve_pcss");
   return pipeline;
+}
+
+const AreaShadows::VirResolvePipelines& AreaShadows::vir_resolve_pipelines(uint32_t stride) {
+  VirResolvePipelines& forms = resolve_vir_[stride];
+  if (forms.trace) return forms;
+  // resolve_vir.comp's kForm (0 trace, 1 fill, 2 edges) and kStride.
+  const std::array<std::pair<VkPipeline*, uint32_t>, 3> by_form = {
+      {{&forms.trace, 0u}, {&forms.fill, 1u}, {&forms.edges, 2u}}};
+  for (auto& [pipeline, form] : by_form) {
+    const std::array<uint32_t, 2> constants = {form, stride};
+    const std::array<VkSpecializationMapEntry, 2> entries = {
+        {{0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}}};
+    const VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(), sizeof(constants),
+                                              constants.data()};
+    *pipeline = create_compute_pipeline(device_, vir_resolve_layout_, resolve_vir_shader_, &specialization);
+    name_object(device_, *pipeline, "shadow_resolve_vir");
+  }
+  return forms;
 }
 
 VkPipeline AreaShadows::multiview_pipeline(uint32_t views) {
@@ -373,6 +411,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   slots_.at(slot).maps_read = readback_maps;
   if (readback_maps) add_maps_readback(graph, slot, maps, vir);
 
+  if (vir) return add_vir_resolve(graph, packet, slot, depth, maps, width, height);
   struct Resolve { fg::ImageHandle depth, maps, visibility; };
   const bool pcss = packet.area.technique == ShadowTechnique::Pcss;
   const bool pcf = packet.area.settings.pcf;
@@ -380,7 +419,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   const VkPipeline resolve_pipeline =
       pcss ? pcss_pipeline(std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}),
                            std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}))
-           : vir ? resolve_vir_ : resolve_mvr_;
+           : resolve_mvr_;
   const Slot* uniforms = &slots_.at(slot);
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   const Resolve& resolve = graph.add_pass<Resolve>(
@@ -391,13 +430,13 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
         d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
                                Stage::Compute);
       },
-      [this, uniforms, arena, pcss, pcf, vir, resolve_pipeline, width, height](const Resolve& d, PassContext& ctx) {
+      [this, uniforms, arena, pcss, pcf, resolve_pipeline, width, height](const Resolve& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
         const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
         // PCSS filters with its own disk, so each tap is one binary test; MVR's
         // PCF is the hardware's bilinear comparison.
-        const VkSampler compare = vir ? nearest_ : (pcf && !pcss) ? compare_linear_ : compare_nearest_;
+        const VkSampler compare = (pcf && !pcss) ? compare_linear_ : compare_nearest_;
         const std::array<DescriptorWrite, 6> writes = {
             image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
                              read, nearest_),
@@ -414,6 +453,95 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                       (height + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE, 1);
       });
   return resolve.visibility;
+}
+
+fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                             fg::ImageHandle depth, fg::ImageHandle maps, uint32_t width,
+                                             uint32_t height) {
+  const VirSettings& vir = packet.area.settings.vir;
+  VirResolvePush push;
+  push.blend_spread = vir.resolve_blend_spread;
+  push.same_surface = vir.resolve_same_surface;
+  const uint32_t stride = points::resolve_stride(vir, height);
+  const VirResolvePipelines& forms = vir_resolve_pipelines(stride);
+  const bool fill_in = stride > 1;
+  const Slot* uniforms = &slots_.at(slot);
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  // Every form binds the same eight: the edge count and list (6, 7) are the
+  // trace's too, which resets the count for the fill (at stride 1 it touches
+  // neither and they alias the count, a 16-byte buffer).
+  struct Resolve { fg::ImageHandle depth, maps, visibility; fg::BufferHandle count, edges; };
+  enum class Dispatch { Grid, Cells, Edges };
+  auto record = [this, uniforms, arena, push, stride, width, height](const Resolve& d, PassContext& ctx,
+                                                                     VkPipeline pipeline, Dispatch dispatch) {
+    VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+    const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
+    const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    const Buffer& count = buffer_of(ctx.buffer(d.count).handle);
+    const Buffer& edges = d.edges.valid() ? buffer_of(ctx.buffer(d.edges).handle) : count;
+    const std::array<DescriptorWrite, 8> writes = {
+        image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view, read,
+                         nearest_),
+        image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
+        buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->views),
+        buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
+        image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
+                         VK_IMAGE_LAYOUT_GENERAL),
+        image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
+        buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count),
+        buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, edges)};
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, vir_resolve_layout_, 0, vir_resolve_descriptors_,
+                     writes, arena);
+    vkCmdPushConstants(cmd, vir_resolve_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+    if (dispatch == Dispatch::Edges) {
+      vkCmdDispatchIndirect(cmd, count.buffer, 0);
+      return;
+    }
+    // The grid's pixels and the cells are both every stride-th pixel.
+    const uint32_t columns = (width + stride - 1) / stride, rows = (height + stride - 1) / stride;
+    vkCmdDispatch(cmd, (columns + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE,
+                  (rows + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE, 1);
+  };
+  const Resolve& trace = graph.add_pass<Resolve>(
+      fill_in ? "shadow_resolve_trace" : "shadow_resolve",
+      [&](PassBuilder& b, Resolve& d) {
+        d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
+                               Stage::Compute);
+        d.count = b.write(b.create_buffer("vir_resolve_edge_count", {sizeof(glm::uvec4)}), Use::StorageWrite,
+                          Stage::Compute);
+      },
+      [record, pipeline = forms.trace](const Resolve& d, PassContext& ctx) { record(d, ctx, pipeline, Dispatch::Grid); });
+  if (!fill_in) return trace.visibility;
+  const Resolve& fill = graph.add_pass<Resolve>(
+      "shadow_resolve",
+      [&](PassBuilder& b, Resolve& d) {
+        d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.visibility = b.write(trace.visibility, Use::StorageWrite, Stage::Compute);
+        d.count = b.write(trace.count, Use::StorageWrite, Stage::Compute);
+        d.edges = b.write(b.create_buffer("vir_resolve_edges", {uint64_t{width} * height * sizeof(uint32_t)}),
+                          Use::StorageWrite, Stage::Compute);
+      },
+      [record, pipeline = forms.fill](const Resolve& d, PassContext& ctx) {
+        record(d, ctx, pipeline, Dispatch::Cells);
+      });
+  const Resolve& edges = graph.add_pass<Resolve>(
+      "shadow_resolve_edges",
+      [&](PassBuilder& b, Resolve& d) {
+        d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.visibility = b.write(fill.visibility, Use::StorageWrite, Stage::Compute);
+        b.read(fill.count, Use::IndirectBuffer, Stage::DrawIndirect);
+        d.count = b.read(fill.count, Use::StorageRead, Stage::Compute);
+        d.edges = b.read(fill.edges, Use::StorageRead, Stage::Compute);
+      },
+      [record, pipeline = forms.edges](const Resolve& d, PassContext& ctx) {
+        record(d, ctx, pipeline, Dispatch::Edges);
+      });
+  return edges.visibility;
 }
 
 void AreaShadows::add_maps_readback(fg::FrameGraph& graph, uint32_t slot, fg::ImageHandle maps, bool splatted) {

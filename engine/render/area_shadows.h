@@ -7,6 +7,14 @@
 //   pcss_shadow_map   meshes + the centre view   → shadow_maps (1 layer)
 //   shadow_resolve    depth + shadow_maps        → visibility (R32F, one texel per pixel)
 //
+// VIR's resolve traces only every points::resolve_stride()-th pixel in x and
+// y (every third at 540 lines) when the stride is above 1, and fills in the
+// rest (resolve_vir.comp):
+//
+//   shadow_resolve_trace  depth + splat_maps   → visibility at the traced grid
+//   shadow_resolve        depth + visibility   → visibility blended between grid pixels that agree, + edge list
+//   shadow_resolve_edges  depth + splat_maps   → visibility traced at the listed edges
+//
 // The shadow-map array (V x R x R depth texels, the large allocation) is a
 // transient of the graph, so it exists only in frames whose shadow passes
 // survive culling, and the pool reuses its memory from frame to frame.
@@ -106,7 +114,19 @@ class AreaShadows {
   DescriptorLayout resolve_descriptors_;
   VkPipelineLayout resolve_layout_ = VK_NULL_HANDLE;
   VkPipeline resolve_mvr_ = VK_NULL_HANDLE;
-  VkPipeline resolve_vir_ = VK_NULL_HANDLE;  // reads r32ui splatted maps
+  // VIR's resolve (resolve_vir.comp) in its three forms (trace; blend
+  // between traced pixels and list the rest; trace the listed), specialized
+  // for each stride on first use: bindings 0-5 as the other resolves', 6 and
+  // 7 the edge count and list; push constants VirResolvePush.
+  DescriptorLayout vir_resolve_descriptors_;
+  VkPipelineLayout vir_resolve_layout_ = VK_NULL_HANDLE;
+  VkShaderModule resolve_vir_shader_ = VK_NULL_HANDLE;
+  struct VirResolvePipelines { VkPipeline trace = VK_NULL_HANDLE, fill = VK_NULL_HANDLE, edges = VK_NULL_HANDLE; };
+  std::map<uint32_t, VirResolvePipelines> resolve_vir_;  // by stride
+  const VirResolvePipelines& vir_resolve_pipelines(uint32_t stride);
+  // VIR's resolve passes (above); returns the visibility image.
+  fg::ImageHandle add_vir_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                  fg::ImageHandle depth, fg::ImageHandle maps, uint32_t width, uint32_t height);
   std::unique_ptr<points::VirPoints> vir_;
   // resolve_pcss.comp specialized for (blocker, filter) sample counts, made on first use.
   VkPipeline pcss_pipeline(uint32_t blocker_samples, uint32_t filter_samples);

@@ -20,7 +20,12 @@ layout(set = 0, binding = 2, std430) readonly buffer Views { ShadowView views[];
 // 430 KB a frame, 15.9 ms frames against 11.4 at 320x180). Storage buffers
 // are never inlined.
 layout(set = 0, binding = 3, std430) readonly buffer Resolve { ResolveUniforms u; };
+#ifdef PENUMBRA_VISIBILITY_READ_WRITE
+// VIR's fill-in reads the traced pixels back from the image it completes.
+layout(set = 0, binding = 4, r32f) uniform coherent image2D visibility;
+#else
 layout(set = 0, binding = 4, r32f) uniform writeonly image2D visibility;
+#endif
 layout(set = 0, binding = 5) uniform sampler2DArray shadow_depths;      // raw depths (PCSS blocker search)
 
 ivec2 image_size() { return ivec2(u.counts.zw); }

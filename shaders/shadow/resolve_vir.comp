@@ -1,20 +1,48 @@
 #version 460
 // VIR resolve: MVR's resolve (resolve_mvr.comp) over splatted maps. The maps
 // hold depth as float bits in r32ui texels (+inf where no point landed, which
-// is lit), so the 2x2 PCF is done by hand: four texel fetches, each a binary
-// test, weighted bilinearly like the hardware's comparison filter.
+// is lit), so the 2x2 PCF is done by hand: one gather of four texels, each a
+// binary test, weighted bilinearly like the hardware's comparison filter.
+//
+// Three forms, by specialization constant (render/area_shadows.h):
+//   kTrace: the V tests at every kStride-th pixel in x and y (every pixel
+//     at stride 1), into `visibility`;
+//   kFill: one invocation per kStride x kStride cell of traced corners: each
+//     other pixel of the cell takes the bilinear blend of the four corners
+//     when the five lie on one plane and the four agree within
+//     push.blend_spread; the rest are listed in `edges`;
+//   kEdges: the listed pixels traced (an indirect dispatch of their count).
+// The edges get a pass of their own because lavapipe runs both sides of a
+// branch for a SIMD chunk of 8 invocations whenever any lane takes it: tracing
+// them inside the fill made the fill cost two and a half times as much.
 #define PENUMBRA_SPLATTED_MAPS
+#define PENUMBRA_VISIBILITY_READ_WRITE
 #extension GL_GOOGLE_include_directive : require
 #include "resolve_common.glsl"
 
-float splatted_depth(ivec2 texel, int layer, int resolution) {
-  texel = clamp(texel, ivec2(0), ivec2(resolution - 1));
-  return uintBitsToFloat(texelFetch(shadow_maps, ivec3(texel, layer), 0).r);
-}
+#define GROUP_INVOCATIONS uint(PENUMBRA_RESOLVE_GROUP_SIZE * PENUMBRA_RESOLVE_GROUP_SIZE)
+#define FORM_TRACE 0u
+#define FORM_FILL 1u
+#define FORM_EDGES 2u
+layout(constant_id = 0) const uint kForm = FORM_TRACE;
+// Traced pixels are those whose x and y are multiples of it. A constant, so
+// that the fill's loops over a cell unroll: a third of its cost on lavapipe.
+layout(constant_id = 1) const int kStride = 2;
+// x: workgroups of the kEdges dispatch (one per GROUP_INVOCATIONS pixels,
+// at most 65535), y, z: 1, w: pixels listed.
+layout(set = 0, binding = 6, std430) buffer EdgeCount { uvec4 edge_count; };
+layout(set = 0, binding = 7, std430) buffer Edges { uint edges[]; };  // x | y << 16
+layout(push_constant, std430) uniform Push {
+  float blend_spread;   // the most the four corners may differ by to be blended
+  float same_surface;   // relative tolerance of the one-plane test (fill_cell)
+} push;
 
 float splatted_test(vec2 uv, int layer, float reference) {
   int resolution = int(u.counts.y);
-  if (u.bias.z < 0.5) return reference <= splatted_depth(ivec2(uv * float(resolution)), layer, resolution) ? 1.0 : 0.0;
+  if (u.bias.z < 0.5) {
+    ivec2 texel = clamp(ivec2(uv * float(resolution)), ivec2(0), ivec2(resolution - 1));
+    return reference <= uintBitsToFloat(texelFetch(shadow_maps, ivec3(texel, layer), 0).r) ? 1.0 : 0.0;
+  }
   // One gather of the 2 x 2 texels (w: lower left, z: lower right, x: upper
   // left, y: upper right), clamped at the edges by the sampler: on lavapipe a
   // quarter of the cost of four fetches.
@@ -24,35 +52,126 @@ float splatted_test(vec2 uv, int layer, float reference) {
   return mix(mix(lit.w, lit.z, weight.x), mix(lit.x, lit.y, weight.x), weight.y);
 }
 
-void main() {
-  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(px, image_size()))) return;
-  vec3 p, n;
-  if (!receiver(px, p, n)) {
-    imageStore(visibility, px, vec4(1.0));
-    return;
-  }
+// The fraction of the V samples that see receiver p (normal n), both
+// camera-relative. Worked in the light frame every view shares (ShadowView's
+// factored projection, as the splat writes the maps): p and n are turned into
+// it once, and each view then costs a subtraction, a division and a few
+// multiply-adds instead of a 4x4 product; on lavapipe that took a third off
+// the resolve.
+float vir_visibility(vec3 p, vec3 n) {
+  vec3 right = views[0].frame_right.xyz, up = views[0].frame_up.xyz, axis = views[0].axis.xyz;
+  vec3 frame_p = vec3(dot(p, right), dot(p, up), dot(p, axis));
+  vec3 frame_n = vec3(dot(n, right), dot(n, up), dot(n, axis));
   uint count = uint(u.counts.x);
   float lit = 0.0;
   for (uint v = 0u; v < count; ++v) {
-    if (dot(n, relative_eye(views[v]) - p) <= 0.0) continue;  // below the receiver's tangent plane
+    vec4 eye = views[v].frame_eye;  // w: f / (f - n)
+    vec3 d = frame_p - eye.xyz;     // from the sample to the receiver; z is the view depth
+    if (dot(frame_n, d) >= 0.0) continue;  // the sample is below the receiver's tangent plane
+    float texel = views[v].eye.w;   // world size of a texel per unit depth
+    float near = views[v].range.x;
+    // Normal offset: bias.x texels of this view at the receiver's depth.
+    vec3 q = d + frame_n * (u.bias.x * texel * max(d.z, near));
     // Slope-scaled bias on the receiver's side: splatted depth is exact at
     // each point but constant over the texel it lands in, so a surface the
     // sample sees at angle theta is off by up to a texel times tan(theta);
     // the receiver moves that far towards the sample (bias.w texels).
-    vec3 q = offset_receiver(p, n, views[v]);
-    vec3 to_eye = relative_eye(views[v]) - q;
-    float distance_to_eye = length(to_eye);
-    float cos_theta = clamp(dot(n, to_eye) / distance_to_eye, 0.05, 1.0);
+    vec3 to_eye = q * (-1.0 / length(q));
+    float cos_theta = clamp(dot(frame_n, to_eye), 0.05, 1.0);
     float tan_theta = min(sqrt(1.0 - cos_theta * cos_theta) / cos_theta, 10.0);
-    float depth = max(dot(q - relative_eye(views[v]), views[v].axis.xyz), views[v].range.x);
-    q += to_eye / distance_to_eye * (u.bias.w * views[v].eye.w * depth * tan_theta);
-    vec3 coords;
-    if (!project(q, views[v], coords)) {
+    q += to_eye * (u.bias.w * texel * max(q.z, near) * tan_theta);
+    // The view's projection (project_to_view in splat_common.glsl); outside
+    // the view nothing it saw can shadow q.
+    vec4 map = views[v].tangent_map;
+    float inverse_depth = 1.0 / q.z;
+    vec2 uv = vec2(q.x * inverse_depth * map.x + map.y, q.y * inverse_depth * map.z + map.w);
+    float depth = eye.w - views[v].frame_right.w * inverse_depth;
+    if (!(q.z > 0.0 && uv.x >= 0.0 && uv.x <= 1.0 && uv.y >= 0.0 && uv.y <= 1.0 && depth <= 1.0)) {
       lit += 1.0;
       continue;
     }
-    lit += splatted_test(coords.xy, int(v), coords.z - u.bias.y);
+    lit += splatted_test(uv, int(v), depth - u.bias.y);
   }
-  imageStore(visibility, px, vec4(lit / float(count)));
+  return lit / float(count);
+}
+
+float traced_visibility(ivec2 px) {
+  vec3 p, n;
+  return receiver(px, p, n) ? vir_visibility(p, n) : 1.0;
+}
+
+// 1 / (view depth) of pixel px at NDC depth `depth`, up to a constant: the w
+// row of the inverse view-projection alone. It is affine in the pixel
+// position across any plane, so the blend of four pixels' values predicts a
+// fifth pixel's exactly when all five lie on one plane.
+float inverse_view_depth(ivec2 px, float depth) {
+  vec2 ndc = (vec2(px) + 0.5) / vec2(image_size()) * 2.0 - 1.0;
+  mat4 m = camera_relative_inverse();
+  return m[0][3] * ndc.x + m[1][3] * ndc.y + m[2][3] * depth + m[3][3];
+}
+
+void list_edge(ivec2 px) {
+  uint slot = atomicAdd(edge_count.w, 1u);
+  edges[slot] = uint(px.x) | (uint(px.y) << 16);
+  atomicMax(edge_count.x, min(slot / GROUP_INVOCATIONS + 1u, 65535u));  // the least maxComputeWorkGroupCount
+}
+
+// The cell whose first corner is traced pixel cell * kStride: its other
+// pixels blended or listed. A corner that is sky or beyond the image lists
+// every receiver of the cell. (Blending only the corners on a pixel's own
+// surface where the five are not on one plane halved the edges at stride 4
+// but put 20 times as many pixels more than 0.2 off: the contact shadows.)
+void fill_cell(ivec2 cell) {
+  const int s = kStride;
+  ivec2 size = image_size();
+  bool corners = all(lessThan((cell + 1) * s, size));
+  vec4 values = vec4(0.0), inverse_depths = vec4(0.0);
+  for (int i = 0; i < 4 && corners; ++i) {
+    ivec2 corner = (cell + ivec2(i & 1, i >> 1)) * s;
+    float depth = texelFetch(camera_depth, corner, 0).r;
+    corners = depth < 1.0;
+    inverse_depths[i] = inverse_view_depth(corner, depth);
+    values[i] = imageLoad(visibility, corner).r;
+  }
+  float spread = max(max(values.x, values.y), max(values.z, values.w)) - min(min(values.x, values.y), min(values.z, values.w));
+  bool agree = corners && spread <= push.blend_spread;
+  for (int y = 0; y < s; ++y)
+    for (int x = 0; x < s; ++x) {
+      ivec2 px = cell * s + ivec2(x, y);
+      if ((x == 0 && y == 0) || any(greaterThanEqual(px, size))) continue;
+      float depth = texelFetch(camera_depth, px, 0).r;
+      if (depth >= 1.0) {
+        imageStore(visibility, px, vec4(1.0));  // sky
+        continue;
+      }
+      vec2 f = vec2(x, y) / float(s);
+      vec4 weights = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
+      float own = inverse_view_depth(px, depth);
+      if (agree && abs(dot(weights, inverse_depths) - own) <= push.same_surface * abs(own))
+        imageStore(visibility, px, vec4(dot(weights, values)));
+      else
+        list_edge(px);
+    }
+}
+
+void main() {
+  if (kForm == FORM_FILL) {
+    ivec2 cell = ivec2(gl_GlobalInvocationID.xy);
+    if (all(lessThan(cell * kStride, image_size()))) fill_cell(cell);
+    return;
+  }
+  if (kForm == FORM_EDGES) {
+    // Which invocation traces which pixel depends on the race for list
+    // slots, but each pixel's value does not: the image is the same every run.
+    uint count = edge_count.w, step = gl_NumWorkGroups.x * GROUP_INVOCATIONS;
+    for (uint i = gl_WorkGroupID.x * GROUP_INVOCATIONS + gl_LocalInvocationIndex; i < count; i += step) {
+      ivec2 px = ivec2(edges[i] & 0xFFFFu, edges[i] >> 16);
+      imageStore(visibility, px, vec4(traced_visibility(px)));
+    }
+    return;
+  }
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy) * kStride;
+  if (gl_GlobalInvocationID.xy == uvec2(0u) && kStride > 1) edge_count = uvec4(0u, 1u, 1u, 0u);
+  if (any(greaterThanEqual(px, image_size()))) return;
+  imageStore(visibility, px, vec4(traced_visibility(px)));
 }

@@ -1,0 +1,242 @@
+// What makes a VIR frame cheap, on lavapipe under validation: the static
+// points' splatted maps are kept while nothing they depend on moves (the maps
+// are the bits a fresh splat writes, the pass is listed as skipped, and they
+// are splatted again when the light or a static draw moves), and the resolve
+// traces a grid of pixels and fills in the rest (the traced ones are exact,
+// the rest close to tracing every pixel, and a fill that never traces is
+// measurably worse at edges).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "gpu/testing/gpu_test_fixture.h"
+#include "render/asset_scene.h"
+#include "render/frame_loop.h"
+
+namespace penumbra::render {
+namespace {
+
+constexpr uint32_t kWidth = 320, kHeight = 180;
+const std::string kScene = std::string(PENUMBRA_CONTENT_DIR) + "/scene_10k.gltf";
+
+ShadowSettings vir_settings(bool keep_static_maps) {
+  ShadowSettings s;
+  s.technique = ShadowTechnique::Vir;
+  s.views = 8;
+  s.resolution = 256;
+  s.vir.cache_static_maps = keep_static_maps;
+  return s;
+}
+
+class VirFrameCostTest : public GpuTest {
+ protected:
+  std::unique_ptr<FrameLoop> make_loop(const ShadowSettings& settings, bool read_maps = true) {
+    FrameLoopOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.scene_path = kScene;
+    options.shadow_settings = settings;
+    options.readback_visibility = true;
+    options.readback_shadow_maps = read_maps;
+    auto loop = FrameLoop::create(device(), options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    return loop.ok() ? std::move(loop).value() : nullptr;
+  }
+  static void render(FrameLoop& loop) {
+    const Status status = loop.render_offscreen();
+    ASSERT_TRUE(status.ok()) << status.error().message;
+  }
+};
+
+size_t texels_differing(const std::vector<float>& a, const std::vector<float>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) differ += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
+  return differ;
+}
+
+bool splatted_static(const FrameLoop& loop) {
+  return loop.plan_text().find("] vir_splat_static (declared") != std::string::npos;
+}
+
+// A static primitive of the scene: its node is moved to move a static draw.
+int static_node(FrameLoop& loop) {
+  int node = -1;
+  loop.registry().view<const AssetDraws>().each([&](ecs::Entity, const AssetDraws& draws) {
+    for (const AssetPrimitiveDraw& p : draws.primitives)
+      if (node < 0 && p.skinned_mesh < 0 && p.skin == scene::kNone) node = p.node;
+  });
+  return node;
+}
+
+// Pauses the animation first: playing, it starts every frame from the rest pose.
+void move_node(FrameLoop& loop, int node, glm::vec3 by) {
+  loop.registry().view<anim::AnimationPlayback>().each(
+      [](ecs::Entity, anim::AnimationPlayback& playback) { playback.playing = false; });
+  loop.registry().view<anim::AssetInstance>().each([&](ecs::Entity, anim::AssetInstance& instance) {
+    instance.poses.at(static_cast<size_t>(node)).translation += by;
+    ++instance.pose_version;
+  });
+}
+
+// Kept maps against maps splatted whole every frame, frame by frame, while
+// the characters walk, then after the light moves and after a static draw
+// moves (each loop gets the same change).
+TEST_F(VirFrameCostTest, KeptStaticMapsAreAFreshSplatsBitsAndFollowTheLightAndStaticDraws) {
+  auto kept = make_loop(vir_settings(true));
+  auto fresh = make_loop(vir_settings(false));
+  ASSERT_TRUE(kept && fresh);
+  const int node = static_node(*kept);
+  ASSERT_GE(node, 0) << "the scene has static draws";
+  for (int frame = 0; frame < 6; ++frame) {
+    if (frame == 3)
+      for (FrameLoop* loop : {kept.get(), fresh.get()})
+        loop->registry().get<AreaLight>(loop->scene().light).shape.center.x += 0.5f;
+    if (frame == 5)
+      for (FrameLoop* loop : {kept.get(), fresh.get()}) move_node(*loop, node, glm::vec3(0.4f, 0.0f, 0.0f));
+    render(*kept);
+    render(*fresh);
+    const size_t differ = texels_differing(kept->read_shadow_maps(), fresh->read_shadow_maps());
+    std::printf("frame %d: %zu texels differ; static maps %s\n", frame, differ,
+                splatted_static(*kept) ? "splatted" : "kept");
+    EXPECT_EQ(differ, 0u) << "frame " << frame;
+    EXPECT_EQ(texels_differing(kept->read_visibility(), fresh->read_visibility()), 0u) << "frame " << frame;
+    const bool moved = frame == 0 || frame == 3 || frame == 5;
+    EXPECT_EQ(splatted_static(*kept), moved) << "frame " << frame << ":\n" << kept->plan_text();
+    if (!moved) {
+      EXPECT_NE(kept->plan_text().find("vir_splat_static: static points and views unchanged"), std::string::npos)
+          << "listed as skipped, frame " << frame;
+      EXPECT_NE(kept->plan_text().find("] vir_splat (declared"), std::string::npos) << "the characters are splatted";
+      EXPECT_NE(kept->plan_text().find("] vir_copy_static_maps (declared"), std::string::npos);
+    }
+    EXPECT_EQ(fresh->plan_text().find("vir_splat_static"), std::string::npos) << "the fresh loop splats all at once";
+  }
+  EXPECT_EQ(kept->point_stats().static_map_splats, 3u);
+}
+
+struct FillError {
+  size_t traced_differ = 0;  // grid pixels whose value is not the traced one, bit for bit
+  size_t off = 0;            // other pixels more than 0.2 from the traced value
+  double mean = 0.0;         // mean |difference| over all pixels
+};
+
+FillError compare_fill(const std::vector<float>& filled, const std::vector<float>& traced, uint32_t stride) {
+  FillError e;
+  double sum = 0.0;
+  for (uint32_t y = 0; y < kHeight; ++y)
+    for (uint32_t x = 0; x < kWidth; ++x) {
+      const size_t i = size_t{y} * kWidth + x;
+      const double d = std::abs(double{filled[i]} - traced[i]);
+      sum += d;
+      if (x % stride == 0 && y % stride == 0)
+        e.traced_differ += std::memcmp(&filled[i], &traced[i], sizeof(float)) != 0;
+      else
+        e.off += d > 0.2;
+    }
+  e.mean = sum / (double{kWidth} * kHeight);
+  return e;
+}
+
+// The fill-in resolve against tracing every pixel of the same frame: grid
+// pixels exact, the rest close; the broken variant (blend everywhere, trace
+// nothing) is off at silhouettes and contact shadows, which the one-plane and
+// spread tests send to the tracer.
+TEST_F(VirFrameCostTest, FillInResolveIsCloseToTracingEveryPixel) {
+  ShadowSettings every = vir_settings(true);
+  every.views = 16;
+  every.resolution = 512;
+  every.vir.resolve_stride = 1;
+  auto reference_loop = make_loop(every, false);
+  ASSERT_TRUE(reference_loop);
+  render(*reference_loop);
+  const std::vector<float> reference = reference_loop->read_visibility();
+  ASSERT_EQ(reference.size(), size_t{kWidth} * kHeight);
+  EXPECT_NE(reference_loop->plan_text().find("] shadow_resolve (declared"), std::string::npos);
+  EXPECT_EQ(reference_loop->plan_text().find("shadow_resolve_trace"), std::string::npos) << "stride 1: one pass";
+
+  ShadowSettings filled = every;
+  filled.vir.resolve_stride = 2;
+  auto filled_loop = make_loop(filled, false);
+  ASSERT_TRUE(filled_loop);
+  render(*filled_loop);
+  EXPECT_NE(filled_loop->plan_text().find("] shadow_resolve_trace (declared"), std::string::npos);
+  const FillError e = compare_fill(filled_loop->read_visibility(), reference, 2);
+
+  ShadowSettings blind = filled;  // the broken variant: blends across every edge
+  blind.vir.resolve_blend_spread = 1.0f;
+  blind.vir.resolve_same_surface = 1e9f;
+  auto blind_loop = make_loop(blind, false);
+  ASSERT_TRUE(blind_loop);
+  render(*blind_loop);
+  const FillError b = compare_fill(blind_loop->read_visibility(), reference, 2);
+  std::printf("fill-in, stride 2: %zu grid pixels differ, %zu pixels off by > 0.2, mean |e| %.5f; blending everywhere: "
+              "%zu off, mean %.5f\n",
+              e.traced_differ, e.off, e.mean, b.off, b.mean);
+  EXPECT_EQ(e.traced_differ, 0u);
+  EXPECT_EQ(b.traced_differ, 0u);
+  EXPECT_LE(e.off, size_t{kWidth} * kHeight / 1000) << "at most 0.1 % of the pixels";
+  EXPECT_LT(e.mean, 0.004);
+  EXPECT_GT(b.off, 4 * std::max<size_t>(e.off, 10)) << "the edge tests must matter";
+}
+
+// The automatic stride keeps one traced pixel per 1/180 of the image height:
+// none at the tests' 320 x 180, every third at the demo's 960 x 540, where
+// the fill is compared with tracing every pixel the same way.
+TEST_F(VirFrameCostTest, AutomaticStrideTracesEveryThirdPixelAt540Lines) {
+  VirSettings automatic;
+  EXPECT_EQ(points::resolve_stride(automatic, 180), 1u);
+  EXPECT_EQ(points::resolve_stride(automatic, 540), 3u);
+  EXPECT_EQ(points::resolve_stride(automatic, 4320), 8u);
+  constexpr uint32_t kDemoWidth = 960, kDemoHeight = 540;
+  auto visibility = [&](uint32_t stride) {
+    ShadowSettings s = vir_settings(true);
+    s.views = 16;
+    s.resolution = 512;
+    s.vir.resolve_stride = stride;
+    FrameLoopOptions options;
+    options.width = kDemoWidth;
+    options.height = kDemoHeight;
+    options.scene_path = kScene;
+    options.shadow_settings = s;
+    options.readback_visibility = true;
+    auto loop = FrameLoop::create(device(), options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    if (!loop.ok()) return std::vector<float>{};
+    EXPECT_TRUE(loop.value()->render_offscreen().ok());
+    return loop.value()->read_visibility();
+  };
+  const std::vector<float> every = visibility(1), automatic_fill = visibility(0);
+  ASSERT_EQ(every.size(), size_t{kDemoWidth} * kDemoHeight);
+  ASSERT_EQ(automatic_fill.size(), every.size());
+  size_t off = 0;
+  double sum = 0.0;
+  for (size_t i = 0; i < every.size(); ++i) {
+    const double d = std::abs(double{automatic_fill[i]} - every[i]);
+    sum += d;
+    off += d > 0.2;
+  }
+  const double mean = sum / static_cast<double>(every.size());
+  std::printf("960 x 540, stride 3 against every pixel: %zu pixels off by > 0.2, mean |e| %.5f\n", off, mean);
+  EXPECT_LE(off, every.size() / 1000) << "at most 0.1 % of the pixels";
+  EXPECT_LT(mean, 0.004);
+}
+
+TEST_F(VirFrameCostTest, BadResolveSettingsAreRefused) {
+  auto loop = make_loop(vir_settings(true), false);
+  ASSERT_TRUE(loop);
+  ShadowSettings s = vir_settings(true);
+  s.vir.resolve_stride = 9;
+  const Status refused = loop->set_shadow_settings(s);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("resolve stride"), std::string::npos) << refused.error().message;
+  s.vir.resolve_stride = 2;
+  s.vir.resolve_blend_spread = -1.0f;
+  EXPECT_FALSE(loop->set_shadow_settings(s).ok());
+}
+
+}  // namespace
+}  // namespace penumbra::render

@@ -1,6 +1,11 @@
+#include <cstdio>
+#include <limits>
+
 #include "core/log.h"
 #include "game/demo.h"
 #include "game/demo_common.h"
+#include "game/resident_memory.h"
+#include "game/session.h"
 #include "gpu/readback.h"
 
 namespace penumbra::game {
@@ -15,23 +20,33 @@ int run_headless(const DemoOptions& options) {
   Status status = Ok{};
   {
     // One frame in flight: each frame's GPU times are its own.
-    auto loop = render::FrameLoop::create(*device.value(), loop_options(options, 1));
-    if (!loop) return finish_run(recorder.stats(), *device.value(), loop.error());
-    const uint64_t frames = options.frames.value_or(60);
-    for (uint64_t i = 0; i < frames && status; ++i) {
+    auto created = DemoSession::create(*device.value(), options, 1, /*offscreen=*/true);
+    if (!created) return finish_run(recorder.stats(), *device.value(), created.error());
+    DemoSession& session = *created.value();
+    if (options.overlay) status = session.attach_overlay(nullptr, VK_FORMAT_R8G8B8A8_UNORM);
+    // A script runs to its end (or its quit) unless --frames says otherwise.
+    const uint64_t frames = options.frames.value_or(
+        options.script_path.empty() ? 60 : std::numeric_limits<uint64_t>::max());
+    // Growth is measured over the second half of a run of known length.
+    MemoryWatch memory(options.frames ? frames / 2 : 200);
+    for (uint64_t i = 0; i < frames && status && !session.quit_requested(); ++i) {
       recorder.frame_started();
-      status = loop.value()->render_offscreen();
-      loop.value()->backend().wait_all();
-      recorder.frame_finished(loop.value()->graph());
+      session.begin_frame(nullptr, 0.0f);
+      render::FrameLoop& loop = session.loop();
+      status = loop.render_offscreen();
+      loop.backend().wait_all();
+      recorder.frame_finished(loop.graph());
+      if (status) status = session.end_frame(loop.graph().last_timings());
+      memory.frame_finished(i + 1);
     }
+    render::FrameLoop& loop = session.loop();
     if (status && !options.capture_path.empty()) {
-      status = write_png(options.capture_path, loop.value()->width(), loop.value()->height(),
-                         loop.value()->read_pixels());
+      status = write_png(options.capture_path, loop.width(), loop.height(), loop.read_pixels());
       if (status) PENUMBRA_INFO("wrote %s", options.capture_path.c_str());
     }
     if (status && !options.sampling_view_path.empty()) {
       uint32_t size = 0;
-      const std::vector<uint8_t> view = loop.value()->read_sampling_view(&size);
+      const std::vector<uint8_t> view = loop.read_sampling_view(&size);
       if (view.empty()) {
         status = Error{"--sampling-view: no sampling-rate view was made (it needs --technique vir)"};
       } else {
@@ -39,7 +54,8 @@ int run_headless(const DemoOptions& options) {
         if (status) PENUMBRA_INFO("wrote %s", options.sampling_view_path.c_str());
       }
     }
-    if (status) status = recorder.finish(*loop.value());
+    if (status) status = recorder.finish(loop);
+    std::printf("%s\n", memory.line().c_str());
   }
   return finish_run(recorder.stats(), *device.value(), status);
 }

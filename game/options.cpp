@@ -30,6 +30,9 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
                  "VIR: write view 0's sampling-rate view to this PNG (black ideal, red under-, cyan oversampled)");
   app.add_option("--sampling-mode", options.sampling_view_mode, "1: basic colours, 2: oversampling as a ramp")
       ->check(CLI::Range(1, 2));
+  app.add_option("--script", options.script_path,
+                 "Replay timed input events from this file (camera path, key presses, technique switches, "
+                 "screenshots; format: game/script.h); the run ends with the script unless --frames is given");
   app.add_option("--trace", options.trace_path, "Write per-pass CPU/GPU timings as Chrome Trace Event JSON");
   app.add_option("--dump-graph", options.dump_graph_path,
                  "Write the last frame's frame-graph plan (text; a .dot name gives Graphviz)");
@@ -38,6 +41,7 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
   app.add_option("--device", options.device_name, "Use the Vulkan device whose name contains this text");
   app.add_flag("!--no-shadow", options.shadows, "Turn the shadow off (the frame graph culls the shadow pass)");
   app.add_flag("!--no-vsync", options.vsync, "Present without waiting for vertical blank");
+  app.add_flag("!--no-overlay", options.overlay, "Draw no overlay (statistics and controls; H toggles it)");
   const std::map<std::string, fg_vulkan::TimingMode> clocks = {
       {"auto", fg_vulkan::TimingMode::Auto},
       {"timestamps", fg_vulkan::TimingMode::Timestamps},

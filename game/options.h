@@ -15,12 +15,14 @@ struct DemoOptions {
   uint32_t height = 540;
   std::string capture_path;    // PNG of the last frame
   std::string trace_path;      // Chrome Trace Event JSON
+  std::string script_path;     // timed input events to replay (game/script.h)
   std::string dump_graph_path; // .dot: Graphviz, anything else: text plan
   bool validate = false;
   bool sync_validation = false;
   std::string device_name;
   bool shadows = true;
   bool vsync = true;
+  bool overlay = true;         // the ImGui overlay (H hides it while playing)
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
   std::string scene_path = PENUMBRA_DEFAULT_SCENE;
   std::optional<std::string> technique;  // off, mvr, mvr_layered, pcss; default: the file's

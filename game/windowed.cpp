@@ -1,10 +1,12 @@
 #include <GLFW/glfw3.h>
 
+#include <chrono>
 #include <vector>
 
 #include "core/log.h"
 #include "game/demo.h"
 #include "game/demo_common.h"
+#include "game/session.h"
 #include "gpu/swapchain.h"
 
 namespace penumbra::game {
@@ -32,6 +34,49 @@ struct GlfwSession {
   }
 };
 
+// GLFW's key codes for the demo's keys (controls.h).
+constexpr int kGlfwKeys[] = {
+    GLFW_KEY_W,         GLFW_KEY_A,          GLFW_KEY_S,      GLFW_KEY_D,          GLFW_KEY_Q,
+    GLFW_KEY_E,         GLFW_KEY_LEFT_SHIFT, GLFW_KEY_LEFT,   GLFW_KEY_RIGHT,      GLFW_KEY_UP,
+    GLFW_KEY_DOWN,      GLFW_KEY_PAGE_UP,    GLFW_KEY_PAGE_DOWN, GLFW_KEY_COMMA,   GLFW_KEY_PERIOD,
+    GLFW_KEY_SEMICOLON, GLFW_KEY_APOSTROPHE, GLFW_KEY_LEFT_BRACKET, GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_1,
+    GLFW_KEY_2,         GLFW_KEY_3,          GLFW_KEY_4,      GLFW_KEY_V,          GLFW_KEY_R,
+    GLFW_KEY_L,         GLFW_KEY_P,          GLFW_KEY_MINUS,  GLFW_KEY_EQUAL,      GLFW_KEY_F1,
+    GLFW_KEY_F2,        GLFW_KEY_F3,         GLFW_KEY_F4,     GLFW_KEY_F5,         GLFW_KEY_N,
+    GLFW_KEY_F12,       GLFW_KEY_T,          GLFW_KEY_H,      GLFW_KEY_ESCAPE};
+static_assert(std::size(kGlfwKeys) == static_cast<size_t>(Key::Count), "one GLFW key per demo key");
+
+// Key presses arrive by callback (a press shorter than a frame still counts);
+// held keys and the mouse are polled once per frame.
+struct WindowInput {
+  DemoSession* session = nullptr;
+  glm::dvec2 last_cursor{0.0};
+  bool cursor_known = false;
+};
+
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  auto* input = static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
+  if (action != GLFW_PRESS || !input || !input->session) return;
+  if (input->session->overlay() && input->session->overlay()->wants_keyboard()) return;  // typing into a widget
+  for (size_t i = 0; i < std::size(kGlfwKeys); ++i) {
+    if (kGlfwKeys[i] == key) press_key(input->session->controls(), static_cast<Key>(i), (mods & GLFW_MOD_SHIFT) != 0);
+  }
+}
+
+InputState poll_input(GLFWwindow* window, WindowInput& state) {
+  InputState input;
+  for (size_t i = 0; i < std::size(kGlfwKeys); ++i) input.held[i] = glfwGetKey(window, kGlfwKeys[i]) == GLFW_PRESS;
+  input.held[static_cast<size_t>(Key::Shift)] = input.held[static_cast<size_t>(Key::Shift)] ||
+                                               glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  glm::dvec2 cursor;
+  glfwGetCursorPos(window, &cursor.x, &cursor.y);
+  input.look = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+  if (state.cursor_known) input.mouse_delta = glm::vec2(cursor - state.last_cursor);
+  state.last_cursor = cursor;
+  state.cursor_known = true;
+  return input;
+}
+
 }  // namespace
 
 int run_windowed(const DemoOptions& options) {
@@ -54,6 +99,9 @@ int run_windowed(const DemoOptions& options) {
   Device& dev = *device.value();
   RunRecorder recorder(options);
   Status status = Ok{};
+  WindowInput window_input;
+  glfwSetWindowUserPointer(window, &window_input);
+  glfwSetKeyCallback(window, on_key);
   {
     constexpr uint32_t kFramesInFlight = 2;
     auto swapchain_result = create_swapchain(dev, options.vsync, /*srgb=*/false);
@@ -66,13 +114,24 @@ int run_windowed(const DemoOptions& options) {
     std::vector<VkSemaphore> image_available;
     for (uint32_t i = 0; i < kFramesInFlight; ++i) image_available.push_back(create_binary_semaphore(dev));
 
-    auto loop_result = render::FrameLoop::create(dev, loop_options(options, kFramesInFlight));
-    if (!loop_result) status = loop_result.error();
+    auto session_result = DemoSession::create(dev, options, kFramesInFlight, /*offscreen=*/false);
+    if (!session_result) status = session_result.error();
+    if (status && options.overlay) {
+      status = session_result.value()->attach_overlay(window, swapchain.surface_format.format);
+    }
+    auto last = std::chrono::steady_clock::now();
+    uint64_t frames = 0;
     while (status && !glfwWindowShouldClose(window)) {
-      render::FrameLoop& loop = *loop_result.value();
-      if (options.frames && loop.frames_rendered() >= *options.frames) break;
+      DemoSession& session = *session_result.value();
+      window_input.session = &session;
+      if ((options.frames && frames >= *options.frames) || session.quit_requested()) break;
       glfwPollEvents();
+      const auto now = std::chrono::steady_clock::now();
+      const float dt = std::chrono::duration<float>(now - last).count();
+      last = now;
+      const InputState input = poll_input(window, window_input);
       recorder.frame_started();
+      render::FrameLoop& loop = session.loop();
       // The slot's previous frame must be done before its semaphore is reused.
       const uint32_t slot = loop.backend().acquire_frame_slot(loop.frames_rendered());
       auto acquired = acquire_swapchain_image(dev, swapchain, image_available[slot]);
@@ -80,24 +139,29 @@ int run_windowed(const DemoOptions& options) {
         status = acquired.error();
         break;
       }
-      if (acquired.value().skip_frame) {  // minimized
+      if (acquired.value().skip_frame) {  // minimized: nothing to draw into
         glfwWaitEventsTimeout(0.05);
         continue;
       }
       if (swapchain.generation != generation) {  // resized
         targets = wrap_swapchain_images(swapchain);
         generation = swapchain.generation;
+        if (session.overlay()) session.overlay()->forget_targets();
       }
+      session.begin_frame(&input, dt);
       loop.set_size(swapchain.extent.width, swapchain.extent.height);
       const uint32_t index = acquired.value().index;
       status = loop.render_to(targets[index], {{image_available[slot], 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT}},
                               {{swapchain.render_finished[index], 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT}});
       if (status) status = present_swapchain_image(dev, swapchain, index);
       recorder.frame_finished(loop.graph());
+      if (status) status = session.end_frame(loop.graph().last_timings());
+      ++frames;
     }
     vkDeviceWaitIdle(dev.device);
-    if (status && loop_result) status = recorder.finish(*loop_result.value());
-    loop_result = Error{"shut down"};  // the loop goes before the swapchain and device
+    if (status && session_result) status = recorder.finish(session_result.value()->loop());
+    window_input.session = nullptr;
+    session_result = Error{"shut down"};  // the session's loop goes before the swapchain and device
     for (VkSemaphore s : image_available) vkDestroySemaphore(dev.device, s, nullptr);
     destroy_swapchain(dev, swapchain);
   }

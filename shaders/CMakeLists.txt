@@ -6,6 +6,10 @@ penumbra_shaders(penumbra_shaders SOURCES
   render/shade_shadowed.frag
   render/shade_unshadowed.frag
   render/shade_visibility.frag
+  render/debug_view_visibility.comp
+  render/debug_view_depth.comp
+  render/debug_view_splatted.comp
+  render/debug_view_rgba.comp
   shadow/shadow_view.vert
   shadow/shadow_layered.vert
   shadow/shadow_layered.geom

@@ -367,6 +367,12 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                                    slots_.at(slot).views);
   }
   const fg::ImageHandle maps = vir ? vir_outputs.maps : add_shadow_map_pass(graph, packet, slot, scene, draw);
+  debug_sources_ = {};
+  debug_sources_.maps = maps;
+  debug_sources_.splatted = vir;
+  debug_sources_.map_resolution = packet.area.settings.resolution;
+  debug_sources_.map_layers = static_cast<uint32_t>(packet.area.views.size());
+  for (const shader::ShadowView& view : packet.area.views) debug_sources_.planes.emplace_back(view.range.x, view.range.y);
   slots_.at(slot).sampling_view_read = false;
   if (vir_outputs.counts.valid()) add_sampling_view(graph, packet, slot, scene, draw, vir_outputs.counts);
 
@@ -486,6 +492,7 @@ void AreaShadows::add_sampling_view(fg::FrameGraph& graph, const FramePacket& pa
         vkCmdPushConstants(cmd, sampling_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(mode), &mode);
         vkCmdDispatch(cmd, (resolution + 7) / 8, (resolution + 7) / 8, 1);
       });
+  debug_sources_.sampling_view = colour.view;
   Slot& s = slots_.at(slot);
   ensure_readback_buffer(device_, s.sampling_view_readback, VkDeviceSize{resolution} * resolution * 4,
                          "sampling_view_readback");

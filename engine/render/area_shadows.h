@@ -26,6 +26,7 @@
 #include "gpu/device.h"
 #include "gpu/image.h"
 #include "render/components.h"
+#include "render/debug_view.h"
 #include "render/scene_inputs.h"
 #include "points/vir_points.h"
 
@@ -51,6 +52,9 @@ class AreaShadows {
   fg::ImageHandle add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, fg::ImageHandle depth,
                              const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw,
                              std::span<const points::TriangleDraw> triangles, bool readback_maps = false);
+  // The images of the frame add_passes last built that a debug view can
+  // show (render/debug_view.h); the visibility is the caller's.
+  const DebugSources& debug_sources() const { return debug_sources_; }
   // The maps of the last frame in `slot` that read them back, once it has
   // finished: V x R x R depths, layer-major, row 0 first. Empty texels are
   // 1.0 for rasterized maps and +inf for splatted ones (VIR).
@@ -67,6 +71,7 @@ class AreaShadows {
   const Buffer& views_buffer(uint32_t slot) const { return slots_.at(slot).views; }
 
  private:
+  DebugSources debug_sources_;
   struct Slot {  // rewritten when the slot's previous frame has finished
     Buffer views;    // host-visible
     Buffer resolve;  // host-visible

@@ -126,12 +126,14 @@ const FramePacket& FrameLoop::packet() const { return registry_.get<FramePacket>
 Status FrameLoop::render_offscreen() {
   FrameOutput output{options_.width, options_.height, nullptr, true, options_.readback_visibility,
                      options_.readback_shadow_maps};
+  output.overlay = overlay_;
   return render(output, {}, {});
 }
 
 Status FrameLoop::render_to(const Image& target, std::vector<SemaphoreSubmit> waits,
                             std::vector<SemaphoreSubmit> signals) {
   FrameOutput output{options_.width, options_.height, &target, false, false};
+  output.overlay = overlay_;
   return render(output, std::move(waits), std::move(signals));
 }
 

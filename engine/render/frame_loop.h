@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/result.h"
@@ -84,6 +85,12 @@ class FrameLoop {
   Status set_shadow_settings(const ShadowSettings& settings);
   void set_size(uint32_t width, uint32_t height);
   void set_readback_shadow_maps(bool enabled) { options_.readback_shadow_maps = enabled; }
+  // Every following frame ends with an "overlay" pass calling `overlay`
+  // (FrameOutput::overlay); an empty one removes the pass. Clear it before
+  // whatever it calls is destroyed.
+  void set_overlay(OverlayRecorder overlay) { overlay_ = std::move(overlay); }
+  // What the frames show instead of the shaded image (Renderer::set_debug_view).
+  void set_debug_view(DebugView view, uint32_t layer) { renderer_->set_debug_view(view, layer); }
   uint32_t width() const { return options_.width; }
   uint32_t height() const { return options_.height; }
   uint64_t frames_rendered() const { return frame_; }
@@ -119,6 +126,7 @@ class FrameLoop {
   uint64_t frame_ = 0;
   std::optional<ShadowTechnique> technique_before_off_;  // set while set_shadows(false) holds it off
   uint32_t last_slot_ = 0;
+  OverlayRecorder overlay_;
 };
 
 }  // namespace penumbra::render

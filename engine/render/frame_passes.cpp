@@ -72,6 +72,19 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t width, uint32_t height, const
   set_viewport(cmd, width, height);
 }
 
+// The overlay pass: the callback draws over `target` as a colour attachment
+// (loading what is there); returns the version it leaves, for the sink.
+ImageHandle add_overlay_pass(fg::FrameGraph& graph, ImageHandle target, const OverlayRecorder& overlay) {
+  struct OverlayPass { ImageHandle target; };
+  const OverlayPass& pass = graph.add_pass<OverlayPass>(
+      "overlay", [&](PassBuilder& b, OverlayPass& d) { d.target = b.write(target, Use::ColorAttachment); },
+      // A copy, so the pass does not depend on how long the caller keeps its FrameOutput.
+      [overlay](const OverlayPass& d, PassContext& ctx) {
+        overlay(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.target).handle));
+      });
+  return pass.target;
+}
+
 }  // namespace
 
 void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
@@ -242,6 +255,14 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
     add_image_readback(graph, "visibility_readback", visibility, visibility_readbacks_.at(slot));
   }
 
+  // The debug view replaces the shaded image (the demo's F2 to F5).
+  ImageHandle shaded = shade_pass.color;
+  if (debug_view_ != DebugView::Shaded && area_shadow) {
+    DebugSources sources = area_->debug_sources();
+    sources.visibility = visibility;
+    shaded = debug_view_pass_.add_pass(graph, debug_view_, debug_layer_, sources, shaded, width, height, arena);
+  }
+
   if (output.swapchain_image) {
     const Image& target = *output.swapchain_image;
     ImageHandle swapchain = graph.import_image(
@@ -252,7 +273,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
     const Blit& blit = graph.add_pass<Blit>(
         "present_blit",
         [&](PassBuilder& b, Blit& d) {
-          d.color = b.read(shade_pass.color, Use::TransferSrc);
+          d.color = b.read(shaded, Use::TransferSrc);
           d.target = b.write(swapchain, Use::TransferDst);
         },
         [width, height](const Blit& d, PassContext& ctx) {
@@ -272,13 +293,17 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
           info.filter = VK_FILTER_LINEAR;
           vkCmdBlitImage2(cmd, &info);
         });
-    graph.present(blit.target);
+    ImageHandle presented = blit.target;
+    if (output.overlay) presented = add_overlay_pass(graph, presented, output.overlay);
+    graph.present(presented);
     return;
   }
 
+  ImageHandle color = shaded;
+  if (output.overlay) color = add_overlay_pass(graph, color, output.overlay);
   const VkDeviceSize bytes = VkDeviceSize{width} * height * 4;
   ensure_readback_buffer(device_, readbacks_.at(slot), bytes, "readback");
-  add_image_readback(graph, "readback", shade_pass.color, readbacks_.at(slot));
+  add_image_readback(graph, "readback", color, readbacks_.at(slot));
 }
 
 }  // namespace penumbra::render

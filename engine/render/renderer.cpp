@@ -32,6 +32,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::ve
   auto area = AreaShadows::create(device, renderer->pipelines_.layout, renderer->descriptors_, frames_in_flight);
   if (!area) return area.error();
   renderer->area_ = std::move(area).value();
+  auto debug_view = DebugViewPass::create(device);
+  if (!debug_view) return debug_view.error();
+  renderer->debug_view_pass_ = std::move(debug_view).value();
   renderer->upload_meshes(meshes);
   for (uint32_t i = 0; i < frames_in_flight; ++i) {
     renderer->uniforms_.push_back(
@@ -47,6 +50,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::ve
 Renderer::~Renderer() {
   vkDeviceWaitIdle(device_.device);
   area_.reset();
+  debug_view_pass_.destroy(device_);
   for (VkPipeline p : {pipelines_.depth, pipelines_.shadow, pipelines_.shade_shadowed, pipelines_.shade_unshadowed,
                        pipelines_.shade_visibility})
     vkDestroyPipeline(device_.device, p, nullptr);

@@ -9,6 +9,8 @@
 //   shade          depth (+ shadow_map)     → color
 //   present_blit   color                    → swapchain image (presented)      windowed
 //   readback       color                    → host buffer (read back)          headless / capture
+//   (overlay)      swapchain image / color  → the same, drawn over (after present_blit, before readback;
+//                                                                   only with FrameOutput::overlay)
 #include <memory>
 #include <span>
 #include <vector>
@@ -20,7 +22,9 @@
 #include "gpu/device.h"
 #include "gpu/image.h"
 #include "render/components.h"
+#include "render/debug_view.h"
 #include "render/mesh_shapes.h"
+#include "render/overlay_hook.h"
 #include "render/scene_inputs.h"
 
 namespace penumbra::render {
@@ -39,6 +43,9 @@ struct FrameOutput {
   bool readback = false;                   // copy the colour into the slot's host buffer
   bool readback_visibility = false;        // also copy the area light's visibility image (when it has one)
   bool readback_shadow_maps = false;       // and its V shadow maps (AreaShadows::read_maps)
+  // Set: an "overlay" pass draws over the final image (the swapchain image
+  // after present_blit, or the colour before readback). Unset: no such pass.
+  OverlayRecorder overlay;
 };
 
 // Test hooks: deliberately broken variants that image tests must catch.
@@ -77,6 +84,12 @@ class Renderer {
   AreaShadows& area_shadows() { return *area_; }
 
   RenderDebug debug;
+  // What the frame shows instead of the shaded image (needs an area light;
+  // `layer`: which depth map for DebugView::ShadowMap).
+  void set_debug_view(DebugView view, uint32_t layer) {
+    debug_view_ = view;
+    debug_layer_ = layer;
+  }
 
  private:
   struct MeshRange {
@@ -112,6 +125,9 @@ class Renderer {
   VkSampler visibility_sampler_ = VK_NULL_HANDLE;
   Pipelines pipelines_;
   std::unique_ptr<AreaShadows> area_;
+  DebugViewPass debug_view_pass_;
+  DebugView debug_view_ = DebugView::Shaded;
+  uint32_t debug_layer_ = 0;
 };
 
 }  // namespace penumbra::render

@@ -1,0 +1,96 @@
+// make_overlay_model: what the overlay shows, gathered from the frame graph's
+// timings and pool and VIR's counters. No ImGui and no Vulkan here.
+#include <algorithm>
+#include <numeric>
+
+#include "fg/transient_pool.h"
+#include "game/overlay.h"
+#include "points/vir_points.h"
+
+namespace penumbra::game {
+namespace {
+
+uint64_t texel_bytes(fg::Format format) {
+  switch (format) {
+    case fg::Format::Undefined: return 0;
+    case fg::Format::R16F: return 2;
+    case fg::Format::RGBA8Unorm:
+    case fg::Format::RGBA8Srgb:
+    case fg::Format::BGRA8Unorm:
+    case fg::Format::BGRA8Srgb:
+    case fg::Format::RG16F:
+    case fg::Format::R32F:
+    case fg::Format::R32UI:
+    case fg::Format::D32F: return 4;
+    case fg::Format::RGBA16F: return 8;
+    case fg::Format::RGBA32F: return 16;
+  }
+  return 0;
+}
+
+uint64_t image_bytes(const fg::ImageDesc& desc) {
+  uint64_t texels = 0;
+  uint64_t width = desc.width, height = desc.height;
+  for (uint32_t mip = 0; mip < desc.mip_levels; ++mip) {
+    texels += width * height;
+    width = std::max<uint64_t>(1, width / 2);
+    height = std::max<uint64_t>(1, height / 2);
+  }
+  return texels * desc.layers * desc.samples * texel_bytes(desc.format);
+}
+
+std::vector<OverlayPassNote> notes(const std::vector<fg::CulledPass>& passes) {
+  std::vector<OverlayPassNote> out;
+  for (const fg::CulledPass& pass : passes) out.push_back({pass.name, pass.reason});
+  return out;
+}
+
+}  // namespace
+
+uint64_t transient_bytes(const fg::TransientPool& pool) {
+  uint64_t bytes = 0;
+  for (uint32_t i = 0; i < pool.slot_count(); ++i) {
+    const fg::TransientPool::Slot& slot = pool.slot(i);
+    if (!slot.live || slot.physical == 0) continue;  // vacant, or not created yet
+    bytes += slot.key.is_image ? image_bytes(slot.key.image) : slot.key.buffer.size;
+  }
+  return bytes;
+}
+
+OverlayModel make_overlay_model(const OverlaySources& sources) {
+  OverlayModel model;
+  // PlotLines takes floats; milliseconds lose nothing visible in them.
+  for (double ms : sources.frame_ms) model.frame_ms.push_back(static_cast<float>(ms));
+  const double total_ms = std::accumulate(sources.frame_ms.begin(), sources.frame_ms.end(), 0.0);
+  if (total_ms > 0.0) model.fps = 1000.0 * static_cast<double>(sources.frame_ms.size()) / total_ms;
+
+  for (const fg::PassTiming& pass : sources.timings.passes)
+    model.passes.push_back({pass.name, pass.cpu_ms, pass.gpu_ms, pass.gpu_clock});
+  model.culled = notes(sources.timings.culled);
+  model.skipped = notes(sources.timings.skipped);
+
+  if (const points::PointStats* points = sources.points) {
+    model.vir = true;
+    const uint32_t lod = model.point_lod = points->lod;
+    if (points->static_set.exists) {
+      model.static_points = points->static_set.points(lod);
+      model.culled_points += points->static_set.culled.at(lod);
+    }
+    if (points->dynamic_set.exists) {
+      model.dynamic_points = points->dynamic_set.points(lod);
+      model.culled_points += points->dynamic_set.culled.at(lod);
+    }
+  }
+  model.transient_mb = static_cast<double>(transient_bytes(sources.transients)) / 1e6;
+  model.validation_errors = sources.validation_errors;
+  model.reload_error = std::string(sources.reload_error);
+  return model;
+}
+
+void FrameTimeHistory::add(double frame_ms) {
+  ms_.push_back(frame_ms);
+  // A few hundred entries at most: erasing from the front costs nothing measurable.
+  if (ms_.size() > capacity_) ms_.erase(ms_.begin(), ms_.end() - static_cast<std::ptrdiff_t>(capacity_));
+}
+
+}  // namespace penumbra::game

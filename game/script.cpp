@@ -1,0 +1,239 @@
+#include "game/script.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "render/asset_scene.h"
+
+namespace penumbra::game {
+namespace {
+
+using Type = ScriptEvent::Type;
+
+struct EventName {
+  std::string_view name;
+  Type type;
+};
+constexpr EventName kEvents[] = {
+    {"camera", Type::Camera},       {"press", Type::Press},  {"hold", Type::Hold},
+    {"look", Type::Look},           {"light", Type::Light},  {"technique", Type::Technique},
+    {"views", Type::Views},         {"res", Type::Resolution}, {"lod", Type::Lod},
+    {"screenshot", Type::Screenshot}, {"quit", Type::Quit}};
+
+std::string_view event_name(Type type) {
+  for (const EventName& e : kEvents) {
+    if (e.type == type) return e.name;
+  }
+  return "?";
+}
+
+Error line_error(const std::string& source, int line, const std::string& what) {
+  return Error{source + ":" + std::to_string(line) + ": " + what};
+}
+
+// Reads `count` floats; false when a number is missing or malformed.
+bool read_floats(std::istringstream& in, float* out, int count) {
+  for (int i = 0; i < count; ++i) {
+    if (!(in >> out[i]) || !std::isfinite(out[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<Script> parse_script(const std::string& text, const std::string& source) {
+  Script script;
+  script.source = source;
+  std::istringstream lines(text);
+  std::string line_text;
+  int line = 0;
+  while (std::getline(lines, line_text)) {
+    ++line;
+    if (const size_t hash = line_text.find('#'); hash != std::string::npos) line_text.resize(hash);
+    std::istringstream in(line_text);
+    ScriptEvent event;
+    event.line = line;
+    std::string name;
+    if (!(in >> event.time_s)) {
+      std::string rest;
+      if (std::istringstream(line_text) >> rest) return line_error(source, line, "expected a time in seconds");
+      continue;  // blank or comment
+    }
+    if (!std::isfinite(event.time_s) || event.time_s < 0.0) {
+      return line_error(source, line, "the time must be a non-negative number of seconds");
+    }
+    if (!(in >> name)) return line_error(source, line, "expected an event after the time");
+    const auto* found = std::find_if(std::begin(kEvents), std::end(kEvents),
+                                     [&](const EventName& e) { return e.name == name; });
+    if (found == std::end(kEvents)) return line_error(source, line, "unknown event '" + name + "'");
+    event.type = found->type;
+    std::string word;
+    switch (event.type) {
+      case Type::Camera:
+        if (!read_floats(in, event.values, 5)) return line_error(source, line, "camera needs x y z yaw pitch");
+        break;
+      case Type::Press:
+      case Type::Hold: {
+        if (!(in >> word)) return line_error(source, line, name + " needs a key");
+        if (word.rfind("shift+", 0) == 0) {
+          event.shift = true;
+          word = word.substr(6);
+        }
+        const std::optional<Key> key = key_from_name(word);
+        if (!key) return line_error(source, line, "unknown key '" + word + "'");
+        event.key = *key;
+        if (event.type == Type::Hold && (!read_floats(in, event.values, 1) || event.values[0] < 0.0f)) {
+          return line_error(source, line, "hold needs a key and a duration in seconds");
+        }
+        break;
+      }
+      case Type::Look:
+        if (!read_floats(in, event.values, 2)) return line_error(source, line, "look needs dx dy in pixels");
+        break;
+      case Type::Light:
+        if (!read_floats(in, event.values, 3)) return line_error(source, line, "light needs x y z");
+        break;
+      case Type::Technique: {
+        if (!(in >> word)) return line_error(source, line, "technique needs a name");
+        auto technique = render::parse_shadow_technique(word);
+        if (!technique) return line_error(source, line, technique.error().message);
+        event.technique = technique.value();
+        break;
+      }
+      case Type::Views:
+      case Type::Resolution:
+      case Type::Lod: {
+        long long number = -1;
+        if (!(in >> number) || number < 0 || number > 16384 || (event.type != Type::Lod && number == 0)) {
+          return line_error(source, line, name + " needs a count from " + (event.type == Type::Lod ? "0" : "1") +
+                                              " to 16384");
+        }
+        event.number = static_cast<uint32_t>(number);
+        break;
+      }
+      case Type::Screenshot:
+        if (!(in >> event.path)) return line_error(source, line, "screenshot needs a file name");
+        break;
+      case Type::Quit: break;
+    }
+    if (in >> word) return line_error(source, line, "unexpected '" + word + "' after the " + name + " event");
+    script.events.push_back(event);
+  }
+  std::stable_sort(script.events.begin(), script.events.end(),
+                   [](const ScriptEvent& a, const ScriptEvent& b) { return a.time_s < b.time_s; });
+  return script;
+}
+
+Result<Script> load_script(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Error{"--script: cannot read " + path};
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_script(text.str(), path);
+}
+
+Script random_script(uint64_t seed, double seconds) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const Key held[] = {Key::W, Key::A, Key::S, Key::D, Key::Q, Key::E, Key::Left, Key::Right, Key::Up, Key::Down,
+                      Key::Comma, Key::Period, Key::LeftBracket, Key::RightBracket, Key::Shift};
+  const Key pressed[] = {Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::V, Key::R, Key::L, Key::P,
+                         Key::Minus, Key::Equal, Key::F1, Key::F2, Key::F3, Key::F4, Key::F5, Key::N};
+  Script script;
+  script.source = "random:" + std::to_string(seed);
+  for (double t = 0.0; t < seconds; t += 0.05 + 0.25 * unit(rng)) {
+    ScriptEvent event;
+    event.time_s = t;
+    const float pick = unit(rng);
+    if (pick < 0.45f) {
+      event.type = Type::Hold;
+      event.key = held[rng() % std::size(held)];
+      event.values[0] = 0.1f + 0.6f * unit(rng);
+    } else if (pick < 0.7f) {
+      event.type = Type::Look;
+      event.values[0] = 200.0f * (unit(rng) - 0.5f);
+      event.values[1] = 100.0f * (unit(rng) - 0.5f);
+    } else {
+      event.type = Type::Press;
+      event.key = pressed[rng() % std::size(pressed)];
+      event.shift = unit(rng) < 0.5f;  // V and R halve as often as they double
+    }
+    script.events.push_back(event);
+  }
+  return script;
+}
+
+std::string script_text(const Script& script) {
+  std::string out = "# " + script.source + "\n";
+  char line[256];
+  for (const ScriptEvent& e : script.events) {
+    const std::string key = std::string(e.shift ? "shift+" : "") + std::string(key_name(e.key));
+    const std::string name(event_name(e.type));
+    switch (e.type) {
+      case Type::Camera:
+        std::snprintf(line, sizeof line, "%.4f camera %g %g %g %g %g\n", e.time_s, e.values[0], e.values[1],
+                      e.values[2], e.values[3], e.values[4]);
+        break;
+      case Type::Press: std::snprintf(line, sizeof line, "%.4f press %s\n", e.time_s, key.c_str()); break;
+      case Type::Hold: std::snprintf(line, sizeof line, "%.4f hold %s %g\n", e.time_s, key.c_str(), e.values[0]); break;
+      case Type::Look: std::snprintf(line, sizeof line, "%.4f look %g %g\n", e.time_s, e.values[0], e.values[1]); break;
+      case Type::Light:
+        std::snprintf(line, sizeof line, "%.4f light %g %g %g\n", e.time_s, e.values[0], e.values[1], e.values[2]);
+        break;
+      case Type::Technique:
+        std::snprintf(line, sizeof line, "%.4f technique %s\n", e.time_s,
+                      std::string(render::shadow_technique_name(e.technique)).c_str());
+        break;
+      case Type::Views:
+      case Type::Resolution:
+      case Type::Lod: std::snprintf(line, sizeof line, "%.4f %s %u\n", e.time_s, name.c_str(), e.number); break;
+      case Type::Screenshot: std::snprintf(line, sizeof line, "%.4f screenshot %s\n", e.time_s, e.path.c_str()); break;
+      case Type::Quit: std::snprintf(line, sizeof line, "%.4f quit\n", e.time_s); break;
+    }
+    out += line;
+  }
+  return out;
+}
+
+void ScriptPlayer::advance(double time_s, DemoControls& controls, InputState& input) {
+  input.look = false;
+  input.mouse_delta = glm::vec2(0.0f);
+  for (; next_ < script_.events.size() && script_.events[next_].time_s <= time_s + 1e-9; ++next_) {
+    const ScriptEvent& e = script_.events[next_];
+    switch (e.type) {
+      case Type::Camera:
+        controls.camera.position = {e.values[0], e.values[1], e.values[2]};
+        controls.camera.yaw_radians = glm::radians(e.values[3]);
+        controls.camera.pitch_radians = glm::radians(e.values[4]);
+        break;
+      case Type::Press: press_key(controls, e.key, e.shift); break;
+      case Type::Hold:
+        holds_.push_back({e.key, e.time_s + e.values[0]});
+        if (e.shift) holds_.push_back({Key::Shift, e.time_s + e.values[0]});
+        break;
+      case Type::Look:
+        input.look = true;
+        input.mouse_delta += glm::vec2(e.values[0], e.values[1]);
+        break;
+      case Type::Light: controls.light.center = {e.values[0], e.values[1], e.values[2]}; break;
+      case Type::Technique: controls.technique = e.technique; break;
+      case Type::Views: controls.views = e.number; break;
+      case Type::Resolution: controls.resolution = e.number; break;
+      case Type::Lod: controls.lod = e.number; break;
+      case Type::Screenshot:
+        controls.screenshot_requested = true;
+        controls.screenshot_path = e.path;
+        break;
+      case Type::Quit: controls.quit_requested = true; break;
+    }
+  }
+  // (The tolerance: a duration read as float, 0.2f, ends a hair after 0.3.)
+  std::erase_if(holds_, [&](const Hold& h) { return h.until_s <= time_s + 1e-6; });
+  input.held.fill(false);
+  for (const Hold& h : holds_) input.held[static_cast<size_t>(h.key)] = true;
+}
+
+}  // namespace penumbra::game

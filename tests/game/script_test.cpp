@@ -1,0 +1,102 @@
+#include "game/script.h"
+
+#include <gtest/gtest.h>
+
+namespace penumbra::game {
+namespace {
+
+TEST(Script, ParsesEveryEventAndSortsByTime) {
+  const auto script = parse_script(
+      "# a tour\n"
+      "1.0 technique mvr\n"
+      "0.0 camera 1 2 3 90 -45   # pose\n"
+      "\n"
+      "0.5 hold shift+W 0.25\n"
+      "0.5 press shift+V\n"
+      "0.6 look 10 -5\n"
+      "0.7 light 0 6 1\n"
+      "0.8 views 8\n0.8 res 256\n0.8 lod 1\n"
+      "2.0 screenshot out.png\n"
+      "3.0 quit\n",
+      "tour.txt");
+  ASSERT_TRUE(script) << script.error().message;
+  const std::vector<ScriptEvent>& e = script.value().events;
+  ASSERT_EQ(e.size(), 11u);
+  EXPECT_EQ(e[0].type, ScriptEvent::Type::Camera);
+  EXPECT_FLOAT_EQ(e[0].values[3], 90.0f);
+  EXPECT_EQ(e[1].type, ScriptEvent::Type::Hold);
+  EXPECT_EQ(e[1].key, Key::W);
+  EXPECT_TRUE(e[1].shift);
+  EXPECT_EQ(e[2].type, ScriptEvent::Type::Press);
+  EXPECT_EQ(e[2].key, Key::V);
+  EXPECT_EQ(e[8].type, ScriptEvent::Type::Technique);  // 1.0 s sorts after the 0.8 s events
+  EXPECT_EQ(e[8].technique, render::ShadowTechnique::Mvr);
+  EXPECT_EQ(e[9].path, "out.png");
+  EXPECT_EQ(e[10].type, ScriptEvent::Type::Quit);
+}
+
+TEST(Script, ErrorsNameTheFileAndLine) {
+  const struct {
+    const char* text;
+    const char* message;
+  } cases[] = {
+      {"0 press X9\n", "tour.txt:1: unknown key 'X9'"},
+      {"\n0 jump\n", "tour.txt:2: unknown event 'jump'"},
+      {"soon press W\n", "tour.txt:1: expected a time in seconds"},
+      {"-1 quit\n", "tour.txt:1: the time must be a non-negative number of seconds"},
+      {"0 camera 1 2\n", "tour.txt:1: camera needs x y z yaw pitch"},
+      {"0 hold W\n", "tour.txt:1: hold needs a key and a duration in seconds"},
+      {"0 views 0\n", "tour.txt:1: views needs a count from 1 to 16384"},
+      {"0 quit now\n", "tour.txt:1: unexpected 'now' after the quit event"},
+      {"0 technique lasers\n", "tour.txt:1: "},
+  };
+  for (const auto& c : cases) {
+    const auto script = parse_script(c.text, "tour.txt");
+    ASSERT_FALSE(script) << c.text;
+    EXPECT_EQ(script.error().message.rfind(c.message, 0), 0u) << script.error().message;
+  }
+  EXPECT_FALSE(load_script("/nonexistent/tour.txt"));
+}
+
+TEST(Script, PlayerHoldsKeysForTheirDurationAndAppliesPresses) {
+  auto script = parse_script("0.1 hold W 0.2\n0.15 press 2\n0.2 look 30 0\n0.4 screenshot a.png\n0.5 quit\n", "t");
+  ASSERT_TRUE(script);
+  ScriptPlayer player(script.value());
+  DemoControls controls;
+  InputState input;
+  player.advance(0.0, controls, input);
+  EXPECT_FALSE(input.held_key(Key::W));
+  player.advance(0.1, controls, input);
+  EXPECT_TRUE(input.held_key(Key::W));
+  player.advance(0.2, controls, input);
+  EXPECT_EQ(controls.technique, render::ShadowTechnique::Mvr);
+  EXPECT_TRUE(input.look);
+  EXPECT_FLOAT_EQ(input.mouse_delta.x, 30.0f);
+  player.advance(0.25, controls, input);
+  EXPECT_FALSE(input.look);  // a look event turns the camera once
+  EXPECT_TRUE(input.held_key(Key::W));
+  player.advance(0.3, controls, input);
+  EXPECT_FALSE(input.held_key(Key::W));  // held from 0.1 for 0.2 s
+  player.advance(0.4, controls, input);
+  EXPECT_TRUE(controls.screenshot_requested);
+  EXPECT_EQ(controls.screenshot_path, "a.png");
+  EXPECT_FALSE(player.finished());
+  player.advance(0.5, controls, input);
+  EXPECT_TRUE(controls.quit_requested);
+  EXPECT_TRUE(player.finished());
+}
+
+TEST(Script, RandomScriptIsDeterministicAndRoundTrips) {
+  const Script a = random_script(7, 30.0);
+  const Script b = random_script(7, 30.0);
+  ASSERT_GT(a.events.size(), 50u);
+  EXPECT_EQ(script_text(a), script_text(b));
+  EXPECT_NE(script_text(a), script_text(random_script(8, 30.0)));
+  const auto parsed = parse_script(script_text(a), "random");
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  EXPECT_EQ(script_text(parsed.value()).substr(script_text(parsed.value()).find('\n')),
+            script_text(a).substr(script_text(a).find('\n')));
+}
+
+}  // namespace
+}  // namespace penumbra::game

@@ -1,0 +1,168 @@
+// DemoSession on the GPU: the controls reach the frame, and the scene file
+// reloads when it changes on disk, keeping the previous scene when the new
+// file is bad (the authoring loop).
+#include "game/session.h"
+
+#include <algorithm>
+#include <set>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "anim/animation_systems.h"
+#include "gpu/testing/gpu_test_fixture.h"
+
+namespace penumbra::game {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kBox = fs::path(PENUMBRA_SHARED_DIR) / "gltf-samples/BoxTextured/glTF-Binary/BoxTextured.glb";
+
+class DemoSessionTest : public GpuTest {
+ protected:
+  DemoOptions small_options(const std::string& scene) const {
+    DemoOptions options;
+    options.scene_path = scene;
+    options.width = 64;
+    options.height = 36;
+    options.views = 4;
+    options.resolution = 64;
+    options.technique = "vir";
+    return options;
+  }
+  Status frame(DemoSession& session) {
+    session.begin_frame(nullptr, 0.0f);
+    Status status = session.loop().render_offscreen();
+    session.loop().backend().wait_all();
+    if (status) status = session.end_frame(session.loop().graph().last_timings());
+    return status;
+  }
+  fs::path temp_copy_of_box() {
+    const fs::path dir = fs::temp_directory_path() / ("penumbra_session_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path path = dir / "scene.glb";
+    fs::copy_file(kBox, path, fs::copy_options::overwrite_existing);
+    return path;
+  }
+};
+
+TEST_F(DemoSessionTest, ControlsReachTheFrame) {
+  auto session = DemoSession::create(device(), small_options(PENUMBRA_CONTENT_DIR "/scene_10k.gltf"), 1, true);
+  ASSERT_TRUE(session) << session.error().message;
+  DemoSession& s = *session.value();
+  ASSERT_TRUE(frame(s));
+  s.controls().camera.position = {1.0f, 2.0f, 3.0f};
+  press_key(s.controls(), Key::Num2, false);  // MVR
+  press_key(s.controls(), Key::V, false);     // V = 8
+  press_key(s.controls(), Key::P, false);     // pause
+  ASSERT_TRUE(frame(s));
+  const render::FramePacket& packet = s.loop().packet();
+  EXPECT_EQ(packet.world.camera_position, glm::vec3(1.0f, 2.0f, 3.0f));
+  EXPECT_EQ(packet.area.technique, render::ShadowTechnique::Mvr);
+  EXPECT_EQ(packet.area.views.size(), 8u);
+  s.loop().registry().view<const anim::AnimationPlayback>().each(
+      [](ecs::Entity, const anim::AnimationPlayback& playback) { EXPECT_FALSE(playback.playing); });
+  // Light keys move the light the views are fitted from.
+  const glm::vec3 light_before = packet.area.shape.center;
+  s.controls().light.center += glm::vec3(0.5f, 0.0f, 0.0f);
+  ASSERT_TRUE(frame(s));
+  EXPECT_NEAR(s.loop().packet().area.shape.center.x, light_before.x + 0.5f, 1e-5f);
+}
+
+TEST_F(DemoSessionTest, ABadReloadKeepsThePreviousSceneAndAGoodOneReplacesIt) {
+  const fs::path path = temp_copy_of_box();
+  auto session = DemoSession::create(device(), small_options(path.string()), 1, true);
+  ASSERT_TRUE(session) << session.error().message;
+  DemoSession& s = *session.value();
+  ASSERT_TRUE(frame(s));
+  const size_t draws = s.loop().packet().draws.size();
+  ASSERT_GT(draws, 0u);
+  const auto now = fs::file_time_type::clock::now();
+
+  // A truncated file: end_frame notices the change within half a second of
+  // the demo clock, the error names the file, the previous scene plays on.
+  { std::ofstream(path, std::ios::binary | std::ios::trunc) << "glTF truncated"; }
+  fs::last_write_time(path, now + std::chrono::seconds(5));
+  for (int i = 0; i < 40 && s.reload_error().empty(); ++i) ASSERT_TRUE(frame(s));
+  EXPECT_NE(s.reload_error().find("scene.glb"), std::string::npos) << s.reload_error();
+  EXPECT_EQ(s.reloads(), 0u);
+  ASSERT_TRUE(frame(s));
+  EXPECT_EQ(s.loop().packet().draws.size(), draws);
+
+  // The file mended: it replaces the scene, the player's camera stays.
+  fs::copy_file(kBox, path, fs::copy_options::overwrite_existing);
+  fs::last_write_time(path, now + std::chrono::seconds(10));
+  s.controls().camera.position = {0.5f, 0.5f, 4.0f};
+  for (int i = 0; i < 40 && s.reloads() == 0; ++i) ASSERT_TRUE(frame(s));
+  EXPECT_EQ(s.reloads(), 1u);
+  EXPECT_TRUE(s.reload_error().empty());
+  ASSERT_TRUE(frame(s));
+  EXPECT_EQ(s.loop().packet().draws.size(), draws);
+  EXPECT_EQ(s.loop().packet().world.camera_position, glm::vec3(0.5f, 0.5f, 4.0f));
+  fs::remove_all(path.parent_path());
+}
+
+// The debug views through their keys: each replaces the shaded frame with
+// its source, grey where the source is a depth or a visibility, on either
+// shadow technique's maps.
+TEST_F(DemoSessionTest, DebugViewsShowTheirSources) {
+  DemoOptions options = small_options(PENUMBRA_CONTENT_DIR "/scene_10k.gltf");
+  options.width = 96;
+  options.height = 54;
+  auto session = DemoSession::create(device(), options, 1, true);
+  ASSERT_TRUE(session) << session.error().message;
+  DemoSession& s = *session.value();
+  const auto frame_pixels = [&](Key key) {
+    press_key(s.controls(), key, false);
+    EXPECT_TRUE(frame(s));
+    return s.loop().read_pixels();
+  };
+  struct Stats {
+    size_t grey = 0, dark = 0, bright = 0, coloured = 0, pixels = 0;
+    std::set<int> greys;  // distinct grey levels: a depth map shows a gradient
+  };
+  const auto stats_of = [](const std::vector<uint8_t>& rgba) {
+    Stats st;
+    for (size_t i = 0; i + 3 < rgba.size(); i += 4) {
+      const int r = rgba[i], g = rgba[i + 1], b = rgba[i + 2];
+      ++st.pixels;
+      if (r == g && g == b) st.greys.insert(r);
+      if (r == g && g == b) ++st.grey; else ++st.coloured;
+      if (std::max({r, g, b}) < 40) ++st.dark;
+      if (std::min({r, g, b}) > 200) ++st.bright;
+    }
+    return st;
+  };
+  const std::vector<uint8_t> shaded = frame_pixels(Key::F1);
+  EXPECT_GT(stats_of(shaded).coloured, stats_of(shaded).pixels / 2);  // the sky and the characters
+
+  const Stats visibility = stats_of(frame_pixels(Key::F2));
+  EXPECT_EQ(visibility.grey, visibility.pixels);
+  EXPECT_GT(visibility.bright, visibility.pixels / 10);  // lit ground
+  EXPECT_GT(visibility.dark, 0u);                        // and shadow
+
+  const Stats vir_map = stats_of(frame_pixels(Key::F5));
+  EXPECT_EQ(vir_map.grey, vir_map.pixels);  // depth in grey, the frame around the square map dark grey
+  EXPECT_GE(vir_map.greys.size(), 4u);  // nothing drawn, the frame around it, the ground, nearer objects
+
+  const Stats points = stats_of(frame_pixels(Key::F3));
+  EXPECT_GT(points.coloured, points.pixels / 10);  // depth-coloured points on black
+
+  const Stats sampling = stats_of(frame_pixels(Key::F4));
+  EXPECT_LT(sampling.grey, sampling.pixels);  // black, red and cyan texels
+  EXPECT_NE(sampling.dark, 0u);
+
+  press_key(s.controls(), Key::Num2, false);  // MVR: the rasterized D32F maps
+  const Stats mvr_map = stats_of(frame_pixels(Key::F5));
+  EXPECT_EQ(mvr_map.grey, mvr_map.pixels);
+  EXPECT_GE(mvr_map.greys.size(), 4u);
+
+  press_key(s.controls(), Key::Num4, false);  // off: no maps, no visibility, the shaded frame
+  const Stats off = stats_of(frame_pixels(Key::F2));
+  EXPECT_GT(off.coloured, off.pixels / 2);
+}
+
+}  // namespace
+}  // namespace penumbra::game

@@ -20,6 +20,8 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
       ->check(CLI::Range(1u, 2048u));
   app.add_option("--res", options.resolution, "Shadow-map resolution R (default: the scene file's)")
       ->check(CLI::Range(16u, 16384u));
+  app.add_option("--lod", options.lod, "VIR LoD level the views splat (0: R, 1: R/2, ...; default: the file's)")
+      ->check(CLI::Range(0u, 15u));
   app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");
   app.add_option("--frames", options.frames, "Frames to render (headless default 60; windowed: until closed)")
       ->check(CLI::PositiveNumber);

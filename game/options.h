@@ -29,7 +29,8 @@ struct DemoOptions {
   std::optional<uint32_t> views;         // V; default: the file's
   std::string sampling_view_path;        // VIR: PNG of view 0's sampling-rate view (Fig. 5.4)
   uint32_t sampling_view_mode = 1;       // 1 basic, 2 oversampling ramp
-  std::optional<uint32_t> resolution;    // R; default: the file's  // glTF file; "builtin": the scene made in code
+  std::optional<uint32_t> lod;           // VIR level the views splat; default: the file's
+  std::optional<uint32_t> resolution;    // R; default: the file's
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

@@ -24,6 +24,7 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(Device& device, const D
   if (!loop) return loop.error();
   session->loop_ = std::move(loop).value();
   session->controls_ = controls_from_loop(*session->loop_);
+  if (options.lod) session->controls_.lod = *options.lod;
   if (!options.script_path.empty()) {
     auto script = load_script(options.script_path);
     if (!script) return script.error();

@@ -15,19 +15,22 @@ struct DemoOptions {
   uint32_t height = 540;
   std::string capture_path;    // PNG of the last frame
   std::string trace_path;      // Chrome Trace Event JSON
+  std::string script_path;     // timed input events to replay (game/script.h)
   std::string dump_graph_path; // .dot: Graphviz, anything else: text plan
   bool validate = false;
   bool sync_validation = false;
   std::string device_name;
   bool shadows = true;
   bool vsync = true;
+  bool overlay = true;         // the ImGui overlay (H hides it while playing)
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
   std::string scene_path = PENUMBRA_DEFAULT_SCENE;
   std::optional<std::string> technique;  // off, mvr, mvr_layered, pcss; default: the file's
   std::optional<uint32_t> views;         // V; default: the file's
   std::string sampling_view_path;        // VIR: PNG of view 0's sampling-rate view (Fig. 5.4)
   uint32_t sampling_view_mode = 1;       // 1 basic, 2 oversampling ramp
-  std::optional<uint32_t> resolution;    // R; default: the file's  // glTF file; "builtin": the scene made in code
+  std::optional<uint32_t> lod;           // VIR level the views splat; default: the file's
+  std::optional<uint32_t> resolution;    // R; default: the file's
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

@@ -16,10 +16,13 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
                  "Area-light shadow: off, mvr, mvr_layered, mvr_multiview (V up to the device's multiview "
                  "limit) or pcss (default: the scene file's)")
       ->check(CLI::IsMember({"off", "vir", "mvr", "mvr_layered", "mvr_multiview", "pcss"}));
-  app.add_option("--views", options.views, "Light samples V for MVR (default: the scene file's)")
-      ->check(CLI::Range(1u, 2048u));
-  app.add_option("--res", options.resolution, "Shadow-map resolution R (default: the scene file's)")
-      ->check(CLI::Range(16u, 16384u));
+  app.add_option("--views", options.views,
+                 "Light samples V of VIR and MVR (the default is tuned for lavapipe: docs/BENCHMARKS.md)")
+      ->check(CLI::Range(1u, 2048u))
+      ->capture_default_str();
+  app.add_option("--res", options.resolution, "Shadow-map resolution R (tuned for lavapipe like V)")
+      ->check(CLI::Range(16u, 16384u))
+      ->capture_default_str();
   app.add_option("--lod", options.lod, "VIR LoD level the views splat (0: R, 1: R/2, ...; default: the file's)")
       ->check(CLI::Range(0u, 15u));
   app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");

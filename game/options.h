@@ -26,11 +26,13 @@ struct DemoOptions {
   fg_vulkan::TimingMode timing = fg_vulkan::TimingMode::Auto;
   std::string scene_path = PENUMBRA_DEFAULT_SCENE;
   std::optional<std::string> technique;  // off, mvr, mvr_layered, pcss; default: the file's
-  std::optional<uint32_t> views;         // V; default: the file's
+  // V and R default to what reaches 20 fps at 960x540 on lavapipe
+  // (docs/BENCHMARKS.md, "The demo's frame rate"), whatever the file asks.
+  uint32_t views = 16;                   // V
   std::string sampling_view_path;        // VIR: PNG of view 0's sampling-rate view (Fig. 5.4)
   uint32_t sampling_view_mode = 1;       // 1 basic, 2 oversampling ramp
   std::optional<uint32_t> lod;           // VIR level the views splat; default: the file's
-  std::optional<uint32_t> resolution;    // R; default: the file's
+  uint32_t resolution = 512;             // R
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

@@ -147,7 +147,8 @@ struct FramePacket {
   WorldFrame world;
   bool shadows = false;  // the directional light's hard shadow (built-in scene)
   uint32_t shadow_resolution = 1024;
-  Bounds scene_bounds;
+  Bounds scene_bounds;      // what the shadow views are fitted to (render::shadow_receiver_bounds)
+  bool draws_seen = false;  // scene_bounds holds an earlier frame's box
   bool area_light = false;  // lit by an AreaLight (then `area` holds its shadow)
   AreaShadowPacket area;
 };

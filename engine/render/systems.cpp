@@ -1,6 +1,7 @@
 #include "render/systems.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -103,20 +104,23 @@ void make_camera_relative(FramePacket& packet) {
 void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext&) {
   registry.view<FramePacket>().each([&](ecs::Entity, FramePacket& packet) {
     packet.draws.clear();
-    bool first = true;
     registry.view<const WorldMatrix, const MeshInstance>().each(
         [&](ecs::Entity, const WorldMatrix& world, const MeshInstance& mesh) {
           const Bounds b = transform_bounds(mesh.local_bounds, world.value);
           packet.draws.push_back({mesh.mesh, -1, world.value, mesh.base_color, b});
-          packet.scene_bounds = first ? b : merge_bounds(packet.scene_bounds, b);
-          first = false;
         });
-    const size_t builtin = packet.draws.size();
     append_asset_draws(registry, packet.draws);
-    for (size_t i = builtin; i < packet.draws.size(); ++i) {
-      packet.scene_bounds = first ? packet.draws[i].world_bounds : merge_bounds(packet.scene_bounds, packet.draws[i].world_bounds);
-      first = false;
+    // Skinned draws move every frame; the rest hold still (the built-in
+    // scene's spinning cube turns about its centre, inside its own bounds).
+    std::optional<Bounds> still, moving;
+    for (const DrawItem& draw : packet.draws) {
+      std::optional<Bounds>& into = draw.skinned_vertices >= 0 ? moving : still;
+      into = into ? merge_bounds(*into, draw.world_bounds) : draw.world_bounds;
     }
+    const Bounds previous = packet.scene_bounds;  // the packet persists: last frame's box
+    packet.scene_bounds = shadow_receiver_bounds(still ? &*still : nullptr, moving ? &*moving : nullptr,
+                                                 packet.draws_seen ? &previous : nullptr);
+    packet.draws_seen = true;
     registry.view<const Camera>().each([&](ecs::Entity, const Camera& camera) {
       packet.world.camera_view_proj = camera_view_projection(
           camera.position, camera.target, camera.vertical_fov_radians, camera.aspect, camera.near_plane,

@@ -1,5 +1,6 @@
 #include "render/view_math.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -42,5 +43,29 @@ Bounds transform_bounds(const Bounds& bounds, const glm::mat4& matrix) {
 }
 
 Bounds merge_bounds(const Bounds& a, const Bounds& b) { return {glm::min(a.min, b.min), glm::max(a.max, b.max)}; }
+
+Bounds shadow_receiver_bounds(const Bounds* still, const Bounds* moving, const Bounds* previous) {
+  if (!moving) return still ? *still : Bounds{};
+  const Bounds tight = still ? merge_bounds(*still, *moving) : *moving;
+  const glm::vec3 size = tight.max - tight.min;
+  const float step = std::exp2(std::ceil(std::log2(std::max({size.x, size.y, size.z, 1e-3f}) / 32.0f)));
+  if (previous) {
+    const bool holds = glm::all(glm::lessThanEqual(previous->min, tight.min)) &&
+                       glm::all(glm::greaterThanEqual(previous->max, tight.max));
+    const bool snug = glm::all(glm::greaterThanEqual(previous->min, tight.min - 2.0f * step)) &&
+                      glm::all(glm::lessThanEqual(previous->max, tight.max + 2.0f * step));
+    if (holds && snug) return *previous;
+  }
+  // Pad only the sides where the moving geometry sticks out: a wider box
+  // costs every map resolution.
+  const Bounds padded{glm::floor((moving->min - step) / step) * step, glm::ceil((moving->max + step) / step) * step};
+  if (!still) return padded;
+  Bounds box = *still;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (moving->min[axis] < still->min[axis]) box.min[axis] = padded.min[axis];
+    if (moving->max[axis] > still->max[axis]) box.max[axis] = padded.max[axis];
+  }
+  return box;
+}
 
 }  // namespace penumbra::render

@@ -17,4 +17,13 @@ glm::mat4 directional_light_view_projection(const glm::vec3& direction_to_light,
 Bounds transform_bounds(const Bounds& bounds, const glm::mat4& matrix);
 Bounds merge_bounds(const Bounds& a, const Bounds& b);
 
+// The box the shadow views are fitted to: the still geometry's bounds and
+// where the moving geometry sticks out of them, its bounds padded by a grid
+// step (a power of two near 1/32 of the scene) and rounded out to the grid. `previous` (last frame's box)
+// is kept while it still holds everything and is at most two steps too big on
+// any side: characters walking about do not refit the views every frame, so
+// VIR's kept static maps (splatted for these views) stay valid. Without
+// moving geometry the box is the still bounds exactly. Any may be null.
+Bounds shadow_receiver_bounds(const Bounds* still, const Bounds* moving, const Bounds* previous);
+
 }  // namespace penumbra::render

@@ -62,3 +62,4 @@ if(XVFB_RUN)
   set_tests_properties(demo_windowed_xvfb PROPERTIES LABELS window
     PASS_REGULAR_EXPRESSION "windowed swapchain(.|\n)*summary: frames=20 [^\n]*validation_errors=0")
 endif()
+target_sources(render_tests PRIVATE receiver_bounds_test.cpp)

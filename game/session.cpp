@@ -10,6 +10,8 @@ namespace penumbra::game {
 namespace {
 
 constexpr double kReloadCheckInterval_s = 0.5;
+// The demo clock (scripts, reload checks) ticks with the loop's animation step.
+const double kClockStep_s = render::FrameLoopOptions{}.fixed_dt_s;
 constexpr float kMaxWindowStep_s = 0.1f;  // a hitch does not fling the camera across the scene
 // Reading VIR's counters waits for the GPU: the overlay refreshes them this often.
 constexpr uint64_t kPointStatsEveryFrames = 15;
@@ -35,7 +37,7 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(Device& device, const D
   return session;
 }
 
-double DemoSession::clock_s() const { return static_cast<double>(frames_) / 60.0; }
+double DemoSession::clock_s() const { return static_cast<double>(frames_) * kClockStep_s; }
 
 std::optional<std::filesystem::file_time_type> DemoSession::scene_time() const {
   if (options_.scene_path.empty() || options_.scene_path == "builtin") return std::nullopt;
@@ -73,7 +75,7 @@ void DemoSession::begin_frame(const InputState* window_input, float dt_s) {
   last_frame_start_ = now;
   if (script_) {
     script_->advance(clock_s(), controls_, input_);
-    dt_s = 1.0f / 60.0f;
+    dt_s = static_cast<float>(kClockStep_s);
   } else if (window_input) {
     input_ = *window_input;
     if (overlay_ && overlay_->wants_mouse()) input_.look = false;  // dragging a widget, not the view

@@ -24,6 +24,17 @@
 namespace penumbra::points {
 namespace {
 
+// Views one traversal of the points covers, by splat method.
+uint32_t views_per_traversal(const VirSettings& vir, uint32_t view_count) {
+  switch (vir.splat) {
+    case SplatMethod::GeometryShader: return std::min(view_count, 32u);  // at most 32 copies per execution
+    case SplatMethod::Serial: return 1;
+    case SplatMethod::Partial: return std::min(vir.views_per_traversal, view_count);
+    case SplatMethod::Parallel: break;
+  }
+  return view_count;
+}
+
 using fg::PassBuilder;
 using fg::PassContext;
 using fg::Stage;
@@ -616,11 +627,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   const uint32_t resolution = frame.resolution;
   // Views per traversal of the points, by method: the accumulation methods'
   // scratch holds one traversal's views.
-  uint32_t group = view_count;
+  const uint32_t group = views_per_traversal(vir, view_count);
   const bool gs = vir.splat == SplatMethod::GeometryShader;
-  if (gs) group = std::min(view_count, 32u);  // a geometry shader makes at most 32 copies per execution
-  if (vir.splat == SplatMethod::Serial) group = 1;
-  if (vir.splat == SplatMethod::Partial) group = std::min(vir.views_per_traversal, view_count);
   const bool accumulate = vir.accumulate && !gs && group < view_count;
   if (accumulate && (scratch_layers_ != group || scratch_resolution_ != resolution)) {
     vkDeviceWaitIdle(device_.device);
@@ -749,11 +757,8 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
   const VirSettings& vir = frame.vir;
   const auto view_count = static_cast<uint32_t>(frame.views.size());
   // Views per traversal of the points, by method (add_passes made the scratch).
-  uint32_t group = view_count;
+  const uint32_t group = views_per_traversal(vir, view_count);
   const bool gs = vir.splat == SplatMethod::GeometryShader;
-  if (gs) group = std::min(view_count, 32u);  // a geometry shader makes at most 32 copies per execution
-  if (vir.splat == SplatMethod::Serial) group = 1;
-  if (vir.splat == SplatMethod::Partial) group = std::min(vir.views_per_traversal, view_count);
   const bool accumulate = vir.accumulate && !gs && group < view_count;
   const Buffer* view_buffer = &views;
   struct Splat {

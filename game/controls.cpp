@@ -7,6 +7,7 @@
 
 #include "anim/animation_systems.h"
 #include "render/components.h"
+#include "shared/point_types.h"
 
 namespace penumbra::game {
 namespace {
@@ -104,7 +105,7 @@ void press_key(DemoControls& controls, Key key, bool shift) {
       controls.resolution = shift ? std::max(kMinResolution, controls.resolution / 2)
                                   : std::min(kMaxResolution, controls.resolution * 2);
       break;
-    case Key::L: controls.lod = controls.lod + 1; break;  // wrapped by apply_controls (the levels VIR makes)
+    case Key::L: controls.lod = controls.lod + 1; break;  // wrapped by apply_controls (PENUMBRA_MAX_POINT_LEVELS)
     case Key::P: controls.animation_paused = !controls.animation_paused; break;
     case Key::Minus: controls.animation_speed = std::max(0.125f, controls.animation_speed / 2.0f); break;
     case Key::Equal: controls.animation_speed = std::min(8.0f, controls.animation_speed * 2.0f); break;
@@ -176,7 +177,7 @@ Status apply_controls(DemoControls& controls, const std::optional<DemoControls>&
 
   auto* settings = registry.try_get<render::ShadowSettings>(loop.scene().light);
   if (!settings) return Ok{};
-  controls.lod = controls.lod % std::max(1u, settings->vir.levels);
+  controls.lod = controls.lod % PENUMBRA_MAX_POINT_LEVELS;
   controls.shadow_map_layer = std::min(controls.shadow_map_layer, std::max(1u, controls.views) - 1);
   loop.set_debug_view(controls.debug_view, controls.shadow_map_layer);
   const render::ShadowSettings wanted = settings_with(*settings, controls);

@@ -79,6 +79,17 @@ void trace_shadow_rays(RTCScene scene, const glm::vec3& origin, float tnear, std
     alignas(64) int valid[16];
     for (size_t k = 0; k < 16; ++k) {
       valid[k] = 0;
+      // Lanes left out still hold a well-formed ray: Debian's Embree 3.13.5
+      // is built with its assertions on, and its packet traversal asserted on
+      // the garbage of an unset lane (ShadowStress.ZeroSizeLightIsAOneRayHardShadow
+      // aborted on an AVX2 machine).
+      rays.org_x[k] = rays.org_y[k] = rays.org_z[k] = 0.0f;
+      rays.dir_x[k] = rays.dir_y[k] = 0.0f;
+      rays.dir_z[k] = 1.0f;
+      rays.tnear[k] = rays.tfar[k] = rays.time[k] = 0.0f;
+      rays.mask[k] = 0xFFFFFFFFu;
+      rays.id[k] = static_cast<unsigned>(k);
+      rays.flags[k] = 0;
       if (k >= n) continue;
       const glm::vec3 to_light = targets[base + k] - origin;
       const float distance = glm::length(to_light);
@@ -95,10 +106,6 @@ void trace_shadow_rays(RTCScene scene, const glm::vec3& origin, float tnear, std
       rays.dir_z[k] = dir.z;
       rays.tnear[k] = tnear;
       rays.tfar[k] = distance * (1.0f - 1e-4f);
-      rays.time[k] = 0.0f;
-      rays.mask[k] = 0xFFFFFFFFu;
-      rays.id[k] = static_cast<unsigned>(k);
-      rays.flags[k] = 0;
     }
     rtcOccluded16(valid, scene, &context, &rays);
     for (size_t k = 0; k < n; ++k)  // Embree sets tfar to -inf on a blocked ray

@@ -118,9 +118,9 @@ std::string describe(const PointStats& stats) {
   std::string out = "vir points (level " + std::to_string(stats.lod) + "):";
   auto set = [&](const char* name, const PointSetStats& s) {
     if (!s.exists) return;
-    out += std::string(" ") + name + " " + std::to_string(s.points(stats.lod)) + " from " + std::to_string(s.triangles) +
+    out += std::string(" ") + name + " " + std::to_string(s.points(0)) + " from " + std::to_string(s.triangles) +
            " triangles (sub/peri/supra-pixel " + std::to_string(s.sub_pixel) + "/" + std::to_string(s.peri_pixel) + "/" +
-           std::to_string(s.supra_pixel) + ", culled " + std::to_string(s.culled.at(stats.lod)) + ", overflow " +
+           std::to_string(s.supra_pixel) + ", culled " + std::to_string(s.culled.at(0)) + ", overflow " +
            std::to_string(s.overflow()) + ", split " + std::to_string(s.split_levels) + " levels, made " +
            std::to_string(s.generations) + "x);";
   };
@@ -249,8 +249,9 @@ Status VirPoints::check_settings(const VirSettings& vir) const {
   if (vir.levels < 1 || vir.levels > PENUMBRA_MAX_POINT_LEVELS)
     return Error{"vir: levels must be 1.." + std::to_string(PENUMBRA_MAX_POINT_LEVELS) + ", not " +
                  std::to_string(vir.levels)};
-  if (vir.lod >= vir.levels)
-    return Error{"vir: lod " + std::to_string(vir.lod) + " does not exist (levels 0.." + std::to_string(vir.levels - 1) + ")"};
+  if (vir.lod >= PENUMBRA_MAX_POINT_LEVELS)
+    return Error{"vir: lod " + std::to_string(vir.lod) + " does not exist (levels 0.." +
+                 std::to_string(PENUMBRA_MAX_POINT_LEVELS - 1) + ")"};
   if (!(vir.density > 0.0f) || !(vir.density <= 16.0f)) return Error{"vir: density must be in (0, 16]"};
   if (!(vir.cull_cell > 0.0f) || !(vir.cull_cell <= 16.0f)) return Error{"vir: cull cell must be in (0, 16] spacings"};
   if (vir.splat == SplatMethod::Partial && vir.views_per_traversal == 0)
@@ -346,7 +347,8 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   // edge samples; records and tiles: big triangles. First sized from the
   // triangle count and the point capacity, then by what the counters asked.
   const uint64_t candidate_capacity =
-      sized(set.wanted_candidates, std::max<uint64_t>(triangles * vir.levels * 2, capacity / 4), sizeof(glm::uvec4));
+      sized(set.wanted_candidates, std::max<uint64_t>(triangles * (vir.levels * 2 + (uses_lattice(vir) ? 2 : 0)), capacity / 4),
+            sizeof(glm::uvec4));
   const uint64_t record_bytes = PENUMBRA_RECORD_VEC4S * sizeof(glm::vec4);
   const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), record_bytes);
   const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
@@ -406,8 +408,12 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   shader::VirParams params{};
   const lights::AreaLightShape& shape = frame.shape;
   params.light_center = glm::vec4(glm::vec3(glm::dvec3(shape.center) - set.origin), inputs.near);
-  params.light_normal = glm::vec4(shape.normal(), vir.conservative ? 1.0f : 0.0f);
-  params.sampling = glm::vec4(inputs.texel, vir.density, static_cast<float>(vir.levels),
+  params.light_normal = glm::vec4(shape.normal(), (vir.conservative ? 1.0f : 0.0f) + (uses_lattice(vir) ? 2.0f : 0.0f));
+  // The set's first level is the one the views splat (lod): its spacing is
+  // 2^lod times level 0's, so a set makes only what is splatted (and, with
+  // levels > 1, the coarser levels after it in the same traversal).
+  params.sampling = glm::vec4(inputs.texel * std::ldexp(1.0f, static_cast<int>(vir.lod)), vir.density,
+                              static_cast<float>(vir.levels),
                               vir.centre_rate ? 1.0f : 0.0f);
   params.capacity = glm::vec4(static_cast<float>(set.capacity), static_cast<float>(set.candidate_capacity),
                               static_cast<float>(set.record_capacity), static_cast<float>(set.hash_size));
@@ -582,8 +588,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
     for (float f : {shape.center.x, shape.center.y, shape.center.z, shape.orientation.x, shape.orientation.y,
                     shape.orientation.z, shape.orientation.w, shape.width, shape.height, vir.density, vir.cull_cell})
       h = lights::hash_combine(h, std::bit_cast<uint32_t>(f));
-    for (uint32_t u : {vir.levels, static_cast<uint32_t>(vir.centre_rate), static_cast<uint32_t>(vir.coherence_culling),
-                       static_cast<uint32_t>(vir.conservative),
+    for (uint32_t u : {vir.levels, vir.lod, static_cast<uint32_t>(vir.centre_rate), static_cast<uint32_t>(vir.coherence_culling),
+                       static_cast<uint32_t>(vir.conservative), static_cast<uint32_t>(uses_lattice(vir)),
                        static_cast<uint32_t>(vir.generator)})
       h = lights::hash_combine(h, u);
     return h;
@@ -675,7 +681,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   const bool footprints = vir.footprint && vir.centre_rate;
   base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(resolution), footprints ? 1.0f : 0.0f);
   base.offset.w = vir.density;
-  base.source = glm::vec4(static_cast<float>(vir.lod), 0.0f, 0.0f, 0.0f);
+  base.source = glm::vec4(0.0f);  // slot 0: the set's first level is the splatted one
   fg::ImageDesc maps_desc{resolution, resolution, view_count, fg::Format::R32UI};
   maps_desc.array_view = true;
 

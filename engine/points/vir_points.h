@@ -17,8 +17,9 @@
 //   vir_splat           dynamic set + V views   → splat_maps
 //
 // Point sets live across frames (they are caches); the maps are a transient.
-// Each set holds `levels` LoD levels made in one traversal of the triangles;
-// the views splat level `lod`.
+// Each set holds `levels` LoD levels made in one traversal of the triangles,
+// from level `lod` (the one the views splat, in slot 0) on: by default only
+// that one is made.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -59,7 +60,7 @@ struct TriangleDraw {
 struct PointSetStats {
   bool exists = false;
   uint64_t generations = 0;  // how often the set was made (the rest of the frames reused it)
-  uint32_t levels = 0;
+  uint32_t levels = 0;                                          // slots made: levels lod, lod + 1, ...
   uint64_t capacity = 0;                                        // points per level
   std::array<uint64_t, PENUMBRA_MAX_POINT_LEVELS> appended{};   // may exceed capacity
   std::array<uint64_t, PENUMBRA_MAX_POINT_LEVELS> culled{};     // by spatial-coherence culling
@@ -69,6 +70,7 @@ struct PointSetStats {
   uint32_t split_levels = 0;                 // the deepest level steep big triangles were split to
   uint64_t triangles = 0, sub_pixel = 0, peri_pixel = 0, supra_pixel = 0;
   uint64_t degenerate = 0, behind = 0, clamped = 0, probe_full = 0;
+  // Slot 0 is the splatted level (VirSettings::lod), slot k level lod + k.
   uint64_t points(uint32_t level) const { return std::min<uint64_t>(appended.at(level), capacity); }
   // Points, candidates, records or tiles that did not fit (reported, never written).
   uint64_t overflow() const;
@@ -76,9 +78,9 @@ struct PointSetStats {
 
 struct PointStats {
   PointSetStats static_set, dynamic_set;
-  uint32_t lod = 0;
+  uint32_t lod = 0;  // the level splatted (slot 0 of each set)
   uint64_t static_map_splats = 0;  // how often the cached static maps were splatted (cache_static_maps)
-  uint64_t splatted_points() const { return static_set.points(lod) * static_set.exists + dynamic_set.points(lod) * dynamic_set.exists; }
+  uint64_t splatted_points() const { return static_set.points(0) * static_set.exists + dynamic_set.points(0) * dynamic_set.exists; }
   uint64_t memory_bytes = 0;  // point sets and their working buffers
 };
 
@@ -128,7 +130,7 @@ class VirPoints {
   // After the GPU is idle: the counters of every finished frame.
   void collect_stats();
   const PointStats& stats() const { return stats_; }
-  // The points of one level of a set (xyz relative to origin(); w packed), after the GPU is idle.
+  // The points of one slot of a set (0: the splatted level; xyz relative to origin(); w packed), after the GPU is idle.
   std::vector<glm::uvec4> read_points(bool dynamic_set, uint32_t level) const;
   glm::dvec3 origin(bool dynamic_set) const;
 

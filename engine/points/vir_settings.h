@@ -25,14 +25,25 @@ struct VirSettings {
   // Serial and partial: splat into a K-layer scratch image and copy it into
   // the V-layer array after each traversal (the accumulation-buffer methods).
   bool accumulate = false;
-  uint32_t levels = 3;      // LoD levels made in one traversal: R, R/2, R/4 ...
-  uint32_t lod = 0;         // the level the views splat (0 matches R)
+  // LoD levels made in one traversal, from `lod` on (lod, lod + 1, ...: R/2^lod,
+  // R/2^(lod+1) ...). 1, the default, makes only the level the views splat:
+  // 3 levels cost 1.6-2.9 s of generation at 2 M triangles against 0.8 s for
+  // one (docs/BENCHMARKS.md), and nothing reads the others.
+  uint32_t levels = 1;
+  uint32_t lod = 0;         // the level the views splat (0 matches R), 0..PENUMBRA_MAX_POINT_LEVELS - 1
   float density = 1.5f;     // samples per texel along the finest direction
   bool centre_rate = false; // rate from the light's centre only; the splat's footprint covers the rest
   bool footprint = true;    // k x k blocks where a point's spacing exceeds a texel
   // Conservative sampling: also the samples whose cell overlaps the triangle,
   // clamped onto it (closes edges; makes shadows up to a texel fatter).
   bool conservative = true;
+  // Triangles facing the light sample one lattice in the light's plane,
+  // shared by neighbours, each sample owned by one triangle
+  // (shaders/points/vir_lattice.glsl): points in proportion to the surface's
+  // coverage, with no cliff where triangles shrink below a sample. The rest
+  // (steep triangles) keep their own grids. Compute generator, one level and
+  // the worst-case rate only (uses_lattice); off: every triangle its own grid.
+  bool lattice = true;
   bool coherence_culling = true;
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
   uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows
@@ -67,6 +78,13 @@ struct VirSettings {
   float resolve_blend_spread = 0.25f;
   float resolve_same_surface = 0.001f;
 };
+
+// Whether the light-plane lattice is used: it lays level 0 only, for the
+// worst-case rate, in vir_generate.comp (the raster generator keeps the
+// triangles' own grids).
+inline bool uses_lattice(const VirSettings& vir) {
+  return vir.lattice && vir.levels == 1 && !vir.centre_rate && vir.generator == PointGenerator::Compute;
+}
 
 // The stride the resolve traces at for an image `height` pixels high. Auto
 // (0) keeps a traced pixel per 1/180 of the height: the screen angle a pixel

@@ -25,6 +25,13 @@ layout(set = 0, binding = 5, std430) buffer Tiles { uvec2 tiles[]; };
 layout(set = 0, binding = 6, std430) buffer Hash { uint hash_table[]; };
 
 uint level_count() { return uint(params.sampling.z); }
+// light_normal.w: 1 conservative sampling, + 2 the light-plane lattice (vir_lattice.glsl).
+bool conservative_sampling() { return mod(params.light_normal.w, 2.0) > 0.5; }
+bool lattice_sampling() { return params.light_normal.w > 1.5; }
+// The lattice's spacings, steps of 2^(1/PENUMBRA_LATTICE_STEPS) from the spacing the nearest view
+// plane asks for: every shader computes the same bits for one step.
+float lattice_base() { return params.light_center.w * params.sampling.x / params.sampling.y; }
+float lattice_spacing(int step) { return lattice_base() * exp2(float(step) / PENUMBRA_LATTICE_STEPS); }
 uint point_capacity() { return uint(params.capacity.x); }
 uint candidate_capacity() { return uint(params.capacity.y); }
 
@@ -226,7 +233,7 @@ void process_sample(vec3 p0, vec3 t, vec3 b, vec2 p1, vec2 p2, vec2 h0, uint i, 
     if ((i % step) != 0u || (j % step) != 0u) break;  // coarser levels hold fewer samples
     vec2 h = h0 * float(step);
     if (any(greaterThan(gap, 0.5 * h))) continue;
-    if (!inside && params.light_normal.w < 0.5) continue;  // conservative sampling off: the triangle's own samples only
+    if (!inside && !conservative_sampling()) continue;  // conservative sampling off: the triangle's own samples only
     // The finer spacing: culling bins by it (vir_cull.comp). Footprints
     // (rate mode 1) read it too, and that mode samples isotropically.
     uint packed = pack_point(min(h.x, h.y), normal_bits, 0u);

@@ -6,7 +6,8 @@
 // candidate key per cell; phase 1 keeps the candidate holding it. The key is
 // a hash of the position, so which candidate survives does not depend on the
 // order threads run in: the point set, and the depth buffers, are the same
-// every run.
+// every run. Candidates of the light-plane lattice (vir_lattice.glsl) are
+// binned by their lattice sample instead, and a sample's owner culls the rest.
 #extension GL_GOOGLE_include_directive : require
 #include "vir_common.glsl"
 
@@ -30,15 +31,36 @@ void main() {
     uint packed = candidate.w & 0x3FFFFFFFu;
     vec3 p = uintBitsToFloat(candidate.xyz);
     if (!cull) {
+      if ((packed & 0x8000u) != 0u) {
+        level = 0u;
+        packed &= 0x3FFF7FFEu;  // a lattice candidate's flags (vir_lattice.glsl)
+      }
       if (phase == 1u) append_point(level, p, packed);
       continue;
     }
-    float spacing = unpackHalf2x16(packed & 0xFFFFu).x;
-    int exponent = int(floor(log2(spacing * params.culling.y)));
-    ivec3 cell = ivec3(floor(p * exp2(float(-exponent))));
-    uint cell_key = mix_bits(uint(cell.x) ^ mix_bits(uint(cell.y) ^ mix_bits(uint(cell.z) ^ mix_bits(uint(exponent + 128) | (level << 8)))));
+    bool lattice = (packed & 0x8000u) != 0u;
+    bool owner = lattice && (packed & 1u) != 0u;
+    uint cell_key, point_key = mix_bits(candidate.x ^ mix_bits(candidate.y ^ mix_bits(candidate.z)));
+    if (lattice) {
+      // The lattice sample (vir_lattice.glsl) the candidate belongs to, in a
+      // depth slab 4 spacings thick, per facing; owners (key 0) win.
+      level = 0u;
+      packed &= ~0x8001u;
+      int step = int(round(PENUMBRA_LATTICE_STEPS * log2(unpackHalf2x16(packed & 0xFFFFu).x / lattice_base())));
+      float h = lattice_spacing(step);
+      vec3 q = light_frame(p);
+      ivec3 cell = ivec3(ivec2(round(q.xy / h)), int(floor(q.z / (4.0 * h))));
+      uint tag = uint(step + 2048) | ((candidate.w >> 30) << 12) | (1u << 13);
+      cell_key = mix_bits(uint(cell.x) ^ mix_bits(uint(cell.y) ^ mix_bits(uint(cell.z) ^ mix_bits(tag))));
+      packed &= 0x3FFFFFFFu;
+      point_key = owner ? 0u : max(point_key, 1u);
+    } else {
+      float spacing = unpackHalf2x16(packed & 0xFFFFu).x;
+      int exponent = int(floor(log2(spacing * params.culling.y)));
+      ivec3 cell = ivec3(floor(p * exp2(float(-exponent))));
+      cell_key = mix_bits(uint(cell.x) ^ mix_bits(uint(cell.y) ^ mix_bits(uint(cell.z) ^ mix_bits(uint(exponent + 128) | (level << 8)))));
+    }
     cell_key = max(cell_key, 1u);  // 0 marks an empty slot
-    uint point_key = mix_bits(candidate.x ^ mix_bits(candidate.y ^ mix_bits(candidate.z)));
     uint slot = mix_bits(cell_key ^ 0x9e3779b9u) & (table_size - 1u);
     bool found = false;
     for (uint probe = 0u; probe < probes; ++probe) {
@@ -55,7 +77,9 @@ void main() {
       if (found) atomicMin(hash_table[table_size + slot], point_key);
       continue;
     }
-    if (!found) {  // no slot within the probes: kept, and counted
+    if (owner) {  // a lattice sample's owner: always kept, it only culls the others
+      append_point(level, p, packed);
+    } else if (!found) {  // no slot within the probes: kept, and counted
       atomicAdd(counters[PENUMBRA_COUNTER_PROBE_FULL], 1u);
       append_point(level, p, packed);
     } else if (hash_table[table_size + slot] == point_key) {

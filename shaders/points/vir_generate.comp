@@ -12,6 +12,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "vir_common.glsl"
 #include "vir_triangle.glsl"
+#include "vir_lattice.glsl"
 #include "vir_split.glsl"
 
 layout(local_size_x = PENUMBRA_VIR_GROUP_SIZE) in;

@@ -1,6 +1,6 @@
 // Sampling one triangle or part of one, and splitting steep big ones, shared
 // by vir_generate.comp (whole triangles) and vir_split.comp (the parts).
-// Include after vir_common.glsl and vir_triangle.glsl.
+// Include after vir_common.glsl, vir_triangle.glsl and vir_lattice.glsl.
 //
 // A big triangle whose depth from the light varies a lot (a wall running up
 // to the light) needs the near end's rate only near that end: it is split in
@@ -78,7 +78,55 @@ void process_piece(vec3 p[3], uint depth, uint queue) {
   sample_triangle(p, plane);
 }
 
+// A big triangle's record and its 16 x 16 tiles for vir_tiles.comp; r[0].w
+// and r[1].w are the grid's nu and nv.
+void queue_tiles(uvec4 r[PENUMBRA_RECORD_VEC4S]) {
+  uint nu = r[0].w, nv = r[1].w;
+  uint record = atomicAdd(counters[PENUMBRA_COUNTER_RECORDS], 1u);
+  uint tiles_u = (nu + PENUMBRA_TILE_SIZE) / PENUMBRA_TILE_SIZE, tiles_v = (nv + PENUMBRA_TILE_SIZE) / PENUMBRA_TILE_SIZE;
+  uint tile_count = tiles_u * tiles_v;
+  uint first_tile = atomicAdd(counters[PENUMBRA_COUNTER_TILES], tile_count);
+  if (record >= uint(params.capacity.z)) return;  // counted: records past capacity are reported as overflow
+  for (uint k = 0u; k < uint(PENUMBRA_RECORD_VEC4S); ++k) records[record * PENUMBRA_RECORD_VEC4S + k] = r[k];
+  uint tile_capacity = uint(params.culling.z);
+  for (uint k = 0u; k < tile_count && first_tile + k < tile_capacity; ++k) tiles[first_tile + k] = uvec2(record, k);
+}
+
+// A triangle facing the light, on the light-plane lattice (vir_lattice.glsl);
+// big ones through tiles, whose record says so (bit 15 of r[2].w).
+void sample_on_lattice(vec3 p[3], VirTriangle plane) {
+  count_triangle_class(plane.lattice_samples);
+  LatticeTriangle lt = lattice_triangle(p, plane.lattice_step);
+  ivec2 first;
+  uvec2 extent;
+  lattice_range(lt, first, extent);
+  if ((extent.x + 1u) * (extent.y + 1u) <= PENUMBRA_BIG_TRIANGLE_SAMPLES) {
+    for (uint j = 0u; j <= extent.y; ++j)
+      for (uint i = 0u; i <= extent.x; ++i) lattice_sample(lt, first.x + int(i), first.y + int(j), plane.normal_bits);
+    return;
+  }
+  uvec4 r[PENUMBRA_RECORD_VEC4S];
+  r[0] = uvec4(floatBitsToUint(p[0]), extent.x);
+  r[1] = uvec4(floatBitsToUint(p[1]), extent.y);
+  r[2] = uvec4(floatBitsToUint(p[2]), plane.normal_bits | 0x8000u | (uint(plane.lattice_step + 32768) << 16));
+  r[3] = uvec4(uint(first.x), uint(first.y), 0u, 0u);
+  r[4] = uvec4(0u);
+  queue_tiles(r);
+}
+
+// The lattice where it needs at most half as many samples again as the
+// triangle's own grid (a facing triangle: about as many; sub-pixel ones: one
+// sample or none instead of a centroid per triangle), and within the cap.
+bool on_lattice(VirTriangle plane) {
+  return plane.lattice_samples > 0.0 && plane.lattice_samples <= 1.5 * max(plane.area_samples, 1.0) &&
+         plane.lattice_samples <= PENUMBRA_MAX_TRIANGLE_SAMPLES;
+}
+
 void sample_triangle(vec3 p[3], VirTriangle plane) {
+  if (on_lattice(plane)) {
+    sample_on_lattice(p, plane);
+    return;
+  }
   bool clamped;
   VirTriangle tri = triangle_grid(plane, 16384.0, clamped);
   if (clamped) atomicAdd(counters[PENUMBRA_COUNTER_CLAMPED], 1u);
@@ -94,17 +142,11 @@ void sample_triangle(vec3 p[3], VirTriangle plane) {
       for (uint i = 0u; i <= nu; ++i) process_sample(p[0], t, b, p1, p2, h0, i, j, normal_bits, grid_levels);
     return;
   }
-  uint record = atomicAdd(counters[PENUMBRA_COUNTER_RECORDS], 1u);
-  uint tiles_u = (nu + PENUMBRA_TILE_SIZE) / PENUMBRA_TILE_SIZE, tiles_v = (nv + PENUMBRA_TILE_SIZE) / PENUMBRA_TILE_SIZE;
-  uint tile_count = tiles_u * tiles_v;
-  uint first_tile = atomicAdd(counters[PENUMBRA_COUNTER_TILES], tile_count);
-  if (record >= uint(params.capacity.z)) return;  // counted: records past capacity are reported as overflow
-  uint at = record * PENUMBRA_RECORD_VEC4S;
-  records[at + 0u] = uvec4(floatBitsToUint(p[0]), nu);
-  records[at + 1u] = uvec4(floatBitsToUint(t), nv);
-  records[at + 2u] = uvec4(floatBitsToUint(b), normal_bits | (grid_levels << 16));
-  records[at + 3u] = floatBitsToUint(vec4(p1, p2));
-  records[at + 4u] = uvec4(floatBitsToUint(h0), 0u, 0u);
-  uint tile_capacity = uint(params.culling.z);
-  for (uint k = 0u; k < tile_count && first_tile + k < tile_capacity; ++k) tiles[first_tile + k] = uvec2(record, k);
+  uvec4 r[PENUMBRA_RECORD_VEC4S];
+  r[0] = uvec4(floatBitsToUint(p[0]), nu);
+  r[1] = uvec4(floatBitsToUint(t), nv);
+  r[2] = uvec4(floatBitsToUint(b), normal_bits | (grid_levels << 16));
+  r[3] = floatBitsToUint(vec4(p1, p2));
+  r[4] = uvec4(floatBitsToUint(h0), 0u, 0u);
+  queue_tiles(r);
 }

@@ -15,15 +15,45 @@ struct VirTriangle {
   uint normal_bits;
   uint grid_levels;   // levels sampled on the grid; the rest get the centroid
   uint nu, nv;        // the grid is (nu + 1) x (nv + 1) samples (grid_levels > 0 only)
+  int lattice_step;      // the light-plane lattice's spacing (vir_lattice.glsl) ...
+  float lattice_samples; // ... and about how many samples it puts inside; 0 when the lattice is off or unfit
 };
 
 bool finite(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
+
+// The light-plane lattice's spacing for a triangle facing the light (its
+// depth gradient in the light frame at most kLatticeSlope): the map from
+// light-frame x, y to a view's image takes (1, 0) to (1, 0) - q g.x and
+// (0, 1) to (0, 1) - q g.y per unit of depth, i.e. plane_stretch of the
+// (non-unit) directions right + g.x f and up + g.y f, worst over the views as
+// for the triangle's own grid. The spacing is the ladder's step at or below
+// what that asks.
+const float kLatticeSlope = 2.0;
+void lattice_rate(vec3 lf[3], vec3 visible[PENUMBRA_VISIBLE_VERTICES], uint visible_count, float unit,
+                  inout VirTriangle tri) {
+  vec3 e1 = lf[1] - lf[0], e2 = lf[2] - lf[0];
+  float det = e1.x * e2.y - e1.y * e2.x;
+  float edge = max(dot(e1.xy, e1.xy), dot(e2.xy, e2.xy));
+  if (!(abs(det) > 1e-6 * edge)) return;  // seen edge-on from the light
+  vec2 g = vec2(e1.z * e2.y - e2.z * e1.y, e1.x * e2.z - e2.x * e1.z) / det;
+  if (!(dot(g, g) <= kLatticeSlope * kLatticeSlope)) return;
+  vec3 f = params.light_normal.xyz;
+  float sigma = worst_stretch(visible, visible_count, params.view_right.xyz + g.x * f, params.view_up.xyz + g.y * f,
+                              false).x;
+  float wanted = unit / sigma;
+  if (!(wanted > 0.0) || isinf(wanted)) return;
+  int step = int(floor(PENUMBRA_LATTICE_STEPS * log2(wanted / lattice_base())));
+  if (lattice_spacing(step) > wanted) --step;  // log2's rounding
+  float h = lattice_spacing(step);
+  tri.lattice_step = step;
+  tri.lattice_samples = 0.5 * abs(det) / (h * h);
+}
 
 // The triangle in its plane and its unclamped spacing. False, counted as
 // degenerate or behind, when it has no samples.
 // Parts of a split triangle pass count = false.
 bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
-  tri = VirTriangle(vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), 0.0, 0.0, 0.0, vec2(0.0), 0.0, 0u, 0u, 0u, 0u);
+  tri = VirTriangle(vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), 0.0, 0.0, 0.0, vec2(0.0), 0.0, 0u, 0u, 0u, 0u, 0, 0.0);
   vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
   vec3 cross_product = cross(e1, e2);
   float twice_area = length(cross_product);
@@ -71,6 +101,7 @@ bool triangle_plane(vec3 p[3], out VirTriangle tri, bool count) {
   vec3 t = normalize(e1);
   vec3 b = cross(n, t);
   vec3 worst = worst_stretch(visible, visible_count, t, b, false);  // x: sigma, basis-free
+  if (lattice_sampling() && !(params.sampling.w > 0.5)) lattice_rate(lf, visible, visible_count, unit, tri);
   tri.p1 = vec2(length(e1), 0.0);
   tri.h0 = vec2(unit / worst.x);
   vec3 level_line = cross(n, f);
@@ -131,9 +162,13 @@ VirTriangle triangle_grid(VirTriangle plane, float max_side, out bool clamped) {
 // Counts the triangle's class and appends its centroid at every level where
 // it is sub-pixel; culling removes those that adjacent small triangles put
 // into the same cell.
+void count_triangle_class(float area_samples) {
+  atomicAdd(counters[area_samples < 1.0 ? PENUMBRA_COUNTER_SUB
+                     : area_samples < 16.0 ? PENUMBRA_COUNTER_PERI : PENUMBRA_COUNTER_SUPRA], 1u);
+}
+
 void triangle_centroids(vec3 p[3], VirTriangle tri) {
-  atomicAdd(counters[tri.area_samples < 1.0 ? PENUMBRA_COUNTER_SUB
-                     : tri.area_samples < 16.0 ? PENUMBRA_COUNTER_PERI : PENUMBRA_COUNTER_SUPRA], 1u);
+  count_triangle_class(tri.area_samples);
   vec3 middle = (p[0] + p[1] + p[2]) / 3.0;
   for (uint level = tri.grid_levels; level < level_count(); ++level)
     append_candidate(level, middle, pack_point(min(tri.h0.x, tri.h0.y) * float(1u << level), tri.normal_bits, 0u));

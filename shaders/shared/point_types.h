@@ -88,6 +88,10 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 // Steep big triangles are split at most this many times (vir_split.glsl).
 #define PENUMBRA_SPLIT_DEPTH 12
 
+// The light-plane lattice's spacings (vir_lattice.glsl) step by 2^(1/this):
+// at most 2^(2/this) times the points the exact rate asks for. Half-float
+// spacings (11 bits) still tell the steps apart.
+#define PENUMBRA_LATTICE_STEPS 16.0
 #define PENUMBRA_VIR_GROUP_SIZE 64
 #define PENUMBRA_SPLAT_GROUP_SIZE 64
 #define PENUMBRA_TILE_SIZE 16            // big triangles are sampled in tiles of 16 x 16 samples

@@ -18,6 +18,7 @@
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
 #include "scene/asset.h"
+#include "vir_coverage.h"
 
 namespace penumbra::render {
 namespace {
@@ -58,30 +59,8 @@ class VirTest : public GpuTest {
   }
 };
 
-struct Coverage {
-  uint64_t covered = 0;  // texels MVR's maps cover
-  uint64_t holes = 0;    // of those, texels VIR leaves empty
-  uint64_t both = 0;
-  uint64_t far_off = 0;  // covered by both, depths further apart than the tolerance
-  double max_difference = 0.0;
-};
-
-Coverage compare_coverage(const std::vector<float>& mvr, const std::vector<float>& vir, float tolerance) {
-  Coverage c;
-  for (size_t i = 0; i < mvr.size(); ++i) {
-    if (!(mvr[i] < 1.0f)) continue;
-    ++c.covered;
-    if (!std::isfinite(vir[i])) {
-      ++c.holes;
-      continue;
-    }
-    ++c.both;
-    const double d = std::abs(double{vir[i]} - mvr[i]);
-    c.max_difference = std::max(c.max_difference, d);
-    c.far_off += d > tolerance;
-  }
-  return c;
-}
+using vir_testing::compare_coverage;
+using vir_testing::Coverage;
 
 // Watertight: every texel MVR's rasterizer covers, VIR's points cover too
 // (measured: 0 holes of 171,405 covered texels, 8 views at 256^2). Depth: where
@@ -121,7 +100,7 @@ TEST_F(VirTest, MapsAreWatertightAndCloseToMvrsDepth) {
 
 // Serial, partially parallel (with and without the accumulation buffer), fully
 // parallel, the geometry-shader splat, and both point generators: the same maps,
-// bit for bit.
+// bit for bit (the raster generator against the compute one's own grids).
 TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
   auto reference_loop = make_loop(vir_settings(40, 128));
   ASSERT_TRUE(reference_loop);
@@ -135,6 +114,13 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
       {"gs (32 + 8 views)", SplatMethod::GeometryShader, 0, false, PointGenerator::Compute},
       {"raster generator", SplatMethod::Parallel, 0, false, PointGenerator::Raster},
   };
+  // The raster generator lays the triangles' own grids only (no light-plane
+  // lattice): its reference is the compute generator's with the lattice off.
+  ShadowSettings grids = vir_settings(40, 128);
+  grids.vir.lattice = false;
+  auto grid_loop = make_loop(grids);
+  ASSERT_TRUE(grid_loop);
+  const std::vector<float> grid_reference = maps_of(*grid_loop);
   for (const Variant& v : variants) {
     ShadowSettings s = vir_settings(40, 128);
     s.vir.splat = v.splat;
@@ -144,10 +130,11 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
     auto loop = make_loop(s);
     ASSERT_TRUE(loop) << v.name;
     const std::vector<float> maps = maps_of(*loop);
-    ASSERT_EQ(maps.size(), reference.size()) << v.name;
+    const std::vector<float>& expected = v.generator == PointGenerator::Raster ? grid_reference : reference;
+    ASSERT_EQ(maps.size(), expected.size()) << v.name;
     size_t differ = 0;
     for (size_t i = 0; i < maps.size(); ++i)
-      differ += std::memcmp(&maps[i], &reference[i], sizeof(float)) != 0;
+      differ += std::memcmp(&maps[i], &expected[i], sizeof(float)) != 0;
     std::printf("%s: %zu texels differ\n", v.name, differ);
     EXPECT_EQ(differ, 0u) << v.name;
   }
@@ -317,10 +304,10 @@ TEST_F(VirTest, BadSettingsAreRefused) {
   auto loop = make_loop(vir_settings());
   ASSERT_TRUE(loop);
   ShadowSettings s = vir_settings();
-  s.vir.lod = 3;
+  s.vir.lod = PENUMBRA_MAX_POINT_LEVELS;
   const Status refused = loop->set_shadow_settings(s);
   ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().message.find("lod 3"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("lod " + std::to_string(PENUMBRA_MAX_POINT_LEVELS)), std::string::npos) << refused.error().message;
   s = vir_settings();
   s.vir.levels = 9;
   EXPECT_FALSE(loop->set_shadow_settings(s).ok());

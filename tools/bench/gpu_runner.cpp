@@ -63,6 +63,7 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else if (name == "culling") vir.coherence_culling = value != 0.0;
     else if (name == "cull_cell") vir.cull_cell = static_cast<float>(value);
     else if (name == "levels") vir.levels = static_cast<uint32_t>(value);
+    else if (name == "lattice") vir.lattice = value != 0.0;
     else if (name == "lod") vir.lod = static_cast<uint32_t>(value);
     else if (name == "slope_bias") vir.slope_bias_texels = static_cast<float>(value);
     else if (name == "normal_offset") vir.normal_offset_texels = static_cast<float>(value);
@@ -159,7 +160,7 @@ class GpuRunner : public Runner {
     const points::PointSetStats& d = stats.dynamic_set;
     auto total = [&](auto field) { return static_cast<double>((s.exists ? field(s) : 0) + (d.exists ? field(d) : 0)); };
     result.extra.emplace_back("points", static_cast<double>(stats.splatted_points()));
-    result.extra.emplace_back("points_culled", total([&](const points::PointSetStats& p) { return p.culled.at(stats.lod); }));
+    result.extra.emplace_back("points_culled", total([&](const points::PointSetStats& p) { return p.culled.at(0); }));
     result.extra.emplace_back("points_overflow", total([](const points::PointSetStats& p) { return p.overflow(); }));
     result.extra.emplace_back("sub_pixel_triangles", total([](const points::PointSetStats& p) { return p.sub_pixel; }));
     result.extra.emplace_back("vir_memory_mb", static_cast<double>(stats.memory_bytes) / 1e6);
@@ -194,6 +195,12 @@ class GpuRunner : public Runner {
       result.extra.emplace_back("holes", static_cast<double>(holes));
       result.extra.emplace_back("hole_rate", covered ? static_cast<double>(holes) / static_cast<double>(covered) : 0.0);
       result.extra.emplace_back("mvr_covered_texels", static_cast<double>(covered));
+      // Points each covered texel gets over all views: 2.25 is the ideal
+      // lattice at density 1.5 (every texel centre one spacing's reach).
+      result.extra.emplace_back("points_per_covered_texel",
+                                covered ? static_cast<double>(stats.splatted_points()) * settings.views /
+                                              static_cast<double>(covered)
+                                        : 0.0);
       if (!difference.empty()) {
         const size_t p99 = difference.size() * 99 / 100;
         std::nth_element(difference.begin(), difference.begin() + static_cast<std::ptrdiff_t>(p99), difference.end());
@@ -206,7 +213,7 @@ class GpuRunner : public Runner {
       const glm::dvec3 camera(loop.packet().world.camera_position);
       for (bool dynamic : {false, true}) {
         const glm::vec3 offset(loop.renderer().area_shadows().vir().origin(dynamic) - camera);
-        for (const glm::uvec4& p : loop.renderer().area_shadows().vir().read_points(dynamic, stats.lod))
+        for (const glm::uvec4& p : loop.renderer().area_shadows().vir().read_points(dynamic, 0))
           points.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
       }
       // The bound does what vir_splat.comp does: the factored projection

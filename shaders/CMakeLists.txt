@@ -14,6 +14,8 @@ penumbra_shaders(penumbra_shaders SOURCES
   shadow/shadow_layered.vert
   shadow/shadow_layered.geom
   shadow/shadow_multiview.vert
+  shadow/vir_raster_meshes.vert
+  shadow/vir_raster_meshes.frag
   shadow/resolve_mvr.comp
   shadow/resolve_pcss.comp
   shadow/resolve_vir.comp

@@ -16,7 +16,7 @@ packages=(
   cmake ninja-build g++ pkg-config make
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev libembree-dev libosd-dev libimgui-dev
-  nlohmann-json3-dev libcli11-dev libstb-dev
+  nlohmann-json3-dev libcli11-dev libstb-dev libmeshoptimizer-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
   clang-14 libclang-rt-14-dev   # the libFuzzer target of the glTF importer

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "points/raster_or_points.h"
+
 namespace penumbra::points {
 
 // How VIR makes its points and splats them.
@@ -44,6 +46,12 @@ struct VirSettings {
   // (steep triangles) keep their own grids. Compute generator, one level and
   // the worst-case rate only (uses_lattice); off: every triangle its own grid.
   bool lattice = true;
+  // Raster or points per mesh (points/raster_or_points.h): the meshes that
+  // the cost model finds cheaper to rasterize (a wall, the ground as its
+  // outline) are drawn into the same maps the other meshes' points splat
+  // into; one resolve reads both. Each choice holds until the views change.
+  bool hybrid = false;
+  HybridCosts costs;  // the model's per-device constants
   bool coherence_culling = true;
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
   uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows

@@ -81,6 +81,9 @@ Result<std::unique_ptr<AreaShadows>> AreaShadows::create(Device& device, VkPipel
   auto vir = points::VirPoints::create(device, frames_in_flight);
   if (!vir) return vir.error();
   shadows->vir_ = std::move(vir.value());
+  auto hybrid = HybridRaster::create(device, draw_layout, draw_descriptors);
+  if (!hybrid) return hybrid.error();
+  shadows->hybrid_ = std::move(hybrid.value());
   shadows->compare_linear_ = make_sampler(device, VK_FILTER_LINEAR, true);
   shadows->compare_nearest_ = make_sampler(device, VK_FILTER_NEAREST, true);
   shadows->nearest_ = make_sampler(device, VK_FILTER_NEAREST, false);
@@ -106,6 +109,7 @@ AreaShadows::~AreaShadows() {
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkSampler s : {compare_linear_, compare_nearest_, nearest_}) vkDestroySampler(device_.device, s, nullptr);
   vir_.reset();
+  hybrid_.reset();
   vkDestroyPipeline(device_.device, sampling_view_, nullptr);
   vkDestroyPipelineLayout(device_.device, sampling_layout_, nullptr);
   destroy_descriptor_layout(device_, sampling_descriptors_);
@@ -262,6 +266,8 @@ Status AreaShadows::check_settings(const ShadowSettings& settings) const {
   const bool vir = settings.technique == ShadowTechnique::Vir;
   if (vir)
     if (Status fits = vir_->check_settings(settings.vir); !fits) return fits;
+  if (vir && settings.vir.hybrid)
+    if (Status fits = HybridRaster::supported(device_); !fits) return fits;
   ImageCreateInfo info;
   info.format = vir ? VK_FORMAT_R32_UINT : kShadowFormat;
   info.extent = {settings.resolution, settings.resolution};
@@ -349,6 +355,7 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const Image& maps = image_of(ctx.image(d.maps).handle);
         const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
+        const DrawSubset subset{{}, settings.mvr_outlines};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdSetDepthBias(cmd, settings.raster_constant_bias, 0.0f, settings.slope_bias);
         const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
@@ -357,14 +364,14 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
         if (multiview) {
           // One render pass, each draw broadcast to views 0..V-1 by the driver.
           begin_depth_rendering(cmd, maps.view, resolution, views, (1u << views) - 1u);
-          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), 1);
+          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), 1, subset);
           vkCmdEndRendering(cmd);
           return;
         }
         if (layered) {
           // One render pass over every layer; instance v of each draw goes to layer v.
           begin_depth_rendering(cmd, maps.view, resolution, views);
-          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), views);
+          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), views, subset);
           vkCmdEndRendering(cmd);
           return;
         }
@@ -374,7 +381,7 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
           // live for one frame; they are cheap beside the pass.)
           slot_views->push_back(create_layer_view(device_, maps, v));
           begin_depth_rendering(cmd, slot_views->back(), resolution, 1);
-          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f, static_cast<float>(v), 0.0f, 0.0f), 1);
+          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f, static_cast<float>(v), 0.0f, 0.0f), 1, subset);
           vkCmdEndRendering(cmd);
         }
       });
@@ -401,8 +408,14 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
     const AreaShadowPacket& area = packet.area;
     const points::VirFrame frame{area.settings.vir, area.settings.resolution, area.shape, area.views,
                                  glm::dvec3(packet.world.camera_position)};
-    vir_outputs = vir_->add_passes(graph, frame, slot, {scene.vertices, scene.indices, scene.skinned}, triangles,
-                                   slots_.at(slot).views);
+    // The hybrid's raster meshes go into the maps after the points: both
+    // write by atomic min, so the order does not change a bit.
+    const HybridPlan& plan = hybrid_->plan(frame, triangles, packet.draws.size());
+    vir_outputs = vir_->add_passes(graph, frame, slot, {scene.vertices, scene.indices, scene.skinned},
+                                   plan.point_draws, slots_.at(slot).views);
+    vir_outputs.maps = hybrid_->add_pass(graph, vir_outputs.maps, scene, draw, slots_.at(slot).views,
+                                         arenas_.empty() ? nullptr : &arenas_.at(slot),
+                                         static_cast<uint32_t>(area.views.size()), area.settings.resolution);
   }
   const fg::ImageHandle maps = vir ? vir_outputs.maps : add_shadow_map_pass(graph, packet, slot, scene, draw);
   debug_sources_ = {};
@@ -593,7 +606,7 @@ void AreaShadows::add_sampling_view(fg::FrameGraph& graph, const FramePacket& pa
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
                          std::span(&write, 1), arena);
         begin_depth_rendering(cmd, image_of(ctx.image(d.depth).handle).view, resolution, 1);
-        draw(cmd, draw_layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
+        draw(cmd, draw_layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1, {});
         vkCmdEndRendering(cmd);
       });
   struct Colour { fg::ImageHandle counts, depth, view; };

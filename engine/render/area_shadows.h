@@ -7,6 +7,9 @@
 //   pcss_shadow_map   meshes + the centre view   → shadow_maps (1 layer)
 //   shadow_resolve    depth + shadow_maps        → visibility (R32F, one texel per pixel)
 //
+// VIR's maps come from points::VirPoints (vir_points.h) and, with the
+// hybrid, the raster meshes after them (hybrid_raster.h: vir_raster_meshes).
+//
 // VIR's resolve traces only every points::resolve_stride()-th pixel in x and
 // y (every third at 540 lines) when the stride is above 1, and fills in the
 // rest (resolve_vir.comp):
@@ -35,6 +38,7 @@
 #include "gpu/image.h"
 #include "render/components.h"
 #include "render/debug_view.h"
+#include "render/hybrid_raster.h"
 #include "render/scene_inputs.h"
 #include "points/vir_points.h"
 
@@ -74,6 +78,8 @@ class AreaShadows {
   // After compile (persistent point buffers keep their state for next frame).
   void end_frame(const fg::FrameGraph& graph) { vir_->end_frame(graph); }
   points::VirPoints& vir() { return *vir_; }
+  // How the last VIR frame split its meshes between raster and points.
+  const HybridPlan& hybrid_plan() const { return hybrid_->last_plan(); }
 
   // The views buffer of `slot` (the raster pipelines bind it at binding 2).
   const Buffer& views_buffer(uint32_t slot) const { return slots_.at(slot).views; }
@@ -133,6 +139,7 @@ class AreaShadows {
   fg::ImageHandle add_vir_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
                                   fg::ImageHandle depth, fg::ImageHandle maps, uint32_t width, uint32_t height);
   std::unique_ptr<points::VirPoints> vir_;
+  std::unique_ptr<HybridRaster> hybrid_;  // VIR's raster meshes
   // resolve_pcss.comp specialized for (blocker, filter) sample counts, made on first use.
   VkPipeline pcss_pipeline(uint32_t blocker_samples, uint32_t filter_samples);
   VkShaderModule resolve_pcss_shader_ = VK_NULL_HANDLE;

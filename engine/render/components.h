@@ -98,6 +98,11 @@ struct ShadowSettings {
   uint32_t pcss_filter_samples = 16;
   uint64_t seed = 1;
   bool rotate_per_frame = false;
+  // MVR and PCSS rasterize each mesh's outline (render/mesh_outline.h: the
+  // same surface within 1e-5 of its extent, a gridded plane as two
+  // triangles) instead of its triangles: the raster side of VIR's hybrid,
+  // given to the baseline so that comparisons stay fair (bench: mvr_outline).
+  bool mvr_outlines = false;
   VirSettings vir;
 };
 

@@ -88,15 +88,18 @@ ImageHandle add_overlay_pass(fg::FrameGraph& graph, ImageHandle target, const Ov
 }  // namespace
 
 void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
-                           std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances) const {
+                           std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances,
+                           const DrawSubset& subset) const {
   const VkDeviceSize offset = 0;
   // Model matrices relative to the camera (see FramePacket), formed in double.
   const glm::dmat4 to_relative = glm::translate(glm::dmat4(1.0), -glm::dvec3(packet.world.camera_position));
   VkBuffer bound = vertices_.buffer;
   vkCmdBindVertexBuffers(cmd, 0, 1, &bound, &offset);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
-  for (const DrawItem& draw : packet.draws) {
+  for (size_t i = 0; i < packet.draws.size(); ++i) {
+    const DrawItem& draw = packet.draws[i];
     if (debug.skip_skinned_draws && draw.skinned_vertices >= 0) continue;
+    if (!subset.only.empty() && subset.only[i] == 0) continue;
     const MeshRange& mesh = meshes_.at(draw.mesh);
     const VkBuffer source =
         draw.skinned_vertices < 0 ? vertices_.buffer : skinned[static_cast<size_t>(draw.skinned_vertices)];
@@ -106,7 +109,10 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const F
     }
     shader::DrawPushConstants push{glm::mat4(to_relative * glm::dmat4(draw.model)), draw.base_color, draw_params};
     vkCmdPushConstants(cmd, layout, kDrawPushStages, 0, sizeof(push), &push);
-    vkCmdDrawIndexed(cmd, mesh.index_count, instances, mesh.first_index, mesh.vertex_offset, 0);
+    if (subset.outlines)
+      vkCmdDrawIndexed(cmd, mesh.outline_index_count, instances, mesh.outline_first_index, mesh.vertex_offset, 0);
+    else
+      vkCmdDrawIndexed(cmd, mesh.index_count, instances, mesh.first_index, mesh.vertex_offset, 0);
   }
 }
 
@@ -166,16 +172,24 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
   const bool area_shadow = packet.area_light && packet.area.technique != ShadowTechnique::Off;
   if (packet.area_light) {  // with Off, its passes are added, culled and listed as skipped
     const DrawScene draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout,
-                                           std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances) {
-      draw_meshes(cmd, layout, packet, skinned, params, instances);
+                                           std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances,
+                                           const DrawSubset& subset) {
+      if (debug.vir_raster_meshes_draw_nothing && !subset.only.empty()) return;  // only the hybrid draws a subset
+      draw_meshes(cmd, layout, packet, skinned, params, instances, subset);
     };
     std::vector<points::TriangleDraw> triangles;
     if (packet.area.technique == ShadowTechnique::Vir) {
-      for (const DrawItem& item : packet.draws) {
+      for (size_t i = 0; i < packet.draws.size(); ++i) {
+        const DrawItem& item = packet.draws[i];
         if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
         const MeshRange& mesh = meshes_.at(item.mesh);
-        triangles.push_back({mesh.first_index, mesh.index_count, mesh.vertex_offset, item.skinned_vertices, item.model,
-                             item.mesh});
+        points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, item.skinned_vertices,
+                               item.model, item.mesh};
+        t.draw_item = static_cast<uint32_t>(i);
+        t.outline_index_count = mesh.outline_index_count;
+        t.axis_areas = mesh.axis_areas;
+        t.centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
+        triangles.push_back(t);
       }
     }
     visibility = area_->add_passes(graph, packet, slot, depth_pass.depth, scene, width, height, draw, triangles,

@@ -9,6 +9,7 @@
 #include "gpu/shader.h"
 #include "gpu/vk_check.h"
 #include "render/area_shadows.h"
+#include "render/mesh_outline.h"
 
 namespace penumbra::render {
 namespace {
@@ -69,11 +70,12 @@ Renderer::~Renderer() {
 }
 
 Status Renderer::create_pipelines() {
-  const std::array<DescriptorBinding, 4> bindings = {{
+  const std::array<DescriptorBinding, 5> bindings = {{
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 1},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // hard shadow map
       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT, 1},  // shadow views
       {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // area-light visibility
+      {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // VIR's maps (render/hybrid_raster.h)
   }};
   descriptors_ = create_descriptor_layout(device_, bindings);
   const VkPushConstantRange push{kDrawPushStages, 0, sizeof(shader::DrawPushConstants)};
@@ -142,10 +144,19 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   for (const MeshData& mesh : meshes) {
     // Index-only meshes are drawn from their own skinned-vertex buffer, from vertex 0.
     const int32_t vertex_offset = mesh.vertices.empty() ? 0 : static_cast<int32_t>(vertices.size());
-    meshes_.push_back({static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(mesh.indices.size()),
-                       vertex_offset});
+    const auto first = static_cast<uint32_t>(indices.size()), count = static_cast<uint32_t>(mesh.indices.size());
+    meshes_.push_back({first, count, vertex_offset, first, count, axis_projected_areas(mesh)});
     vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
     indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+  }
+  // The outlines VIR's hybrid rasterizes (render/mesh_outline.h), after every
+  // mesh's own indices. Skinned meshes have none: a pose bends their planes.
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    MeshOutline outline = mesh_outline(meshes[m]);
+    if (outline.indices.size() >= meshes[m].indices.size()) continue;
+    meshes_[m].outline_first_index = static_cast<uint32_t>(indices.size());
+    meshes_[m].outline_index_count = static_cast<uint32_t>(outline.indices.size());
+    indices.insert(indices.end(), outline.indices.begin(), outline.indices.end());
   }
   // (A scene of skinned meshes only has no static vertices; Vulkan buffers cannot be empty.)
   const VkDeviceSize vertex_bytes = std::max<VkDeviceSize>(vertices.size() * sizeof(Vertex), sizeof(Vertex));

@@ -52,6 +52,7 @@ struct FrameOutput {
 struct RenderDebug {
   bool shadow_pass_writes_nothing = false;  // the shadow pass clears but draws nothing
   bool skip_skinned_draws = false;          // skinned meshes are not drawn by any pass
+  bool vir_raster_meshes_draw_nothing = false;  // VIR's hybrid leaves its raster meshes out of the maps
 };
 
 class Renderer {
@@ -96,6 +97,11 @@ class Renderer {
     uint32_t first_index = 0;
     uint32_t index_count = 0;
     int32_t vertex_offset = 0;
+    // The raster outline (render/mesh_outline.h), later in the same index
+    // buffer; the mesh's own range where it has none (skinned meshes).
+    uint32_t outline_first_index = 0;
+    uint32_t outline_index_count = 0;
+    glm::vec3 axis_areas{0.0f};
   };
   struct Pipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -110,7 +116,8 @@ class Renderer {
   Status create_pipelines();
   void upload_meshes(const std::vector<MeshData>& meshes);
   void draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
-                   std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances) const;
+                   std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances,
+                   const DrawSubset& subset = {}) const;
 
   Device& device_;
   Buffer vertices_;

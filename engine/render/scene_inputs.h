@@ -1,6 +1,7 @@
 #pragma once
 // The geometry and per-frame uniforms every drawing pass reads, as frame-graph
 // handles, and the draw loop they feed.
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
@@ -25,9 +26,15 @@ SceneInputs read_scene(fg::PassBuilder& builder, const SceneInputs& in, fg::Stag
 // The skinned-vertex buffers of a pass's declared reads, by mesh id.
 std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, fg::PassContext& ctx);
 
-// Records every draw of the frame with `layout`'s push constants
+// Which of the frame's draws a pass records, and with which triangles.
+struct DrawSubset {
+  std::span<const uint8_t> only;  // by FramePacket::draws index, non-zero: drawn; empty: every draw
+  bool outlines = false;          // each mesh's raster outline (render/mesh_outline.h) instead of its triangles
+};
+
+// Records the frame's draws (`subset` of them) with `layout`'s push constants
 // (DrawPushConstants, draw_params as given) and `instances` instances each.
 using DrawScene = std::function<void(VkCommandBuffer cmd, VkPipelineLayout layout, std::span<const VkBuffer> skinned,
-                                     glm::vec4 draw_params, uint32_t instances)>;
+                                     glm::vec4 draw_params, uint32_t instances, const DrawSubset& subset)>;
 
 }  // namespace penumbra::render

@@ -221,6 +221,8 @@ BenchRow identity_row(const BenchConfig& config) {
   if (config.technique == "vir") {
     if (config.splat != "parallel") row.technique += "_" + config.splat;
     if (config.vir_generator != "compute") row.technique += "_" + config.vir_generator;
+    for (const std::string& assignment : config.vir_set)
+      if (assignment == "hybrid=1") row.technique += "_hybrid";
   }
   row.views = config.views;
   row.res = config.res;

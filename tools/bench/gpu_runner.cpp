@@ -25,10 +25,14 @@ namespace {
 bool is_sky(const uint8_t* rgba) { return rgba[0] == 140 && rgba[1] == 173 && rgba[2] == 217; }
 
 Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
-  auto technique = render::parse_shadow_technique(config.technique);
+  // mvr_outline: MVR drawing each mesh's raster outline, as VIR's hybrid
+  // does its raster meshes (render/mesh_outline.h).
+  const bool outlines = config.technique == "mvr_outline";
+  auto technique = render::parse_shadow_technique(outlines ? std::string("mvr") : config.technique);
   if (!technique) return technique.error();
   render::ShadowSettings settings;
   settings.technique = technique.value();
+  settings.mvr_outlines = outlines;
   settings.views = config.views;
   settings.resolution = config.res;
   settings.pcss_blocker_samples = config.pcss_blocker_samples;
@@ -64,6 +68,7 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else if (name == "cull_cell") vir.cull_cell = static_cast<float>(value);
     else if (name == "levels") vir.levels = static_cast<uint32_t>(value);
     else if (name == "lattice") vir.lattice = value != 0.0;
+    else if (name == "hybrid") vir.hybrid = value != 0.0;
     else if (name == "lod") vir.lod = static_cast<uint32_t>(value);
     else if (name == "slope_bias") vir.slope_bias_texels = static_cast<float>(value);
     else if (name == "normal_offset") vir.normal_offset_texels = static_cast<float>(value);
@@ -71,6 +76,28 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else return Error{"penumbra-bench: --vir-set: unknown setting " + name};
   }
   return settings;
+}
+
+struct Coverage {
+  uint64_t covered = 0, holes = 0;  // texels MVR covers; of those, the ones VIR leaves empty
+  double depth_diff_p99 = -1.0;     // |VIR - MVR| where both cover (NDC); -1: none
+};
+
+Coverage compare_coverage(const std::vector<float>& mvr, const std::vector<float>& vir) {
+  Coverage c;
+  std::vector<float> difference;
+  for (size_t i = 0; i < mvr.size() && i < vir.size(); ++i) {
+    const bool mvr_covers = mvr[i] < 1.0f, vir_covers = std::isfinite(vir[i]);
+    c.covered += mvr_covers;
+    c.holes += mvr_covers && !vir_covers;
+    if (mvr_covers && vir_covers && difference.size() < 4'000'000) difference.push_back(std::abs(vir[i] - mvr[i]));
+  }
+  if (!difference.empty()) {
+    const size_t p99 = difference.size() * 99 / 100;
+    std::nth_element(difference.begin(), difference.begin() + static_cast<std::ptrdiff_t>(p99), difference.end());
+    c.depth_diff_p99 = difference[p99];
+  }
+  return c;
 }
 
 class GpuRunner : public Runner {
@@ -151,6 +178,24 @@ class GpuRunner : public Runner {
   }
 
  private:
+  // MVR's maps of the frame `settings` render (outlines: mvr_outline's).
+  Result<std::vector<float>> mvr_maps(const BenchConfig& config, const render::ShadowSettings& settings,
+                                      bool outlines) {
+    render::FrameLoopOptions options;
+    options.width = config.width;
+    options.height = config.height;
+    options.scene_path = config.scene_path;
+    options.shadow_settings = settings;
+    options.shadow_settings->technique = render::ShadowTechnique::Mvr;
+    options.shadow_settings->mvr_outlines = outlines;
+    options.readback_shadow_maps = true;
+    options.fixed_dt_s = config.time_s;
+    auto mvr_loop = render::FrameLoop::create(*device_, options);
+    if (!mvr_loop) return mvr_loop.error();
+    if (Status status = mvr_loop.value()->render_offscreen(); !status) return status.error();
+    return mvr_loop.value()->read_shadow_maps();
+  }
+
   // VIR's extra columns: point counts, holes against MVR's maps of the same
   // frame, and (when asked) the native splat of the same points.
   Status measure_points(render::FrameLoop& loop, const BenchConfig& config, const render::ShadowSettings& settings,
@@ -164,49 +209,43 @@ class GpuRunner : public Runner {
     result.extra.emplace_back("points_overflow", total([](const points::PointSetStats& p) { return p.overflow(); }));
     result.extra.emplace_back("sub_pixel_triangles", total([](const points::PointSetStats& p) { return p.sub_pixel; }));
     result.extra.emplace_back("vir_memory_mb", static_cast<double>(stats.memory_bytes) / 1e6);
+    const render::HybridPlan& plan = loop.renderer().area_shadows().hybrid_plan();
+    result.extra.emplace_back("raster_triangles", static_cast<double>(plan.raster_triangles));
+    result.extra.emplace_back("point_triangles", static_cast<double>(plan.point_triangles));
+    result.extra.emplace_back("raster_meshes", static_cast<double>(plan.raster_meshes));
+    result.extra.emplace_back("point_meshes", static_cast<double>(plan.point_meshes));
     if (config.holes) {
       loop.set_readback_shadow_maps(true);
       if (Status status = loop.render_offscreen(); !status) return status;
       const std::vector<float> vir = loop.read_shadow_maps();
-      render::FrameLoopOptions options;
-      options.width = config.width;
-      options.height = config.height;
-      options.scene_path = config.scene_path;
-      options.shadow_settings = settings;
-      options.shadow_settings->technique = render::ShadowTechnique::Mvr;
-      options.readback_shadow_maps = true;
-      options.fixed_dt_s = config.time_s;
-      auto mvr_loop = render::FrameLoop::create(*device_, options);
-      if (!mvr_loop) return mvr_loop.error();
-      if (Status status = mvr_loop.value()->render_offscreen(); !status) return status;
-      const std::vector<float> mvr = mvr_loop.value()->read_shadow_maps();
-      if (mvr.size() != vir.size() || vir.empty()) return Error{"penumbra-bench: shadow maps of VIR and MVR differ in size"};
-      uint64_t holes = 0, covered = 0, both = 0;
-      std::vector<float> difference;
-      for (size_t i = 0; i < mvr.size(); ++i) {
-        const bool mvr_covers = mvr[i] < 1.0f, vir_covers = std::isfinite(vir[i]);
-        covered += mvr_covers;
-        holes += mvr_covers && !vir_covers;
-        if (mvr_covers && vir_covers) {
-          ++both;
-          if (difference.size() < 4'000'000) difference.push_back(std::abs(vir[i] - mvr[i]));
-        }
-      }
-      result.extra.emplace_back("holes", static_cast<double>(holes));
-      result.extra.emplace_back("hole_rate", covered ? static_cast<double>(holes) / static_cast<double>(covered) : 0.0);
-      result.extra.emplace_back("mvr_covered_texels", static_cast<double>(covered));
+      // The reference rasterizes what the hybrid rasterizes (its raster
+      // meshes' outlines), so holes count what the points miss. Against
+      // MVR's own triangles the outlines' edges also differ wherever the
+      // rasterizer's sub-pixel snapping of a long edge and of its many
+      // short pieces puts a texel centre on different sides: counted apart.
+      auto mvr = mvr_maps(config, settings, settings.vir.hybrid);
+      if (!mvr) return mvr.error();
+      if (mvr.value().size() != vir.size() || vir.empty())
+        return Error{"penumbra-bench: shadow maps of VIR and MVR differ in size"};
+      const Coverage coverage = compare_coverage(mvr.value(), vir);
+      result.extra.emplace_back("holes", static_cast<double>(coverage.holes));
+      result.extra.emplace_back("hole_rate", coverage.covered ? static_cast<double>(coverage.holes) /
+                                                                    static_cast<double>(coverage.covered)
+                                                              : 0.0);
+      result.extra.emplace_back("mvr_covered_texels", static_cast<double>(coverage.covered));
       // Points each covered texel gets over all views: 2.25 is the ideal
       // lattice at density 1.5 (every texel centre one spacing's reach).
       result.extra.emplace_back("points_per_covered_texel",
-                                covered ? static_cast<double>(stats.splatted_points()) * settings.views /
-                                              static_cast<double>(covered)
-                                        : 0.0);
-      if (!difference.empty()) {
-        const size_t p99 = difference.size() * 99 / 100;
-        std::nth_element(difference.begin(), difference.begin() + static_cast<std::ptrdiff_t>(p99), difference.end());
-        result.extra.emplace_back("depth_diff_p99", difference[p99]);
+                                coverage.covered ? static_cast<double>(stats.splatted_points()) * settings.views /
+                                                       static_cast<double>(coverage.covered)
+                                                 : 0.0);
+      if (coverage.depth_diff_p99 >= 0.0) result.extra.emplace_back("depth_diff_p99", coverage.depth_diff_p99);
+      if (settings.vir.hybrid) {
+        auto triangles = mvr_maps(config, settings, false);
+        if (!triangles) return triangles.error();
+        result.extra.emplace_back("holes_vs_mvr_triangles",
+                                  static_cast<double>(compare_coverage(triangles.value(), vir).holes));
       }
-      (void)both;
     }
     if (config.native_splat) {
       std::vector<glm::vec4> points;

@@ -99,7 +99,7 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   CLI::App app{"penumbra-bench: time soft-shadow techniques and measure their error against ray-traced ground truth"};
   app.add_option("--scene", scenes, "glTF scene (repeatable); `ladder` = the generated 10k..2m scenes")
       ->take_all();
-  app.add_option("--techniques", options.techniques, "comma list, e.g. mvr,pcss")->delimiter(',');
+  app.add_option("--techniques", options.techniques, "comma list, e.g. mvr,pcss (also mvr_layered, mvr_multiview, mvr_outline: MVR drawing each mesh's raster outline, vir)")->delimiter(',');
   auto* views = app.add_option("--views", options.views, "view counts V (multi-view techniques)")
                     ->delimiter(',')
                     ->check(integer_at_least(1));
@@ -127,7 +127,7 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
       ->delimiter(',');
   app.add_option("--vir", options.vir_generators, "VIR point generators: compute, raster")->delimiter(',');
   app.add_option("--vir-set", options.vir_set,
-                 "VIR tuning name=value (repeatable): density, conservative, centre_rate, culling, cull_cell, levels, lattice, lod, "
+                 "VIR tuning name=value (repeatable): density, conservative, centre_rate, culling, cull_cell, levels, lattice, hybrid, lod, "
                  "slope_bias, normal_offset, depth_bias");
   bool no_holes = false;
   app.add_flag("--no-holes", no_holes, "VIR: skip the MVR coverage comparison (holes column NaN)");

@@ -1,0 +1,67 @@
+#pragma once
+// VIR's hybrid (docs/ARCHITECTURE.md, "Raster or points"): each mesh is
+// either rasterized into the V maps or turned into points and splatted,
+// whichever a cost model says is cheaper for this light's views.
+//
+// Rasterizing costs every triangle once per view, plus every texel it
+// covers. Points cost every triangle once (generation) and then every point
+// once per view; a mesh's points follow the texels it covers, not its
+// triangles. So a few big triangles (a wall, the ground drawn as its
+// outline) rasterize for almost nothing, and a dense mesh of sub-texel
+// triangles is cheaper as points as soon as there are several views.
+//
+// The constants are per device: HybridCosts' defaults were measured on
+// lavapipe with penumbra-bench (docs/BENCHMARKS.md, "Raster or points"),
+// which prints them for the device it runs on (--calibrate).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace penumbra::points {
+
+// Nanoseconds per unit of work on one device.
+struct HybridCosts {
+  double raster_triangle_view = 60.0;  // one triangle through one view's vertex stage and setup
+  double raster_texel = 10.0;          // one fragment's atomic min into a map
+  double point_view = 15.0;            // one point splatted into one view (the fully parallel splat)
+  double generate_triangle = 400.0;    // one triangle through point generation
+  double generate_point = 150.0;       // one point appended (and culled) by generation
+  double points_per_texel = 2.6;       // points one covered texel costs at density 1.5 (VirLatticeTest: 2.4-2.5)
+};
+
+// What the model knows of one draw.
+struct MeshFootprint {
+  uint64_t triangles = 0;          // as points (every triangle is sampled)
+  uint64_t raster_triangles = 0;   // as rasterized: the mesh's outline (render/mesh_outline.h)
+  glm::vec3 axis_areas{0.0f};      // object-space Σ area·|n| per axis (render/mesh_outline.h)
+  glm::mat4 model{1.0f};
+  glm::vec3 centre{0.0f};          // of its bounds, in the views' space
+};
+
+// What the model knows of the views: one view stands for all V (the views
+// of one area light look the same way from nearby points).
+struct HybridViews {
+  glm::vec3 eye{0.0f};     // in the same space as MeshFootprint::centre
+  glm::vec3 axis{0.0f, 0.0f, -1.0f};
+  float texel_per_depth = 0.0f;  // ShadowView::eye.w: world size of a texel per unit of depth
+  float near = 0.0f;
+  uint32_t resolution = 0;
+  uint32_t count = 0;      // V
+};
+
+struct MeshPrice {
+  double texels = 0.0;     // covered per view, both faces (an estimate, at most R²)
+  double raster_ns = 0.0;
+  double points_ns = 0.0;
+  bool raster() const { return raster_ns <= points_ns; }
+};
+
+MeshPrice price_mesh(const MeshFootprint& mesh, const HybridViews& views, const HybridCosts& costs);
+
+// One choice per mesh: true where it is rasterized.
+std::vector<uint8_t> choose_raster(std::span<const MeshFootprint> meshes, const HybridViews& views,
+                                   const HybridCosts& costs);
+
+}  // namespace penumbra::points

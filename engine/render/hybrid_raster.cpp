@@ -1,0 +1,155 @@
+#include "render/hybrid_raster.h"
+
+#include <array>
+#include <bit>
+
+#include "fg_vulkan/vulkan_backend.h"
+#include "gpu/debug_label.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader.h"
+#include "lights/hash.h"
+#include "render/mesh_shapes.h"
+
+namespace penumbra::render {
+namespace {
+
+using fg::PassBuilder;
+using fg::PassContext;
+using fg::Stage;
+using fg::Use;
+using fg_vulkan::image_of;
+using fg_vulkan::VulkanBackend;
+
+// The views as the cost model sees them: view 0 stands for all (world space,
+// so that a camera that moves changes nothing).
+points::HybridViews hybrid_views(const points::VirFrame& frame) {
+  const shader::ShadowView& v = frame.views.front();
+  points::HybridViews views;
+  views.eye = glm::vec3(glm::dvec3(v.eye) + frame.camera_position);
+  views.axis = glm::vec3(v.axis);
+  views.texel_per_depth = v.eye.w;
+  views.near = v.range.x;
+  views.resolution = frame.resolution;
+  views.count = static_cast<uint32_t>(frame.views.size());
+  return views;
+}
+
+uint64_t views_key(const points::HybridViews& views, const points::HybridCosts& costs, float density) {
+  uint64_t h = 0x4859425249440000ull;  // "HYBRID"
+  for (float f : {views.eye.x, views.eye.y, views.eye.z, views.axis.x, views.axis.y, views.axis.z,
+                  views.texel_per_depth, views.near, density})
+    h = lights::hash_combine(h, std::bit_cast<uint32_t>(f));
+  for (double d : {costs.raster_triangle_view, costs.raster_texel, costs.point_view, costs.generate_triangle,
+                   costs.generate_point, costs.points_per_texel})
+    h = lights::hash_combine(h, std::bit_cast<uint64_t>(d));
+  return lights::hash_combine(lights::hash_combine(h, views.resolution), views.count);
+}
+
+}  // namespace
+
+Status HybridRaster::supported(const Device& device) {
+  if (!device.features.core.fragmentStoresAndAtomics)
+    return Error{"vir hybrid: the device lacks fragmentStoresAndAtomics (the raster meshes' atomic min)"};
+  return Ok{};
+}
+
+Result<std::unique_ptr<HybridRaster>> HybridRaster::create(Device& device, VkPipelineLayout draw_layout,
+                                                           const DescriptorLayout& draw_descriptors) {
+  std::unique_ptr<HybridRaster> hybrid(new HybridRaster(device, draw_layout, draw_descriptors));
+  if (!supported(device)) return hybrid;  // check_settings refuses the hybrid; nothing to make
+  auto vert = load_shader(device, "vir_raster_meshes.vert");
+  auto frag = load_shader(device, "vir_raster_meshes.frag");
+  for (auto* s : {&vert, &frag})
+    if (!s->ok()) return s->error();
+  GraphicsPipelineInfo info;
+  info.vertex = vert.value();
+  info.fragment = frag.value();
+  info.vertex_bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  info.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)}};
+  info.cull_mode = VK_CULL_MODE_NONE;  // as MVR's: thin occluders are single sheets
+  hybrid->pipeline_ = create_graphics_pipeline(device, draw_layout, info);
+  name_object(device, hybrid->pipeline_, "vir_raster_meshes");
+  for (auto* s : {&vert, &frag}) vkDestroyShaderModule(device.device, s->value(), nullptr);
+  return hybrid;
+}
+
+HybridRaster::~HybridRaster() { vkDestroyPipeline(device_.device, pipeline_, nullptr); }
+
+const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<const points::TriangleDraw> draws,
+                                     size_t draw_items) {
+  const points::VirSettings& vir = frame.vir;
+  plan_.raster.resize(draw_items);
+  plan_.point_draws.clear();
+  plan_.raster_meshes = plan_.point_meshes = 0;
+  plan_.raster_triangles = plan_.point_triangles = 0;
+  if (!vir.hybrid || frame.views.empty()) {
+    std::fill(plan_.raster.begin(), plan_.raster.end(), uint8_t{0});
+    key_ = 0;
+  } else {
+    points::HybridCosts costs = vir.costs;
+    costs.points_per_texel *= (vir.density / 1.5) * (vir.density / 1.5);  // the defaults are for density 1.5
+    const points::HybridViews views = hybrid_views(frame);
+    uint64_t key = views_key(views, costs, vir.density);
+    for (const points::TriangleDraw& d : draws) key = lights::hash_combine(lights::hash_combine(key, d.draw_item), d.mesh);
+    if (key != key_) {  // the views (or the meshes drawn) changed: choose again
+      key_ = key;
+      ++plan_.choices_made;
+      std::fill(plan_.raster.begin(), plan_.raster.end(), uint8_t{0});
+      for (const points::TriangleDraw& d : draws) {
+        points::MeshFootprint mesh{d.index_count / 3, d.outline_index_count / 3, d.axis_areas, d.model,
+                                   d.centre};
+        plan_.raster.at(d.draw_item) = points::price_mesh(mesh, views, costs).raster() ? 1 : 0;
+      }
+    }
+  }
+  for (const points::TriangleDraw& d : draws) {
+    if (plan_.raster.at(d.draw_item)) {
+      ++plan_.raster_meshes;
+      plan_.raster_triangles += d.outline_index_count / 3;
+    } else {
+      ++plan_.point_meshes;
+      plan_.point_triangles += d.index_count / 3;
+      plan_.point_draws.push_back(d);
+    }
+  }
+  return plan_;
+}
+
+fg::ImageHandle HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
+                                       const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
+                                       uint32_t view_count, uint32_t resolution) {
+  if (plan_.raster_meshes == 0) return maps;
+  struct Raster { SceneInputs scene; fg::ImageHandle maps; };
+  const Buffer* view_buffer = &views;
+  const Raster& pass = graph.add_pass<Raster>(
+      "vir_raster_meshes",
+      [&](PassBuilder& b, Raster& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex);
+        d.maps = b.write(maps, Use::StorageWrite, Stage::Fragment);
+      },
+      [this, view_buffer, arena, view_count, resolution, draw, only = plan_.raster](const Raster& d,
+                                                                                     PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        // No attachments: the fragments' output is the atomic min into the maps.
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, {resolution, resolution}};
+        rendering.layerCount = 1;
+        vkCmdBeginRendering(cmd, &rendering);
+        const VkViewport viewport{0.0f, 0.0f, static_cast<float>(resolution), static_cast<float>(resolution), 0.0f, 1.0f};
+        const VkRect2D scissor{{0, 0}, {resolution, resolution}};
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+        const std::array<DescriptorWrite, 2> writes = {
+            buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
+            image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.maps).handle).view,
+                             VK_IMAGE_LAYOUT_GENERAL)};
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, writes, arena);
+        // Instance v of each outline draws view v.
+        draw(cmd, layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), view_count, DrawSubset{only, true});
+        vkCmdEndRendering(cmd);
+      });
+  return pass.maps;
+}
+
+}  // namespace penumbra::render

@@ -40,6 +40,7 @@ render::ShadowSettings settings_with(const render::ShadowSettings& current, cons
   settings.views = controls.views;
   settings.resolution = controls.resolution;
   settings.vir.lod = controls.lod;
+  settings.vir.hybrid = controls.hybrid;
   // The sampling-rate view costs a pass of its own: only while it is shown.
   const bool sampling_shown = controls.debug_view == DebugView::SamplingRate;
   settings.vir.sampling_view = sampling_shown ? std::max(1u, controls.sampling_view_mode) : controls.sampling_view_mode;
@@ -143,6 +144,7 @@ DemoControls controls_from_loop(render::FrameLoop& loop) {
     controls.views = settings->views;
     controls.resolution = settings->resolution;
     controls.lod = settings->vir.lod;
+    controls.hybrid = settings->vir.hybrid;
     controls.sampling_view_mode = settings->vir.sampling_view;
   }
   registry.view<const anim::AnimationPlayback>().each([&](ecs::Entity, const anim::AnimationPlayback& playback) {
@@ -183,7 +185,7 @@ Status apply_controls(DemoControls& controls, const std::optional<DemoControls>&
   const render::ShadowSettings wanted = settings_with(*settings, controls);
   if (wanted.technique == settings->technique && wanted.views == settings->views &&
       wanted.resolution == settings->resolution && wanted.vir.lod == settings->vir.lod &&
-      wanted.vir.sampling_view == settings->vir.sampling_view) {
+      wanted.vir.hybrid == settings->vir.hybrid && wanted.vir.sampling_view == settings->vir.sampling_view) {
     return Ok{};
   }
   if (Status set = loop.set_shadow_settings(wanted); !set) {
@@ -191,6 +193,7 @@ Status apply_controls(DemoControls& controls, const std::optional<DemoControls>&
     controls.views = settings->views;
     controls.resolution = settings->resolution;
     controls.lod = settings->vir.lod;
+    controls.hybrid = settings->vir.hybrid;
     return set;
   }
   return Ok{};

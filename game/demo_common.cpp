@@ -27,6 +27,7 @@ render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frame
   if (options.technique) loop.shadow_technique = render::parse_shadow_technique(*options.technique).value();
   loop.shadow_views = options.views;
   loop.shadow_resolution = options.resolution;
+  loop.vir_hybrid = options.vir_hybrid;
   if (!options.sampling_view_path.empty()) loop.vir_sampling_view = options.sampling_view_mode;
   return loop;
 }

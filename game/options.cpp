@@ -25,6 +25,10 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
       ->capture_default_str();
   app.add_option("--lod", options.lod, "VIR LoD level the views splat (0: R, 1: R/2, ...; default: the file's)")
       ->check(CLI::Range(0u, 15u));
+  app.add_option("--vir-hybrid", options.vir_hybrid,
+                 "VIR: rasterize the meshes a cost model finds cheaper drawn than as points (on/off)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}))
+      ->capture_default_str();
   app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");
   app.add_option("--frames", options.frames, "Frames to render (headless default 60; windowed: until closed)")
       ->check(CLI::PositiveNumber);

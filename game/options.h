@@ -33,6 +33,9 @@ struct DemoOptions {
   uint32_t sampling_view_mode = 1;       // 1 basic, 2 oversampling ramp
   std::optional<uint32_t> lod;           // VIR level the views splat; default: the file's
   uint32_t resolution = 512;             // R
+  // VIR: raster or points per mesh by the cost model (VirSettings::hybrid);
+  // the demo plays with it, the engine's default leaves it to the caller.
+  bool vir_hybrid = true;
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

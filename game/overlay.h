@@ -34,6 +34,7 @@
 #include "game/demo_controls.h"
 #include "gpu/device.h"
 #include "gpu/image.h"
+#include "render/hybrid_raster.h"
 #include "render/overlay_hook.h"
 
 struct GLFWwindow;
@@ -69,6 +70,8 @@ struct OverlayModel {
   bool vir = false;                      // the point counts below are from VIR
   uint32_t point_lod = 0;                // the level the views splat
   uint64_t static_points = 0, dynamic_points = 0, culled_points = 0;
+  uint32_t raster_meshes = 0, point_meshes = 0;  // VIR's hybrid split (render/hybrid_raster.h)
+  uint64_t raster_triangles = 0, point_triangles = 0;
   double transient_mb = 0.0;             // the frame graph's pooled transients (10^6 bytes)
   uint32_t validation_errors = 0;
   std::string reload_error;              // shown in red when not empty
@@ -82,6 +85,7 @@ struct OverlaySources {
   const points::PointStats* points = nullptr;  // VIR's counts (FrameLoop::point_stats()); null without VIR
   uint32_t validation_errors = 0;              // Device::validation_error_count()
   std::string_view reload_error;
+  const render::HybridPlan* hybrid = nullptr;  // VIR's raster/points split; null without VIR
 };
 
 OverlayModel make_overlay_model(const OverlaySources& sources);

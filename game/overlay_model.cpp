@@ -81,6 +81,12 @@ OverlayModel make_overlay_model(const OverlaySources& sources) {
       model.culled_points += points->dynamic_set.culled.at(lod);
     }
   }
+  if (const render::HybridPlan* plan = sources.hybrid) {
+    model.raster_meshes = plan->raster_meshes;
+    model.point_meshes = plan->point_meshes;
+    model.raster_triangles = plan->raster_triangles;
+    model.point_triangles = plan->point_triangles;
+  }
   model.transient_mb = static_cast<double>(transient_bytes(sources.transients)) / 1e6;
   model.validation_errors = sources.validation_errors;
   model.reload_error = std::string(sources.reload_error);

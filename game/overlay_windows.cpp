@@ -92,6 +92,9 @@ void pass_notes(const char* kind, std::span<const OverlayPassNote> notes) {
 void points_memory_and_errors(const OverlayModel& model) {
   if (model.vir) {
     ImGui::Text("VIR points (level %u)", model.point_lod);
+    ImGui::Text("  raster meshes %u (%llu triangles) / point meshes %u (%llu)", model.raster_meshes,
+                static_cast<unsigned long long>(model.raster_triangles), model.point_meshes,
+                static_cast<unsigned long long>(model.point_triangles));
     ImGui::Text("  static %llu  dynamic %llu  culled %llu", static_cast<unsigned long long>(model.static_points),
                 static_cast<unsigned long long>(model.dynamic_points),
                 static_cast<unsigned long long>(model.culled_points));
@@ -161,6 +164,7 @@ void shadow_controls(DemoControls& controls) {
   slider_u32("resolution R", controls.resolution, 64, 4096, true);
   ImGui::BeginDisabled(controls.technique != render::ShadowTechnique::Vir);
   slider_u32("VIR LoD", controls.lod, 0, PENUMBRA_MAX_POINT_LEVELS - 1);
+  ImGui::Checkbox("VIR hybrid (raster or points per mesh)", &controls.hybrid);
   ImGui::EndDisabled();
 }
 

@@ -66,7 +66,8 @@ OverlayModel DemoSession::overlay_model() {
   std::string errors = reload_error_;
   if (!settings_error_.empty()) errors += (errors.empty() ? "" : "\n") + settings_error_;
   return make_overlay_model({loop_->graph().last_timings(), loop_->graph().pool(), frame_history_.ms(),
-                             vir ? &point_stats_ : nullptr, device_.validation_error_count(), errors});
+                             vir ? &point_stats_ : nullptr, device_.validation_error_count(), errors,
+                             vir ? &loop_->renderer().area_shadows().hybrid_plan() : nullptr});
 }
 
 void DemoSession::begin_frame(const InputState* window_input, float dt_s) {

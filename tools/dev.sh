@@ -17,6 +17,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev libembree-dev libosd-dev libimgui-dev
   nlohmann-json3-dev libcli11-dev libstb-dev libmeshoptimizer-dev
+  python3                       # tools/bench/scripts (the VIR ratio check in CI)
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
   clang-14 libclang-rt-14-dev   # the libFuzzer target of the glTF importer

@@ -45,6 +45,7 @@ struct FrameLoopOptions {
   std::optional<uint32_t> shadow_views;
   std::optional<uint32_t> shadow_resolution;
   std::optional<uint32_t> vir_sampling_view;  // VirSettings::sampling_view
+  std::optional<bool> vir_hybrid;             // VirSettings::hybrid
   bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
   bool readback_shadow_maps = false; // and the V shadow maps (read_shadow_maps)
 };

@@ -23,3 +23,21 @@ add_test(NAME bench_quick
 set_tests_properties(bench_quick PROPERTIES LABELS gpu
   PASS_REGULAR_EXPRESSION "bench: configs=11 ok=11 failed=0"
   FAIL_REGULAR_EXPRESSION "VUID-|validation errors")
+
+# The ratio check (issue #13) on the quick scene: VIR (the hybrid) against MVR
+# in one run, RMSE within 1.05x and no holes (tools/bench/scripts/vir_ratio_check.py).
+# The script's own test feeds it broken rows it must fail.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bench_vir_ratio_run
+  COMMAND penumbra-bench --quick --validate --techniques mvr,vir --vir-set hybrid=1 --views 1,8
+          --out ${CMAKE_BINARY_DIR}/bench-vir-ratio)
+set_tests_properties(bench_vir_ratio_run PROPERTIES LABELS gpu FIXTURES_SETUP vir_ratio
+  PASS_REGULAR_EXPRESSION "bench: configs=4 ok=4 failed=0"
+  FAIL_REGULAR_EXPRESSION "VUID-|validation errors")
+add_test(NAME bench_vir_ratio_check
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/bench/scripts/vir_ratio_check.py
+          ${CMAKE_BINARY_DIR}/bench-vir-ratio/results.json)
+set_tests_properties(bench_vir_ratio_check PROPERTIES LABELS gpu FIXTURES_REQUIRED vir_ratio)
+add_test(NAME vir_ratio_check_script
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vir_ratio_check_test.py)
+set_tests_properties(vir_ratio_check_script PROPERTIES LABELS unit)

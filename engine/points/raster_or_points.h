@@ -10,9 +10,9 @@
 // outline) rasterize for almost nothing, and a dense mesh of sub-texel
 // triangles is cheaper as points as soon as there are several views.
 //
-// The constants are per device: HybridCosts' defaults were measured on
-// lavapipe with penumbra-bench (docs/BENCHMARKS.md, "Raster or points"),
-// which prints them for the device it runs on (--calibrate).
+// The constants are per device: HybridCosts' defaults are lavapipe's, from
+// penumbra-bench's pass times (docs/BENCHMARKS.md, "Raster or points");
+// another device should measure its own (not yet automated).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -24,9 +24,9 @@ namespace penumbra::points {
 // Nanoseconds per unit of work on one device.
 struct HybridCosts {
   double raster_triangle_view = 60.0;  // one triangle through one view's vertex stage and setup
-  double raster_texel = 10.0;          // one fragment's atomic min into a map
+  double raster_texel = 13.0;          // one fragment's atomic min into a map (measured 12-22)
   double point_view = 15.0;            // one point splatted into one view (the fully parallel splat)
-  double generate_triangle = 400.0;    // one triangle through point generation
+  double generate_triangle = 1500.0;   // one triangle through point generation (measured 1.5-1.8 us)
   double generate_point = 150.0;       // one point appended (and culled) by generation
   double points_per_texel = 2.6;       // points one covered texel costs at density 1.5 (VirLatticeTest: 2.4-2.5)
 };

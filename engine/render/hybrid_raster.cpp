@@ -118,7 +118,10 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
 fg::ImageHandle HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
                                        const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
                                        uint32_t view_count, uint32_t resolution) {
-  if (plan_.raster_meshes == 0) return maps;
+  if (plan_.raster_meshes == 0) {
+    if (key_ != 0) graph.skip_pass("vir_raster_meshes", "hybrid: the cost model chose points for every mesh");
+    return maps;
+  }
   struct Raster { SceneInputs scene; fg::ImageHandle maps; };
   const Buffer* view_buffer = &views;
   const Raster& pass = graph.add_pass<Raster>(

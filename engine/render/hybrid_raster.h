@@ -60,7 +60,8 @@ class HybridRaster {
   const HybridPlan& last_plan() const { return plan_; }
 
   // Draws the plan's raster meshes into `maps` (V layers, r32ui); returns its
-  // next version. Nothing is added when the plan rasterizes nothing.
+  // next version. When the plan rasterizes nothing no pass is added (with the
+  // hybrid on, the plan lists vir_raster_meshes as skipped, and why).
   fg::ImageHandle add_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
                            const DrawScene& draw, const Buffer& views, DescriptorArena* arena, uint32_t view_count,
                            uint32_t resolution);

@@ -118,12 +118,12 @@ TEST(MeshOutline, ASphereStaysNearlyAsItIs) {
   EXPECT_LE(outline.error, 2e-5f * 2.0f);
 }
 
-// The two cases: one big quad is cheaper rasterized; a dense sphere
-// of 100 k sub-texel triangles is cheaper as points. The gridded ground is
+// The two cases, at 128 views: one big quad is cheaper rasterized;
+// a dense sphere of 100 k sub-texel triangles is cheaper as points. The gridded ground is
 // priced by its outline (2 triangles) and rasterizes too.
 TEST(RasterOrPoints, ABigQuadRastersAndADenseSphereBecomesPoints) {
   const points::HybridCosts costs;
-  const points::HybridViews views = views_from_above(32, 1024);
+  const points::HybridViews views = views_from_above(128, 1024);
   const points::MeshPrice quad = points::price_mesh(footprint_of(make_plane(10.0f), glm::vec3(0.0f)), views, costs);
   EXPECT_TRUE(quad.raster()) << quad.raster_ns << " ns raster against " << quad.points_ns << " ns points";
   const MeshData sphere = make_sphere(224, 224);  // 100,352 triangles
@@ -168,7 +168,8 @@ scene::Primitive primitive_of(const MeshData& mesh, glm::vec3 offset) {
 }
 
 // A gridded ground (the model rasterizes its outline) under a dense sphere
-// (points), 16 views at 256^2.
+// (points), 64 views at 256^2 (with fewer, the sphere's 75 k outline
+// triangles rasterize for less than its 100 k triangles' generation).
 std::shared_ptr<const scene::Asset> ground_and_sphere() {
   MeshData sphere = make_sphere(224, 224);
   for (Vertex& v : sphere.vertices) v.position *= 0.5f;
@@ -193,7 +194,7 @@ class VirHybridTest : public GpuTest {
     options.scene_asset = asset_;
     ShadowSettings s;
     s.technique = technique;
-    s.views = 16;
+    s.views = 64;
     s.resolution = 256;
     s.mvr_outlines = outlines;
     // MVR's maps without its raster bias (the slope term pushes the sphere's

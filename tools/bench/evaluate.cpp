@@ -223,6 +223,7 @@ BenchRow identity_row(const BenchConfig& config) {
     if (config.vir_generator != "compute") row.technique += "_" + config.vir_generator;
     for (const std::string& assignment : config.vir_set)
       if (assignment == "hybrid=1") row.technique += "_hybrid";
+      else if (assignment.starts_with("resolve_stride=")) row.technique += "_s" + assignment.substr(15);
   }
   row.views = config.views;
   row.res = config.res;

@@ -89,13 +89,20 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
     points::HybridCosts costs = vir.costs;
     costs.points_per_texel *= (vir.density / 1.5) * (vir.density / 1.5);  // the defaults are for density 1.5
     const points::HybridViews views = hybrid_views(frame);
-    uint64_t key = views_key(views, costs, vir.density);
+    // With the static maps kept (VirSettings::cache_static_maps), a static
+    // mesh's points are splatted once while the views hold, and each frame
+    // only copies them: nothing a per-frame raster pass could beat. Those
+    // meshes stay points; the model prices the rest (and every mesh where
+    // points are made each frame, as in the bench).
+    const bool kept = vir.cache_points && vir.cache_static_maps;
+    uint64_t key = lights::hash_combine(views_key(views, costs, vir.density), kept ? 1u : 0u);
     for (const points::TriangleDraw& d : draws) key = lights::hash_combine(lights::hash_combine(key, d.draw_item), d.mesh);
     if (key != key_) {  // the views (or the meshes drawn) changed: choose again
       key_ = key;
       ++plan_.choices_made;
       std::fill(plan_.raster.begin(), plan_.raster.end(), uint8_t{0});
       for (const points::TriangleDraw& d : draws) {
+        if (kept && d.skinned_vertices < 0) continue;
         points::MeshFootprint mesh{d.index_count / 3, d.outline_index_count / 3, d.axis_areas, d.model,
                                    d.centre};
         plan_.raster.at(d.draw_item) = points::price_mesh(mesh, views, costs).raster() ? 1 : 0;

@@ -14,7 +14,10 @@
 // or points"): its compute merge costs ~18 ns a texel of the V x R x R array.
 //
 // The choice holds for as long as the views do (a mesh that moves keeps it),
-// so the point sets stay cached while only meshes move.
+// so the point sets stay cached while only meshes move. With the static maps
+// kept (VirSettings::cache_static_maps, the demo) static meshes stay points:
+// their maps are splatted once and copied each frame, which no per-frame
+// raster pass beats; the hybrid then prices only the skinned meshes.
 #include <cstdint>
 #include <memory>
 #include <span>

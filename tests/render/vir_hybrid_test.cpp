@@ -187,7 +187,8 @@ class VirHybridTest : public GpuTest {
     std::vector<float> maps;
     HybridPlan plan;
   };
-  Frame render(ShadowTechnique technique, bool hybrid, bool outlines = false, bool broken = false) {
+  Frame render(ShadowTechnique technique, bool hybrid, bool outlines = false, bool broken = false,
+               bool cache_points = false) {
     FrameLoopOptions options;
     options.width = 160;
     options.height = 90;
@@ -202,6 +203,7 @@ class VirHybridTest : public GpuTest {
     s.raster_constant_bias = 0.0f;
     s.slope_bias = 0.0f;
     s.vir.hybrid = hybrid;
+    s.vir.cache_points = cache_points;  // off: made every frame, as the bench does
     options.shadow_settings = s;
     options.readback_shadow_maps = true;
     auto loop = FrameLoop::create(device(), options);
@@ -275,6 +277,14 @@ TEST_F(VirHybridTest, RasterMeshesGiveMvrsDepth) {
   uint64_t extra = 0;  // texels the hybrid covers that MVR does not
   for (size_t i = 0; i < hybrid.maps.size(); ++i) extra += std::isfinite(hybrid.maps[i]) && !(outline.maps[i] < 1.0f);
   EXPECT_EQ(extra, 0u);
+}
+
+// With the static maps kept (the engine's default, the demo's), static
+// meshes stay points: their maps are splatted once and copied each frame.
+TEST_F(VirHybridTest, KeptStaticMapsKeepStaticMeshesPoints) {
+  const Frame kept = render(ShadowTechnique::Vir, true, false, false, true);
+  EXPECT_EQ(kept.plan.raster_meshes, 0u);
+  EXPECT_EQ(kept.plan.point_meshes, 2u);
 }
 
 // With the hybrid off every mesh is points (the plan says so) and nothing

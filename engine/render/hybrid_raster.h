@@ -10,7 +10,7 @@
 // with no attachments; its fragments write by atomic min, as the splat does,
 // so the order of the two does not change a bit and the static maps' cache
 // (points/static_maps.h) is untouched. A depth-only layered pass and a merge
-// into the maps was measured slower on lavapipe (docs/BENCHMARKS.md, "Raster
+// into the maps was measured slower on lavapipe (docs/ARCHITECTURE.md, "Raster
 // or points"): its compute merge costs ~18 ns a texel of the V x R x R array.
 //
 // The choice holds for as long as the views do (a mesh that moves keeps it),

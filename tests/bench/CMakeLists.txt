@@ -31,9 +31,10 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME bench_vir_ratio_run
   COMMAND penumbra-bench --quick --validate --techniques mvr,vir --vir-set hybrid=1 --views 1,8
           --out ${CMAKE_BINARY_DIR}/bench-vir-ratio)
+# Its exit code decides (no PASS_REGULAR_EXPRESSION, which would hide it);
+# a configuration that fails leaves a row the check then rejects.
 set_tests_properties(bench_vir_ratio_run PROPERTIES LABELS gpu FIXTURES_SETUP vir_ratio
-  PASS_REGULAR_EXPRESSION "bench: configs=4 ok=4 failed=0"
-  FAIL_REGULAR_EXPRESSION "VUID-|validation errors")
+  FAIL_REGULAR_EXPRESSION "VUID-|validation errors|failed=[1-9]")
 add_test(NAME bench_vir_ratio_check
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/bench/scripts/vir_ratio_check.py
           ${CMAKE_BINARY_DIR}/bench-vir-ratio/results.json)

@@ -26,6 +26,7 @@ penumbra_shaders(penumbra_shaders SOURCES
   points/vir_cull.comp
   points/vir_args.comp
   points/vir_splat.comp
+  points/vir_splat_buffer.comp
   points/vir_count.comp
   points/vir_sampling_view.comp
   points/vir_raster.vert

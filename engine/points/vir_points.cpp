@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/log.h"
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/barrier.h"
 #include "gpu/debug_label.h"
@@ -179,6 +180,9 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
     vir->sets_[s] = std::move(set);
   }
   vir->static_maps_ = std::make_unique<StaticMaps>(device);
+  auto buffer_splat = BufferSplat::create(device, frames_in_flight);
+  if (!buffer_splat) return buffer_splat.error();
+  vir->buffer_splat_ = std::move(buffer_splat).value();
   vir->graphics_support_ = VirGraphics::supported(device);
   if (vir->graphics_support_) {
     auto graphics = VirGraphics::create(device, vir->point_layout_, vir->splat_layout_);
@@ -201,6 +205,7 @@ VirPoints::~VirPoints() {
   }
   if (scratch_.image) destroy_image(device_, scratch_);
   static_maps_.reset();
+  buffer_splat_.reset();
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkPipeline p : {generate_, split_, split_args_, tiles_, cull_, args_, splat_, count_})
     vkDestroyPipeline(device_.device, p, nullptr);
@@ -257,6 +262,8 @@ Status VirPoints::check_settings(const VirSettings& vir) const {
   if (vir.splat == SplatMethod::Partial && vir.views_per_traversal == 0)
     return Error{"vir: partial splat needs at least one view per traversal"};
   if (vir.point_capacity == 0) return Error{"vir: point capacity must be positive"};
+  if (vir.splat_buffer && (vir.splat == SplatMethod::GeometryShader || vir.accumulate))
+    return Error{"vir: the storage-buffer maps (splat_buffer) go with the compute splats without accumulation"};
   if (vir.resolve_stride > 8)
     return Error{"vir: resolve stride must be 1..8 pixels (0: auto), not " + std::to_string(vir.resolve_stride)};
   if (!(vir.resolve_blend_spread >= 0.0f) || !(vir.resolve_same_surface >= 0.0f))
@@ -709,6 +716,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
     const std::vector<SetRead> moving(reads.begin() + 1, reads.end());
     if (moving.empty()) {
       maps = kept;  // nothing else to splat: the resolve reads the kept maps themselves
+    } else if (auto buffered = add_buffer_splat(graph, moving, kept, maps_desc, frame, base, views, slot, arena)) {
+      maps = *buffered;
     } else {
       struct Copy { fg::ImageHandle from, to; };
       const Copy& copy = graph.add_pass<Copy>(
@@ -728,6 +737,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
           });
       maps = add_splat(graph, "vir_splat", moving, copy.to, frame, base, views, arena, false);
     }
+  } else if (auto buffered = add_buffer_splat(graph, reads, std::nullopt, maps_desc, frame, base, views, slot, arena)) {
+    maps = *buffered;
   } else {
     maps = add_clear(graph, "vir_clear_maps", graph.create_image("splat_maps", maps_desc));
     maps = add_splat(graph, "vir_splat", reads, maps, frame, base, views, arena, false);
@@ -849,6 +860,28 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
         }
       });
   return splat.maps;
+}
+
+std::optional<fg::ImageHandle> VirPoints::add_buffer_splat(fg::FrameGraph& graph, const std::vector<SetRead>& reads,
+                                                           std::optional<fg::ImageHandle> start,
+                                                           const fg::ImageDesc& maps_desc, const VirFrame& frame,
+                                                           const shader::SplatPush& base, const Buffer& views,
+                                                           uint32_t slot, DescriptorArena* arena) {
+  if (!frame.vir.splat_buffer) return std::nullopt;
+  if (!buffer_splat_->fits(maps_desc.layers, maps_desc.width)) {
+    if (!buffer_fallback_said_)
+      PENUMBRA_WARN("vir: %u views at %u^2 exceed the storage-buffer splat's %d bindings of %u layers; "
+                    "splatting into the image array instead", maps_desc.layers, maps_desc.width,
+                    PENUMBRA_SPLAT_BUFFER_CHUNKS, buffer_splat_->layers_per_chunk(maps_desc.width));
+    buffer_fallback_said_ = true;
+    return std::nullopt;
+  }
+  std::vector<SplatSource> sources;
+  const auto level = static_cast<uint32_t>(base.source.x);
+  for (const SetRead& r : reads)
+    sources.push_back({r.counters, r.points, &r.set->counters, level_descriptor(2, *r.set, level), r.offset});
+  const uint32_t group = views_per_traversal(frame.vir, maps_desc.layers);
+  return buffer_splat_->add_passes(graph, slot, sources, start, maps_desc, group, base, views, arena);
 }
 
 fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,

@@ -23,6 +23,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <span>
 #include <string>
@@ -35,6 +36,7 @@
 #include "gpu/device.h"
 #include "gpu/image.h"
 #include "lights/area_light.h"
+#include "points/buffer_splat.h"
 #include "points/vir_settings.h"
 #include "shared/shadow_types.h"
 #include "shared/point_types.h"
@@ -154,6 +156,12 @@ class VirPoints {
   fg::ImageHandle add_splat(fg::FrameGraph& graph, const char* name, const std::vector<SetRead>& reads,
                             fg::ImageHandle maps, const VirFrame& frame, const shader::SplatPush& base,
                             const Buffer& views, DescriptorArena* arena, bool keep);
+  // The frame's maps through the storage-buffer splat when VirSettings::splat_buffer
+  // asks for it and V layers fit its bindings; nullopt: the image path.
+  std::optional<fg::ImageHandle> add_buffer_splat(fg::FrameGraph& graph, const std::vector<SetRead>& reads,
+                                                  std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc,
+                                                  const VirFrame& frame, const shader::SplatPush& base,
+                                                  const Buffer& views, uint32_t slot, DescriptorArena* arena);
   fg::ImageHandle add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
                              const shader::SplatPush& base, DescriptorArena* arena);
   explicit VirPoints(Device& device);
@@ -184,6 +192,8 @@ class VirPoints {
   uint32_t scratch_layers_ = 0, scratch_resolution_ = 0;
   bool scratch_fresh_ = false;  // still in its creation layout
   std::unique_ptr<StaticMaps> static_maps_;
+  std::unique_ptr<BufferSplat> buffer_splat_;  // VirSettings::splat_buffer
+  bool buffer_fallback_said_ = false;          // the fall back to the image was logged
   PointStats stats_;
   uint32_t frames_in_flight_ = 1;
 };

@@ -27,6 +27,11 @@ struct VirSettings {
   // Serial and partial: splat into a K-layer scratch image and copy it into
   // the V-layer array after each traversal (the accumulation-buffer methods).
   bool accumulate = false;
+  // The compute splats (not +acc) write a storage buffer, copied into the
+  // image array after the splat (points/buffer_splat.h), instead of the image
+  // array itself: the splat-layout A/B (docs/BENCHMARKS.md, "Splat layout").
+  // Where V layers exceed its bindings it falls back to the image, saying so.
+  bool splat_buffer = false;
   // LoD levels made in one traversal, from `lod` on (lod, lod + 1, ...: R/2^lod,
   // R/2^(lod+1) ...). 1, the default, makes only the level the views splat:
   // 3 levels cost 1.6-2.9 s of generation at 2 M triangles against 0.8 s for

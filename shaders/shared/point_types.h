@@ -47,7 +47,8 @@ PENUMBRA_STRUCT(VirDrawPush) {
 PENUMBRA_STRUCT(SplatPush) {
   vec4 offset;  // xyz: set origin minus this frame's camera (added to every point); w: unused
   vec4 views;   // x: first view, y: view count of this traversal, z: resolution, w: 1 for perspective footprints
-  vec4 source;  // x: level (its points are bound from index 0), y: unused, z: first layer of the target image, w: unused
+  vec4 source;  // x: level (its points are bound from index 0), y: unused, z: first layer of the target image,
+                // w: layers per binding of the storage-buffer maps (vir_splat_buffer.comp)
   vec4 unused;
 };
 
@@ -104,5 +105,7 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 #define PENUMBRA_MAX_TRIANGLE_SAMPLES 262144.0
 #define PENUMBRA_MAX_DISPATCH_GROUPS 65535
 #define PENUMBRA_EMPTY_DEPTH 0x7F800000u  // +inf: no point landed
+// The storage-buffer splat (vir_splat_buffer.comp) binds its maps as this many ranges of whole layers.
+#define PENUMBRA_SPLAT_BUFFER_CHUNKS 8
 
 #endif

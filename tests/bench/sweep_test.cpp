@@ -158,6 +158,26 @@ TEST(SweepOptions, LadderExpandsToFourScenes) {
   EXPECT_EQ(options.value().scenes, expected);
 }
 
+TEST(SweepOptions, ShapeLadderExpandsToTheShapeScenesOnly) {
+  const fs::path dir = fs::path(test::temp_path("content_shape"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* level : {"10k", "100k", "500k", "2m"}) {
+    std::ofstream(dir / ("scene_" + std::string(level) + ".glb"));
+    std::ofstream(dir / ("scene_" + std::string(level) + "_shape.glb"));
+  }
+  const Result<SweepOptions> options = parse({"--scene", "shape_ladder"}, dir);
+  ASSERT_TRUE(options.ok()) << options.error().message;
+  const std::vector<std::string> expected = {
+      (dir / "scene_10k_shape.glb").string(), (dir / "scene_100k_shape.glb").string(),
+      (dir / "scene_500k_shape.glb").string(), (dir / "scene_2m_shape.glb").string()};
+  EXPECT_EQ(options.value().scenes, expected);
+  fs::remove(dir / "scene_500k_shape.glb");
+  const Result<SweepOptions> missing = parse({"--scene", "shape_ladder"}, dir);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("scene_500k_shape.glb"), std::string::npos) << missing.error().message;
+}
+
 TEST(ExpandSweep, CrossProductWherePcssIgnoresViewsAndMvrIgnoresSamples) {
   const std::string scene = scene_file("pillars.gltf");
   Result<SweepOptions> options = parse({"--scene", scene, "--techniques", "mvr,pcss", "--views", "1,8", "--res",
@@ -241,6 +261,13 @@ TEST(ExpandSweep, VirCrossesSplatMethodsAndGenerators) {
   EXPECT_NE(error_of({"--vir", "mesh"}).find("--vir mesh"), std::string::npos);
   EXPECT_TRUE(valid_splat("partial:12+acc"));
   EXPECT_FALSE(valid_splat("partial:0"));
+  // The storage-buffer maps: with the compute splats, not with gs or the accumulation buffer.
+  EXPECT_TRUE(valid_splat("parallel+buf"));
+  EXPECT_TRUE(valid_splat("serial+buf"));
+  EXPECT_TRUE(valid_splat("partial:8+buf"));
+  EXPECT_FALSE(valid_splat("gs+buf"));
+  EXPECT_FALSE(valid_splat("partial:8+acc+buf"));
+  EXPECT_FALSE(valid_splat("+buf"));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 # Content generator tests.
 # Unit tests of the generator's stages (label unit, so the sanitizer build runs them too).
-add_executable(contentgen_tests contentgen_test.cpp)
+add_executable(contentgen_tests contentgen_test.cpp shape_scene_test.cpp)
 target_link_libraries(contentgen_tests PRIVATE penumbra_contentgen GTest::gtest_main)
 penumbra_warnings(contentgen_tests)
 gtest_discover_tests(contentgen_tests TEST_PREFIX contentgen. PROPERTIES LABELS unit)

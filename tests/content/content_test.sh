@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Content tests (CTest label `content`), one mode per test:
 #   content_test.sh MODE GENERATOR REPO_ROOT WORK_DIR
-#   validate    generate the 10k scene (.gltf + .bin and .glb) and run the Khronos validator on both
+#   validate    generate the 10k scene (.gltf + .bin and .glb) of both ladders and run the Khronos validator
 #   committed   validate content/scene_10k.gltf and check that it is what the generator writes now
 #   determinism generate twice, compare bytes
-#   counts      the triangle counts of 10k and 100k are within +-20% (counted from the files)
+#   counts      the triangle counts of 10k and 100k of both ladders are within +-1% (counted from the files,
+#               as content/README.md states)
 # Exits 77 (CTest SKIP_RETURN_CODE) when node is not installed.
 set -euo pipefail
 mode="$1" gen="$2" root="$3" work="$4"
@@ -23,11 +24,11 @@ need_validator() {
   fi
 }
 
-# within TARGET COUNT: +-20%
+# within TARGET COUNT: +-1%
 within() {
   local target="$1" count="$2"
-  if [ "$count" -lt $((target * 8 / 10)) ] || [ "$count" -gt $((target * 12 / 10)) ]; then
-    echo "FAILED: $count triangles is not within 20% of $target"
+  if [ "$count" -lt $((target * 99 / 100)) ] || [ "$count" -gt $((target * 101 / 100)) ]; then
+    echo "FAILED: $count triangles is not within 1% of $target"
     exit 1
   fi
   echo "ok: $count triangles for a target of $target"
@@ -38,7 +39,10 @@ case "$mode" in
     need_validator
     "$gen" --out "$work/scene_10k.gltf" --complexity 10k
     "$gen" --out "$work/scene_10k.glb" --complexity 10k
-    node "$validator" "$work/scene_10k.gltf" "$work/scene_10k.glb"
+    "$gen" --out "$work/scene_10k_shape.gltf" --complexity 10k --ladder shape
+    "$gen" --out "$work/scene_10k_shape.glb" --complexity 10k --ladder shape
+    node "$validator" "$work/scene_10k.gltf" "$work/scene_10k.glb" "$work/scene_10k_shape.gltf" \
+      "$work/scene_10k_shape.glb"
     ;;
   committed)
     need_validator
@@ -57,16 +61,20 @@ case "$mode" in
       mkdir -p "$work/$run"
       "$gen" --out "$work/$run/scene.gltf" --complexity 10k --seed 7 >/dev/null
       "$gen" --out "$work/$run/scene.glb" --complexity 100k --seed 7 >/dev/null
+      "$gen" --out "$work/$run/shape.glb" --complexity 100k --seed 7 --ladder shape >/dev/null
     done
-    for f in scene.gltf scene.bin scene.glb; do cmp "$work/a/$f" "$work/b/$f"; done
+    for f in scene.gltf scene.bin scene.glb shape.glb; do cmp "$work/a/$f" "$work/b/$f"; done
     echo "ok: two generations are byte-identical"
     ;;
   counts)
     need_validator
-    for level in 10k:10000 100k:100000; do
-      "$gen" --out "$work/scene_${level%%:*}.glb" --complexity "${level%%:*}"
-      count="$(node "$validator" --triangles "$work/scene_${level%%:*}.glb" | sed -n 's/^triangles: //p')"
-      within "${level##*:}" "$count"
+    for ladder in synthetic shape; do
+      for level in 10k:10000 100k:100000; do
+        file="$work/scene_${level%%:*}_$ladder.glb"
+        "$gen" --out "$file" --complexity "${level%%:*}" --ladder "$ladder"
+        count="$(node "$validator" --triangles "$file" | sed -n 's/^triangles: //p')"
+        within "${level##*:}" "$count"
+      done
     done
     ;;
   *) echo "unknown mode $mode"; exit 2 ;;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "gpu/testing/gpu_test_fixture.h"
+#include "points/buffer_splat.h"
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
 #include "scene/asset.h"
@@ -105,7 +106,14 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
   auto reference_loop = make_loop(vir_settings(40, 128));
   ASSERT_TRUE(reference_loop);
   const std::vector<float> reference = maps_of(*reference_loop);
-  struct Variant { const char* name; SplatMethod splat; uint32_t k; bool accumulate; PointGenerator generator; };
+  struct Variant {
+    const char* name;
+    SplatMethod splat;
+    uint32_t k;
+    bool accumulate;
+    PointGenerator generator;
+    bool buffer = false;  // VirSettings::splat_buffer
+  };
   const Variant variants[] = {
       {"serial", SplatMethod::Serial, 1, false, PointGenerator::Compute},
       {"serial+acc", SplatMethod::Serial, 1, true, PointGenerator::Compute},
@@ -113,6 +121,8 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
       {"partial:7+acc", SplatMethod::Partial, 7, true, PointGenerator::Compute},
       {"gs (32 + 8 views)", SplatMethod::GeometryShader, 0, false, PointGenerator::Compute},
       {"raster generator", SplatMethod::Parallel, 0, false, PointGenerator::Raster},
+      {"parallel+buf", SplatMethod::Parallel, 0, false, PointGenerator::Compute, true},
+      {"partial:7+buf", SplatMethod::Partial, 7, false, PointGenerator::Compute, true},
   };
   // The raster generator lays the triangles' own grids only (no light-plane
   // lattice): its reference is the compute generator's with the lattice off.
@@ -127,6 +137,7 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
     s.vir.views_per_traversal = v.k;
     s.vir.accumulate = v.accumulate;
     s.vir.generator = v.generator;
+    s.vir.splat_buffer = v.buffer;
     auto loop = make_loop(s);
     ASSERT_TRUE(loop) << v.name;
     const std::vector<float> maps = maps_of(*loop);
@@ -138,6 +149,41 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
     std::printf("%s: %zu texels differ\n", v.name, differ);
     EXPECT_EQ(differ, 0u) << v.name;
   }
+}
+
+// The storage-buffer maps across several bindings (40 layers of 1024^2 are
+// 160 MiB, over lavapipe's 128 MiB maxStorageBufferRange: two chunks) give the
+// image array's maps bit for bit; the binding arithmetic follows the device's
+// limit, and a view count past the bindings is refused (the splat falls back).
+TEST_F(VirTest, StorageBufferMapsSpanSeveralBindings) {
+  auto splat = points::BufferSplat::create(device(), 1);
+  ASSERT_TRUE(splat.ok()) << splat.error().message;
+  const uint64_t range = device().limits.maxStorageBufferRange;
+  const uint32_t per_chunk = splat.value()->layers_per_chunk(1024);
+  EXPECT_EQ(per_chunk, range / (1024u * 1024u * 4u));
+  EXPECT_TRUE(splat.value()->fits(per_chunk * PENUMBRA_SPLAT_BUFFER_CHUNKS, 1024));
+  EXPECT_FALSE(splat.value()->fits(per_chunk * PENUMBRA_SPLAT_BUFFER_CHUNKS + 1, 1024));
+  const uint32_t views = 40;
+  if (uint64_t{views} * 1024 * 1024 * 4 <= range) GTEST_SKIP() << "one binding holds 40 layers of 1024^2 here";
+  // Room for every point in the first frame: an overflow drops points in whatever order they
+  // were appended, which would differ between the two loops.
+  ShadowSettings image_settings = vir_settings(views, 1024);
+  image_settings.vir.point_capacity = 1u << 23;
+  auto image_loop = make_loop(image_settings);
+  ShadowSettings buffered = image_settings;
+  buffered.vir.splat_buffer = true;
+  auto buffer_loop = make_loop(buffered);
+  ASSERT_TRUE(image_loop && buffer_loop);
+  const std::vector<float> a = maps_of(*image_loop), b = maps_of(*buffer_loop);
+  ASSERT_EQ(a.size(), b.size());
+  size_t differ = 0, covered = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    differ += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
+    covered += std::isfinite(a[i]) && a[i] < 1.0f;
+  }
+  std::printf("%zu texels covered, %zu differ\n", covered, differ);
+  EXPECT_GT(covered, 100000u);
+  EXPECT_EQ(differ, 0u);
 }
 
 // A capacity too small: the overflow is counted, nothing is written out of

@@ -49,6 +49,10 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     vir.accumulate = true;
     splat.resize(splat.size() - 4);
   }
+  if (splat.size() > 4 && splat.ends_with("+buf")) {
+    vir.splat_buffer = true;
+    splat.resize(splat.size() - 4);
+  }
   if (splat == "serial") vir.splat = render::SplatMethod::Serial;
   else if (splat == "gs") vir.splat = render::SplatMethod::GeometryShader;
   else if (splat.starts_with("partial:")) {

@@ -45,6 +45,10 @@ Status check_techniques(const std::vector<std::string>& techniques) {
 }  // namespace
 
 bool valid_splat(std::string_view splat) {
+  if (splat.size() > 4 && splat.substr(splat.size() - 4) == "+buf") {  // the storage-buffer maps
+    splat.remove_suffix(4);
+    if (splat == "gs" || splat.ends_with("+acc")) return false;
+  }
   if (splat.size() > 4 && splat.substr(splat.size() - 4) == "+acc") {
     splat.remove_suffix(4);
     if (splat != "serial" && splat.substr(0, 8) != "partial:") return false;
@@ -66,15 +70,16 @@ Result<std::vector<std::string>> expand_scene_list(const std::vector<std::string
                                                    const std::filesystem::path& ladder_dir) {
   std::vector<std::string> expanded;
   for (const std::string& scene : scenes) {
-    if (scene != "ladder") {
+    if (scene != "ladder" && scene != "shape_ladder") {
       if (!std::filesystem::is_regular_file(scene)) return Error{"penumbra-bench: --scene " + scene + ": no such file"};
       expanded.push_back(scene);
       continue;
     }
+    const std::string suffix = scene == "shape_ladder" ? "_shape" : "";
     for (const char* level : kLadderLevels) {
-      const std::filesystem::path file = ladder_dir / ("scene_" + std::string(level) + ".glb");
+      const std::filesystem::path file = ladder_dir / ("scene_" + std::string(level) + suffix + ".glb");
       if (!std::filesystem::is_regular_file(file))
-        return Error{"penumbra-bench: --scene ladder: " + file.string() + " is missing; run `cmake --build " +
+        return Error{"penumbra-bench: --scene " + scene + ": " + file.string() + " is missing; run `cmake --build " +
                      ladder_dir.parent_path().string() + " --target penumbra_content_ladder` first"};
       expanded.push_back(file.string());
     }
@@ -97,7 +102,8 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   bool no_ground_truth = false;
 
   CLI::App app{"penumbra-bench: time soft-shadow techniques and measure their error against ray-traced ground truth"};
-  app.add_option("--scene", scenes, "glTF scene (repeatable); `ladder` = the generated 10k..2m scenes")
+  app.add_option("--scene", scenes, "glTF scene (repeatable); `ladder` = the generated 10k..2m scenes, `shape_ladder` their "
+                 "shape-dense twins (scene_<size>_shape.glb)")
       ->take_all();
   app.add_option("--techniques", options.techniques, "comma list, e.g. mvr,pcss (also mvr_layered, mvr_multiview, mvr_outline: MVR drawing each mesh's raster outline, vir)")->delimiter(',');
   auto* views = app.add_option("--views", options.views, "view counts V (multi-view techniques)")
@@ -123,7 +129,8 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   app.add_flag("--validate", options.validate, "enable the Vulkan validation layers");
   app.add_flag("--no-ground-truth", no_ground_truth, "time only; error columns are NaN");
   app.add_option("--splat", options.splats,
-                 "VIR splat methods: serial, partial:K, parallel, gs; +acc after serial/partial:K adds the accumulation buffer")
+                 "VIR splat methods: serial, partial:K, parallel, gs; +acc after serial/partial:K adds the accumulation buffer; "
+                 "+buf after parallel/serial/partial:K splats into a storage buffer copied into the maps")
       ->delimiter(',');
   app.add_option("--vir", options.vir_generators, "VIR point generators: compute, raster")->delimiter(',');
   app.add_option("--vir-set", options.vir_set,
@@ -170,7 +177,7 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   options.holes = !no_holes;
   for (const std::string& splat : options.splats)
     if (!valid_splat(splat))
-      return Error{"penumbra-bench: --splat " + splat + ": expected serial, partial:K (K >= 1), parallel or gs, optionally +acc"};
+      return Error{"penumbra-bench: --splat " + splat + ": expected serial, partial:K (K >= 1), parallel or gs, optionally +acc or +buf"};
   for (const std::string& generator : options.vir_generators)
     if (generator != "compute" && generator != "raster")
       return Error{"penumbra-bench: --vir " + generator + ": expected compute or raster"};

@@ -12,6 +12,7 @@
 #include "cage.h"
 #include "occluders.h"
 #include "scene_writer.h"
+#include "shape_scene.h"
 #include "skeleton.h"
 #include "subdivide.h"
 
@@ -69,16 +70,66 @@ float unit(std::mt19937& rng) { return static_cast<float>(rng() >> 8) / 16777216
 
 void progress(int percent, const char* stage) { std::fprintf(stderr, "contentgen: [%3d%%] %s\n", percent, stage); }
 
+
+// The synthetic ladder: two characters, gridded occluders and ground. Returns the planned triangle count.
+size_t build_synthetic(size_t target, uint32_t seed, const pc::Cage& cage, pc::SceneContent& scene) {
+  const Budget budget = plan(target, cage.quads.size());
+  std::fprintf(stderr, "contentgen: plan: characters level %d, occluder factor %d, ground %dx%d cells\n",
+               budget.level, budget.occluder_k, budget.ground_cells, budget.ground_cells);
+  progress(10, "refining the cage with OpenSubdiv (positions and skin weights)");
+  scene.bodies = {pc::subdivide_cage(cage, budget.level)};
+  scene.bodies[0].name = "body";
+  std::mt19937 rng(seed);
+  const float jitter_a = unit(rng) - 0.5f, jitter_b = unit(rng) - 0.5f, hue = unit(rng);
+  // The walker stands among the occluders (between the fence, the blade and a pillar); the other idles aside.
+  scene.characters = {
+      {"walker", {0.8f + 0.3f * jitter_a, 0.0f, 0.2f}, 0.9f + 0.4f * jitter_b, {0.2f, 0.35f + 0.3f * hue, 0.8f, 1.0f}},
+      {"bystander", {-4.5f, 0.0f, 3.0f + 0.4f * jitter_b}, 0.5f + 0.4f * jitter_a, {0.8f, 0.3f, 0.2f + 0.3f * hue, 1.0f}},
+  };
+  progress(50, "tessellating the ground and the occluders");
+  scene.statics = pc::make_static_objects(budget.occluder_k, budget.ground_cells);
+  std::printf("characters %d x %zu (subdivision level %d), occluders %zu, ground %zu\n", kCharacters,
+              scene.bodies[0].triangle_count(), budget.level, budget.occluders, budget.ground);
+  return budget.total();
+}
+
+// The shape-dense ladder (shape_scene.h). Returns the planned triangle count.
+size_t build_shape(size_t target, uint32_t seed, const pc::Cage& cage, pc::SceneContent& scene) {
+  const pc::ShapeBudget budget = pc::plan_shape_scene(target, cage.quads.size());
+  std::fprintf(stderr, "contentgen: plan: crowd of %d from level %d, %zu rocks, %d blades, %d cards, terrain %dx%d\n",
+               pc::kCrowdSize, budget.crowd_level, budget.rock_levels.size(), budget.blades, budget.cards,
+               budget.terrain_cells, budget.terrain_cells);
+  std::vector<int> body_levels;
+  scene.characters = pc::make_crowd(budget, seed, body_levels);
+  progress(10, "refining the crowd's bodies with OpenSubdiv (positions and skin weights)");
+  for (int level : body_levels) {
+    scene.bodies.push_back(pc::subdivide_cage(cage, level));
+    scene.bodies.back().name = "body_level" + std::to_string(level);
+  }
+  progress(50, "refining the rocks, raising the terrain, growing the grass");
+  scene.statics = pc::make_shape_statics(budget, seed);
+  std::printf("crowd %zu (%d characters, levels %d..%d), rocks %zu, grass %zu (%d blades, %d cards), terrain %zu\n",
+              budget.crowd, pc::kCrowdSize, body_levels.back(), body_levels.front(), budget.rocks, budget.grass,
+              budget.blades, budget.cards, budget.terrain);
+  return budget.total();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Writes Penumbra's demo scene (ground, area light, occluders, two skinned animated "
+  CLI::App app{"Writes Penumbra's demo scene (ground, area light, occluders, skinned animated "
                "characters) as glTF 2.0 at a triangle budget."};
   std::string out;
   std::string complexity = "10k";
+  std::string ladder = "synthetic";
   uint32_t seed = 1;
   app.add_option("--out", out, "output file: .gltf (with an external .bin beside it) or .glb")->required();
   app.add_option("--complexity", complexity, "total triangles: 10k, 100k, 500k, 2m, or a number (k/m suffix allowed)")
+      ->capture_default_str();
+  app.add_option("--ladder", ladder,
+                 "synthetic: gridded occluders and ground, two characters; shape: density from shape (a crowd, "
+                 "displaced rocks and a cliff, a heightfield, grass and cards)")
+      ->check(CLI::IsMember({"synthetic", "shape"}))
       ->capture_default_str();
   app.add_option("--seed", seed, "varies the characters' placement and colours")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -99,27 +150,14 @@ int main(int argc, char** argv) {
 
   progress(0, "building the humanoid cage and skeleton");
   const pc::Cage cage = pc::make_humanoid_cage();
-  const Budget budget = plan(target, cage.quads.size());
-  std::fprintf(stderr, "contentgen: plan: characters level %d, occluder factor %d, ground %dx%d cells\n",
-               budget.level, budget.occluder_k, budget.ground_cells, budget.ground_cells);
-
   pc::SceneContent scene;
-  progress(10, "refining the cage with OpenSubdiv (positions and skin weights)");
-  scene.body = pc::subdivide_cage(cage, budget.level);
-  scene.body.name = "body";
-  progress(40, "sampling the walk and idle clips");
+  const size_t planned = ladder == "shape" ? build_shape(target, seed, cage, scene)
+                                           : build_synthetic(target, seed, cage, scene);
+  progress(60, "sampling the walk and idle clips");
   scene.clips = {pc::make_walk_clip(), pc::make_idle_clip()};
-  std::mt19937 rng(seed);
-  const float jitter_a = unit(rng) - 0.5f, jitter_b = unit(rng) - 0.5f, hue = unit(rng);
-  // The walker stands among the occluders (between the fence, the blade and a pillar); the other idles aside.
-  scene.characters = {
-      {"walker", {0.8f + 0.3f * jitter_a, 0.0f, 0.2f}, 0.9f + 0.4f * jitter_b, {0.2f, 0.35f + 0.3f * hue, 0.8f, 1.0f}},
-      {"bystander", {-4.5f, 0.0f, 3.0f + 0.4f * jitter_b}, 0.5f + 0.4f * jitter_a, {0.8f, 0.3f, 0.2f + 0.3f * hue, 1.0f}},
-  };
-  progress(50, "tessellating the ground and the occluders");
-  scene.statics = pc::make_static_objects(budget.occluder_k, budget.ground_cells);
 
-  size_t triangles = kCharacters * scene.body.triangle_count();
+  size_t triangles = 0;
+  for (const pc::Character& c : scene.characters) triangles += scene.bodies[static_cast<size_t>(c.body)].triangle_count();
   for (const pc::StaticObject& o : scene.statics) triangles += o.mesh.triangle_count();
   progress(70, "writing glTF");
   const std::string error = pc::write_scene(scene, out);
@@ -129,11 +167,8 @@ int main(int argc, char** argv) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress(100, "done");
-  std::printf("%s: %zu triangles (target %zu, %+.1f%%): characters %d x %zu (subdivision level %d), "
-              "occluders %zu, ground %zu; %.2f s\n",
-              out.c_str(), triangles, target,
+  std::printf("%s: %zu triangles (target %zu, %+.1f%%); %.2f s\n", out.c_str(), triangles, target,
               100.0 * (static_cast<double>(triangles) - static_cast<double>(target)) / static_cast<double>(target),
-              kCharacters, scene.body.triangle_count(), budget.level, budget.occluders,
-              budget.ground, seconds);
-  return triangles == budget.total() ? 0 : 1;
+              seconds);
+  return triangles == planned ? 0 : 1;
 }

@@ -1,5 +1,6 @@
 #include "scene_writer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 
@@ -190,13 +191,28 @@ std::string write_scene(const SceneContent& scene, const std::string& path) {
   tinygltf::Scene gscene;
   gscene.name = "penumbra_demo";
 
-  const int ground_mat = b.add_material("ground", {0.8f, 0.8f, 0.78f, 1.0f}, 0.9);
-  const int occluder_mat = b.add_material("occluder", {0.62f, 0.56f, 0.5f, 1.0f}, 0.7);
+  // A material per kind of static object, made on first use (so none is unused, and the
+  // synthetic scene's ground and occluder come first as they always have).
+  struct MaterialKind {
+    const char* name;
+    glm::vec4 color;
+    double roughness;
+  };
+  const MaterialKind kinds[4] = {{"ground", {0.8f, 0.8f, 0.78f, 1.0f}, 0.9},
+                                 {"occluder", {0.62f, 0.56f, 0.5f, 1.0f}, 0.7},
+                                 {"rock", {0.46f, 0.43f, 0.4f, 1.0f}, 0.85},
+                                 {"grass", {0.3f, 0.5f, 0.18f, 1.0f}, 0.6}};
+  int static_materials[4] = {-1, -1, -1, -1};
+  auto material_of = [&](int kind) {
+    const size_t k = static_cast<size_t>(std::clamp(kind, 0, 3));
+    if (static_materials[k] < 0) static_materials[k] = b.add_material(kinds[k].name, kinds[k].color, kinds[k].roughness);
+    return static_materials[k];
+  };
   for (const StaticObject& o : scene.statics) {
     tinygltf::Mesh mesh;
     mesh.name = o.mesh.name;
     mesh.primitives.push_back(add_primitive(b, o.mesh));
-    mesh.primitives.back().material = o.material == 0 ? ground_mat : occluder_mat;
+    mesh.primitives.back().material = material_of(o.material);
     b.model.meshes.push_back(mesh);
     tinygltf::Node n;
     n.name = o.mesh.name;
@@ -209,7 +225,8 @@ std::string write_scene(const SceneContent& scene, const std::string& path) {
   gscene.nodes.push_back(b.add_node(camera_node(b)));
 
   // Characters: one body primitive's accessors, a mesh per character (its material), a skin each.
-  const tinygltf::Primitive body = add_primitive(b, scene.body);
+  std::vector<tinygltf::Primitive> bodies;
+  for (const MeshData& body : scene.bodies) bodies.push_back(add_primitive(b, body));
   const int ibm = b.add_accessor(inverse_bind_matrices(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, 16, 0,
                                  false);
   std::vector<ClipAccessors> clips;
@@ -239,7 +256,7 @@ std::string write_scene(const SceneContent& scene, const std::string& path) {
 
     tinygltf::Mesh mesh;
     mesh.name = c.name + "_body";
-    mesh.primitives.push_back(body);
+    mesh.primitives.push_back(bodies.at(static_cast<size_t>(c.body)));
     mesh.primitives.back().material = b.add_material(c.name, c.color, 0.6);
     b.model.meshes.push_back(mesh);
     tinygltf::Node body_node;

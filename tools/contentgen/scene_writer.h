@@ -18,12 +18,13 @@ struct Character {
   glm::vec3 translation;  // the root node (parent of the hips) on the ground
   float yaw = 0.0f;
   glm::vec4 color{1.0f};  // base colour of its material
+  int body = 0;           // index into SceneContent::bodies
 };
 
 struct SceneContent {
-  MeshData body;  // shared by every character (each has its own skin and material)
+  std::vector<MeshData> bodies;  // shared by the characters that name them (each has its own skin and material)
   std::vector<Character> characters;
-  std::vector<StaticObject> statics;  // ground first
+  std::vector<StaticObject> statics;  // ground first; material 0 ground, 1 occluder, 2 rock, 3 grass
   std::vector<Clip> clips;            // walk, idle
 };
 

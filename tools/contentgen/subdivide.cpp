@@ -54,16 +54,26 @@ void keep_four(const SkinVertex& v, std::array<uint8_t, 4>& joints, glm::vec4& w
     if (weights[i] == 0.0f) joints[static_cast<size_t>(i)] = 0;
 }
 
-}  // namespace
+// The primvar of a static mesh: its position only.
+struct PointVertex {
+  float p[3];
 
-MeshData subdivide_cage(const Cage& cage, int level) {
-  std::vector<int> verts_per_face(cage.quads.size(), 4);
+  void Clear() { std::fill(std::begin(p), std::end(p), 0.0f); }
+  void AddWithWeight(const PointVertex& src, float weight) {
+    for (int i = 0; i < 3; ++i) p[i] += weight * src.p[i];
+  }
+};
+
+// A Catmull-Clark refiner of a closed quad mesh, refined `level` times.
+std::unique_ptr<Far::TopologyRefiner> refine_quads(size_t vertex_count, const std::vector<std::array<int, 4>>& quads,
+                                                   int level) {
+  std::vector<int> verts_per_face(quads.size(), 4);
   std::vector<int> face_verts;
-  for (const auto& q : cage.quads) face_verts.insert(face_verts.end(), q.begin(), q.end());
+  for (const auto& q : quads) face_verts.insert(face_verts.end(), q.begin(), q.end());
 
   Far::TopologyDescriptor desc;
-  desc.numVertices = static_cast<int>(cage.positions.size());
-  desc.numFaces = static_cast<int>(cage.quads.size());
+  desc.numVertices = static_cast<int>(vertex_count);
+  desc.numFaces = static_cast<int>(quads.size());
   desc.numVertsPerFace = verts_per_face.data();
   desc.vertIndicesPerFace = face_verts.data();
 
@@ -73,6 +83,51 @@ MeshData subdivide_cage(const Cage& cage, int level) {
   std::unique_ptr<Far::TopologyRefiner> refiner(
       Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
   refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
+  return refiner;
+}
+
+// Interpolates `verts` (level 0 filled, room for every level) up to `level`; returns the finest level's first vertex.
+template <typename Vertex>
+Vertex* interpolate_levels(const Far::TopologyRefiner& refiner, std::vector<Vertex>& verts, int level) {
+  Far::PrimvarRefiner primvar(refiner);
+  Vertex* src = verts.data();
+  for (int l = 1; l <= level; ++l) {
+    Vertex* dst = src + refiner.GetLevel(l - 1).GetNumVertices();
+    primvar.Interpolate(l, src, dst);
+    src = dst;
+  }
+  return src;
+}
+
+// The finest level's quads, each split into two triangles.
+void append_triangles(const Far::TopologyLevel& last, MeshData& mesh) {
+  mesh.indices.reserve(static_cast<size_t>(last.GetNumFaces()) * 6);
+  for (int f = 0; f < last.GetNumFaces(); ++f) {
+    const Far::ConstIndexArray fv = last.GetFaceVertices(f);
+    const uint32_t a = static_cast<uint32_t>(fv[0]), b = static_cast<uint32_t>(fv[1]);
+    const uint32_t c = static_cast<uint32_t>(fv[2]), d = static_cast<uint32_t>(fv[3]);
+    mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+  }
+}
+
+}  // namespace
+
+MeshData subdivide_quads(const std::vector<glm::vec3>& positions, const std::vector<std::array<int, 4>>& quads,
+                         int level) {
+  const std::unique_ptr<Far::TopologyRefiner> refiner = refine_quads(positions.size(), quads, level);
+  std::vector<PointVertex> verts(static_cast<size_t>(refiner->GetNumVerticesTotal()));
+  for (size_t i = 0; i < positions.size(); ++i) verts[i] = {{positions[i].x, positions[i].y, positions[i].z}};
+  const PointVertex* src = interpolate_levels(*refiner, verts, level);
+  const Far::TopologyLevel& last = refiner->GetLevel(level);
+  MeshData mesh;
+  for (int i = 0; i < last.GetNumVertices(); ++i) mesh.positions.push_back({src[i].p[0], src[i].p[1], src[i].p[2]});
+  append_triangles(last, mesh);
+  compute_smooth_normals(mesh);
+  return mesh;
+}
+
+MeshData subdivide_cage(const Cage& cage, int level) {
+  const std::unique_ptr<Far::TopologyRefiner> refiner = refine_quads(cage.positions.size(), cage.quads, level);
 
   // All levels in one array, level 0 first, as in OpenSubdiv's tutorials.
   std::vector<SkinVertex> verts(static_cast<size_t>(refiner->GetNumVerticesTotal()));
@@ -83,13 +138,7 @@ MeshData subdivide_cage(const Cage& cage, int level) {
     v.p[2] = cage.positions[i].z;
     std::copy(cage.weights[i].begin(), cage.weights[i].end(), v.w);
   }
-  Far::PrimvarRefiner primvar(*refiner);
-  SkinVertex* src = verts.data();
-  for (int l = 1; l <= level; ++l) {
-    SkinVertex* dst = src + refiner->GetLevel(l - 1).GetNumVertices();
-    primvar.Interpolate(l, src, dst);
-    src = dst;
-  }
+  const SkinVertex* src = interpolate_levels(*refiner, verts, level);
 
   const Far::TopologyLevel& last = refiner->GetLevel(level);
   MeshData mesh;
@@ -102,13 +151,7 @@ MeshData subdivide_cage(const Cage& cage, int level) {
     mesh.positions.push_back({v.p[0], v.p[1], v.p[2]});
     keep_four(v, mesh.joints[static_cast<size_t>(i)], mesh.weights[static_cast<size_t>(i)]);
   }
-  mesh.indices.reserve(static_cast<size_t>(last.GetNumFaces()) * 6);
-  for (int f = 0; f < last.GetNumFaces(); ++f) {
-    const Far::ConstIndexArray fv = last.GetFaceVertices(f);
-    const uint32_t a = static_cast<uint32_t>(fv[0]), b = static_cast<uint32_t>(fv[1]);
-    const uint32_t c = static_cast<uint32_t>(fv[2]), d = static_cast<uint32_t>(fv[3]);
-    mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
-  }
+  append_triangles(last, mesh);
   compute_smooth_normals(mesh);
   return mesh;
 }

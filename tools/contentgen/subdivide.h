@@ -15,4 +15,8 @@ inline size_t refined_triangle_count(size_t cage_quads, int level) {
 
 MeshData subdivide_cage(const Cage& cage, int level);
 
+// Catmull-Clark refinement of a closed static quad mesh (positions only; smooth normals).
+MeshData subdivide_quads(const std::vector<glm::vec3>& positions, const std::vector<std::array<int, 4>>& quads,
+                         int level);
+
 }  // namespace penumbra::contentgen

@@ -1,0 +1,170 @@
+#include "points/buffer_splat.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "fg_vulkan/vulkan_backend.h"
+#include "gpu/debug_label.h"
+#include "gpu/pipeline.h"
+#include "gpu/shader.h"
+
+namespace penumbra::points {
+namespace {
+
+using fg::PassBuilder;
+using fg::PassContext;
+using fg::Stage;
+using fg::Use;
+using fg_vulkan::buffer_of;
+using fg_vulkan::image_of;
+using fg_vulkan::physical_handle;
+using fg_vulkan::VulkanBackend;
+
+constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_COMPUTE_BIT;
+
+// The copy between the buffer and the maps' V layers (the buffer tightly packed).
+VkBufferImageCopy whole_maps(const fg::ImageDesc& maps) {
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, maps.layers};
+  region.imageExtent = {maps.width, maps.height, 1};
+  return region;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<BufferSplat>> BufferSplat::create(Device& device, uint32_t frames_in_flight) {
+  std::unique_ptr<BufferSplat> splat(new BufferSplat(device));
+  splat->buffers_.resize(frames_in_flight);
+  // 0 views, 1 counters, 2 points, 3.. one binding per chunk of the maps (vir_splat_buffer.comp says why not an array).
+  std::vector<DescriptorBinding> bindings;
+  for (uint32_t b = 0; b < 3 + PENUMBRA_SPLAT_BUFFER_CHUNKS; ++b)
+    bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages, 1});
+  splat->descriptors_ = create_descriptor_layout(device, bindings);
+  const VkPushConstantRange push{kStages, 0, sizeof(shader::SplatPush)};
+  splat->layout_ = create_pipeline_layout(device, std::span(&splat->descriptors_.layout, 1), std::span(&push, 1));
+  auto shader = load_shader(device, "vir_splat_buffer.comp");
+  if (!shader) return shader.error();
+  splat->pipeline_ = create_compute_pipeline(device, splat->layout_, shader.value());
+  name_object(device, splat->pipeline_, "vir_splat_buffer.comp");
+  vkDestroyShaderModule(device.device, shader.value(), nullptr);
+  return splat;
+}
+
+BufferSplat::~BufferSplat() {
+  for (Buffer& b : buffers_)
+    if (b.buffer) destroy_buffer(device_, b);
+  vkDestroyPipeline(device_.device, pipeline_, nullptr);
+  vkDestroyPipelineLayout(device_.device, layout_, nullptr);
+  destroy_descriptor_layout(device_, descriptors_);
+}
+
+const Buffer& BufferSplat::buffer_for(uint32_t slot, uint64_t bytes, uint64_t chunk_bytes) {
+  Buffer& buffer = buffers_.at(slot);
+  if (buffer.buffer && buffer.size == bytes) return buffer;
+  if (buffer.buffer) destroy_buffer(device_, buffer);  // the slot's last frame has finished
+  buffer = create_buffer(device_, bytes,
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         false, chunk_bytes);
+  name_object(device_, buffer.buffer, "splat_buffer");
+  return buffer;
+}
+
+uint32_t BufferSplat::layers_per_chunk(uint32_t resolution) const {
+  const uint64_t layer_bytes = uint64_t{resolution} * resolution * sizeof(uint32_t);
+  return static_cast<uint32_t>(std::min<uint64_t>(device_.limits.maxStorageBufferRange / layer_bytes, 1u << 16));
+}
+
+bool BufferSplat::fits(uint32_t views, uint32_t resolution) const {
+  const uint32_t per_chunk = layers_per_chunk(resolution);
+  return per_chunk > 0 && views <= uint64_t{per_chunk} * PENUMBRA_SPLAT_BUFFER_CHUNKS;
+}
+
+fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
+                                        std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc,
+                                        uint32_t group, const shader::SplatPush& base, const Buffer& views,
+                                        DescriptorArena* arena) {
+  const uint64_t layer_bytes = uint64_t{maps_desc.width} * maps_desc.height * sizeof(uint32_t);
+  const uint32_t per_chunk = layers_per_chunk(maps_desc.width);
+  const Buffer& owned = buffer_for(slot, layer_bytes * maps_desc.layers, layer_bytes * per_chunk);
+  const fg::BufferHandle created =
+      graph.import_buffer("splat_buffer", {owned.size}, physical_handle(owned), fg::ResourceState::undefined());
+  struct Fill { fg::ImageHandle from; fg::BufferHandle to; };
+  const Fill& fill = graph.add_pass<Fill>(
+      start ? "vir_copy_static_maps" : "vir_clear_maps",
+      [&](PassBuilder& b, Fill& d) {
+        if (start) d.from = b.read(*start, Use::TransferSrc);
+        d.to = b.write(created, Use::TransferDst);
+      },
+      [maps_desc, copy = start.has_value()](const Fill& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const Buffer& buffer = buffer_of(ctx.buffer(d.to).handle);
+        if (!copy) {
+          vkCmdFillBuffer(cmd, buffer.buffer, 0, VK_WHOLE_SIZE, PENUMBRA_EMPTY_DEPTH);
+          return;
+        }
+        const VkBufferImageCopy region = whole_maps(maps_desc);
+        vkCmdCopyImageToBuffer(cmd, image_of(ctx.image(d.from).handle).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               buffer.buffer, 1, &region);
+      });
+
+  struct Splat { std::vector<SplatSource> sources; fg::BufferHandle maps; };
+  const Splat& splat = graph.add_pass<Splat>(
+      "vir_splat",
+      [&](PassBuilder& b, Splat& d) {
+        for (SplatSource s : sources) {
+          b.read(s.counters, Use::IndirectBuffer, Stage::DrawIndirect);
+          s.counters = b.read(s.counters, Use::StorageRead, Stage::Compute);
+          s.points = b.read(s.points, Use::StorageRead, Stage::Compute);
+          d.sources.push_back(s);
+        }
+        d.maps = b.write(fill.to, Use::StorageWrite, Stage::Compute);
+      },
+      [this, &views, arena, base, group, per_chunk, maps_desc, layer_bytes](const Splat& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const Buffer& maps = buffer_of(ctx.buffer(d.maps).handle);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+        const auto level = static_cast<uint32_t>(base.source.x);
+        for (uint32_t first = 0; first < maps_desc.layers; first += group) {
+          const uint32_t count = std::min(group, maps_desc.layers - first);
+          for (const SplatSource& s : d.sources) {
+            std::vector<DescriptorWrite> writes = {
+                buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, views),
+                buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *s.counter_buffer), s.points_binding};
+            // Every chunk bound (the unused ones alias the last layers), so no binding is left undefined.
+            const uint64_t chunk_bytes = layer_bytes * per_chunk;
+            for (uint32_t c = 0; c < PENUMBRA_SPLAT_BUFFER_CHUNKS; ++c) {
+              const uint64_t offset = std::min<uint64_t>(c * chunk_bytes, maps.size - layer_bytes);
+              writes.push_back(buffer_descriptor(device_, 3 + c, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maps, offset,
+                                                 std::min(chunk_bytes, maps.size - offset)));
+            }
+            bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, descriptors_, writes, arena);
+            shader::SplatPush push = base;
+            push.offset = glm::vec4(s.offset, base.offset.w);
+            push.views.x = static_cast<float>(first);
+            push.views.y = static_cast<float>(count);
+            push.source.z = static_cast<float>(first);
+            push.source.w = static_cast<float>(per_chunk);
+            vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof(push), &push);
+            vkCmdDispatchIndirect(cmd, s.counter_buffer->buffer,
+                                  (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
+          }
+        }
+      });
+
+  struct ToMaps { fg::BufferHandle from; fg::ImageHandle to; };
+  const ToMaps& to_maps = graph.add_pass<ToMaps>(
+      "vir_buffer_to_maps",
+      [&](PassBuilder& b, ToMaps& d) {
+        d.from = b.read(splat.maps, Use::TransferSrc);
+        d.to = b.write(graph.create_image("splat_maps", maps_desc), Use::TransferDst);
+      },
+      [maps_desc](const ToMaps& d, PassContext& ctx) {
+        const VkBufferImageCopy region = whole_maps(maps_desc);
+        vkCmdCopyBufferToImage(ctx.backend<VulkanBackend>().command_buffer(), buffer_of(ctx.buffer(d.from).handle).buffer,
+                               image_of(ctx.image(d.to).handle).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+      });
+  return to_maps.to;
+}
+
+}  // namespace penumbra::points

@@ -29,7 +29,9 @@ struct VirSettings {
   bool accumulate = false;
   // The compute splats (not +acc) write a storage buffer, copied into the
   // image array after the splat (points/buffer_splat.h), instead of the image
-  // array itself: the splat-layout A/B (docs/BENCHMARKS.md, "Splat layout").
+  // array itself: the other side of the splat-layout A/B. Off: on lavapipe the
+  // buffer splat was 1.2-1.3x slower at 2 M triangles and 128 views
+  // (docs/BENCHMARKS.md, "The shape-dense 2 M scene ... and the splat layout").
   // Where V layers exceed its bindings it falls back to the image, saying so.
   bool splat_buffer = false;
   // LoD levels made in one traversal, from `lod` on (lod, lod + 1, ...: R/2^lod,
@@ -100,13 +102,15 @@ inline bool uses_lattice(const VirSettings& vir) {
 }
 
 // The stride the resolve traces at for an image `height` pixels high. Auto
-// (0) keeps a traced pixel per 1/180 of the height: the screen angle a pixel
-// has at 320 x 180, where the accuracy tests trace every pixel; 960 x 540
-// traces every third (measured there against every pixel: docs in the test,
-// tests/render/vir_frame_cost_test.cpp).
+// (0): every pixel below 270 rows (the accuracy tests' 320 x 180), every third
+// from 270 rows (the bench's 480 x 270 grid, where strides 1-3 gave the same
+// RMSE and bad pixels at 100 %, 38 % and 25 % of the resolve's time:
+// docs/BENCHMARKS.md, "The VIR resolve's stride"), and one traced pixel per
+// 1/180 of the height beyond 540 rows (960 x 540 traces every third, measured
+// against every pixel in tests/render/vir_frame_cost_test.cpp), at most 8.
 inline uint32_t resolve_stride(const VirSettings& vir, uint32_t height) {
   if (vir.resolve_stride > 0) return vir.resolve_stride;
-  return height >= 360 ? std::min(height / 180, 8u) : 1u;
+  return height >= 270 ? std::clamp(height / 180, 3u, 8u) : 1u;
 }
 
 }  // namespace penumbra::points

@@ -4,7 +4,8 @@
 // layer-major and tightly packed, depth[(layer * R + y) * R + x] over all the
 // chunks: the layout vkCmdCopyBufferToImage reads, so one copy turns them into
 // the image array the resolve and the raster meshes use. The A/B of the two layouts:
-// docs/BENCHMARKS.md, "Splat layout".
+// docs/BENCHMARKS.md, "The shape-dense 2 M scene, 128 views, and the splat
+// layout" (the image array won on lavapipe).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/point_types.h"
 

@@ -183,13 +183,16 @@ TEST_F(VirFrameCostTest, FillInResolveIsCloseToTracingEveryPixel) {
   EXPECT_GT(b.off, 4 * std::max<size_t>(e.off, 10)) << "the edge tests must matter";
 }
 
-// The automatic stride keeps one traced pixel per 1/180 of the image height:
-// none at the tests' 320 x 180, every third at the demo's 960 x 540, where
-// the fill is compared with tracing every pixel the same way.
+// The automatic stride: every pixel at the tests' 320 x 180, every third at the
+// bench's 480 x 270 and the demo's 960 x 540 (where the fill is compared with
+// tracing every pixel the same way), one per 1/180 of the height beyond.
 TEST_F(VirFrameCostTest, AutomaticStrideTracesEveryThirdPixelAt540Lines) {
   VirSettings automatic;
   EXPECT_EQ(points::resolve_stride(automatic, 180), 1u);
+  EXPECT_EQ(points::resolve_stride(automatic, 269), 1u);
+  EXPECT_EQ(points::resolve_stride(automatic, 270), 3u);
   EXPECT_EQ(points::resolve_stride(automatic, 540), 3u);
+  EXPECT_EQ(points::resolve_stride(automatic, 1080), 6u);
   EXPECT_EQ(points::resolve_stride(automatic, 4320), 8u);
   constexpr uint32_t kDemoWidth = 960, kDemoHeight = 540;
   auto visibility = [&](uint32_t stride) {

@@ -7,6 +7,7 @@
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "points/set_reads.h"
 
 namespace penumbra::points {
 namespace {
@@ -112,12 +113,7 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
   const Splat& splat = graph.add_pass<Splat>(
       "vir_splat",
       [&](PassBuilder& b, Splat& d) {
-        for (SplatSource s : sources) {
-          b.read(s.counters, Use::IndirectBuffer, Stage::DrawIndirect);
-          s.counters = b.read(s.counters, Use::StorageRead, Stage::Compute);
-          s.points = b.read(s.points, Use::StorageRead, Stage::Compute);
-          d.sources.push_back(s);
-        }
+        for (const SplatSource& s : sources) d.sources.push_back(read_point_set(b, s, Stage::Compute));
         d.maps = b.write(fill.to, Use::StorageWrite, Stage::Compute);
       },
       [this, &views, arena, base, group, per_chunk, maps_desc, layer_bytes](const Splat& d, PassContext& ctx) {

@@ -19,6 +19,7 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
+#include "points/set_reads.h"
 #include "points/static_maps.h"
 #include "points/vir_graphics.h"
 
@@ -788,13 +789,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
   const Splat& splat = graph.add_pass<Splat>(
       name,
       [&](PassBuilder& b, Splat& d) {
-        const Stage reads_in = gs ? Stage::Vertex : Stage::Compute;
-        for (SetRead r : reads) {
-          b.read(r.counters, Use::IndirectBuffer, Stage::DrawIndirect);
-          r.counters = b.read(r.counters, Use::StorageRead, reads_in);
-          r.points = b.read(r.points, Use::StorageRead, reads_in);
-          d.sets.push_back(r);
-        }
+        for (const SetRead& r : reads) d.sets.push_back(read_point_set(b, r, gs ? Stage::Vertex : Stage::Compute));
         d.maps = b.write(into, Use::StorageWrite, gs ? Stage::Fragment : Stage::Compute);
         if (keep) b.side_effect();  // the kept maps serve later frames, which the graph cannot see
       },
@@ -906,12 +901,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
   const Count& count = graph.add_pass<Count>(
       "vir_sampling_count",
       [&](PassBuilder& b, Count& d) {
-        for (SetRead r : reads) {
-          b.read(r.counters, Use::IndirectBuffer, Stage::DrawIndirect);
-          r.counters = b.read(r.counters, Use::StorageRead, Stage::Compute);
-          r.points = b.read(r.points, Use::StorageRead, Stage::Compute);
-          d.sets.push_back(r);
-        }
+        for (const SetRead& r : reads) d.sets.push_back(read_point_set(b, r, Stage::Compute));
         d.counts = b.write(clear.counts, Use::StorageWrite, Stage::Compute);
       },
       [this, view_buffer, base, arena](const Count& d, PassContext& ctx) {

@@ -1,6 +1,7 @@
 #include "points/buffer_splat.h"
 
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "fg_vulkan/vulkan_backend.h"
@@ -116,24 +117,26 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         for (const SplatSource& s : sources) d.sources.push_back(read_point_set(b, s, Stage::Compute));
         d.maps = b.write(fill.to, Use::StorageWrite, Stage::Compute);
       },
-      [this, &views, arena, base, group, per_chunk, maps_desc, layer_bytes](const Splat& d, PassContext& ctx) {
+      [this, view_buffer = &views, arena, base, group, per_chunk, maps_desc, layer_bytes](const Splat& d,
+                                                                                        PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const Buffer& maps = buffer_of(ctx.buffer(d.maps).handle);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
         const auto level = static_cast<uint32_t>(base.source.x);
+        // Bindings 3..: every chunk bound (the unused ones alias the last layer), so none is left undefined.
+        std::array<DescriptorWrite, 3 + PENUMBRA_SPLAT_BUFFER_CHUNKS> writes{};
+        const uint64_t chunk_bytes = layer_bytes * per_chunk;
+        for (uint32_t c = 0; c < PENUMBRA_SPLAT_BUFFER_CHUNKS; ++c) {
+          const uint64_t offset = std::min<uint64_t>(c * chunk_bytes, maps.size - layer_bytes);
+          writes[3 + c] = buffer_descriptor(device_, 3 + c, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maps, offset,
+                                            std::min(chunk_bytes, maps.size - offset));
+        }
+        writes[0] = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
         for (uint32_t first = 0; first < maps_desc.layers; first += group) {
           const uint32_t count = std::min(group, maps_desc.layers - first);
           for (const SplatSource& s : d.sources) {
-            std::vector<DescriptorWrite> writes = {
-                buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, views),
-                buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *s.counter_buffer), s.points_binding};
-            // Every chunk bound (the unused ones alias the last layers), so no binding is left undefined.
-            const uint64_t chunk_bytes = layer_bytes * per_chunk;
-            for (uint32_t c = 0; c < PENUMBRA_SPLAT_BUFFER_CHUNKS; ++c) {
-              const uint64_t offset = std::min<uint64_t>(c * chunk_bytes, maps.size - layer_bytes);
-              writes.push_back(buffer_descriptor(device_, 3 + c, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maps, offset,
-                                                 std::min(chunk_bytes, maps.size - offset)));
-            }
+            writes[1] = buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *s.counter_buffer);
+            writes[2] = s.points_binding;
             bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, descriptors_, writes, arena);
             shader::SplatPush push = base;
             push.offset = glm::vec4(s.offset, base.offset.w);

@@ -186,6 +186,23 @@ TEST_F(VirTest, StorageBufferMapsSpanSeveralBindings) {
   EXPECT_EQ(differ, 0u);
 }
 
+// The storage-buffer maps go with the compute splats only: with the
+// geometry-shader splat or the accumulation buffer the settings are refused.
+TEST_F(VirTest, StorageBufferMapsRefuseTheSplatsTheyCannotServe) {
+  auto loop = make_loop(vir_settings());
+  ASSERT_TRUE(loop);
+  ShadowSettings s = vir_settings();
+  s.vir.splat_buffer = true;
+  EXPECT_TRUE(loop->set_shadow_settings(s).ok());
+  s.vir.splat = SplatMethod::GeometryShader;
+  const Status gs = loop->set_shadow_settings(s);
+  ASSERT_FALSE(gs.ok());
+  EXPECT_NE(gs.error().message.find("splat_buffer"), std::string::npos) << gs.error().message;
+  s.vir.splat = SplatMethod::Serial;
+  s.vir.accumulate = true;
+  EXPECT_FALSE(loop->set_shadow_settings(s).ok());
+}
+
 // A capacity too small: the overflow is counted, nothing is written out of
 // bounds (the validation layer and ASan watch), and the next frame has room.
 TEST_F(VirTest, OverflowIsReportedAndTheCapacityGrows) {

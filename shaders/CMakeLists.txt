@@ -20,6 +20,7 @@ penumbra_shaders(penumbra_shaders SOURCES
   shadow/resolve_pcss.comp
   shadow/resolve_vir.comp
   points/vir_generate.comp
+  points/vir_generate_full.comp
   points/vir_split.comp
   points/vir_split_args.comp
   points/vir_tiles.comp

@@ -113,6 +113,7 @@ uint64_t PointSetStats::overflow() const {
   if (candidates > candidate_capacity) lost += candidates - candidate_capacity;
   if (records > record_capacity) lost += records - record_capacity;
   if (tiles > tile_capacity) lost += tiles - tile_capacity;
+  if (deferred > deferred_capacity) lost += deferred - deferred_capacity;
   return lost;
 }
 
@@ -122,7 +123,7 @@ std::string describe(const PointStats& stats) {
     if (!s.exists) return;
     out += std::string(" ") + name + " " + std::to_string(s.points(0)) + " from " + std::to_string(s.triangles) +
            " triangles (sub/peri/supra-pixel " + std::to_string(s.sub_pixel) + "/" + std::to_string(s.peri_pixel) + "/" +
-           std::to_string(s.supra_pixel) + ", culled " + std::to_string(s.culled.at(0)) + ", overflow " +
+           std::to_string(s.supra_pixel) + ", " + std::to_string(s.deferred) + " to the full pass, culled " + std::to_string(s.culled.at(0)) + ", overflow " +
            std::to_string(s.overflow()) + ", split " + std::to_string(s.split_levels) + " levels, made " +
            std::to_string(s.generations) + "x);";
   };
@@ -145,19 +146,23 @@ struct VirPoints::PointSet {
   uint32_t levels = 0;
   uint64_t capacity = 0, candidate_capacity = 0, record_capacity = 0, tile_capacity = 0, hash_size = 0;
   uint64_t piece_capacity = 0;  // per split queue
+  uint64_t deferred_capacity = 0;  // triangles vir_generate.comp may leave to vir_generate_full.comp
   // Split levels the next generation runs: all of them at first, then what
   // the last one used (each level costs two dispatches and their barriers).
   uint32_t split_levels = PENUMBRA_SPLIT_DEPTH;
   // Raised after an overflow, each for what was asked of it.
   uint64_t wanted_points = 0, wanted_candidates = 0, wanted_records = 0, wanted_tiles = 0, wanted_pieces = 0;
-  Buffer counters, points, candidates, records, tiles, hash, pieces;
+  uint64_t wanted_deferred = 0;
+  Buffer counters, points, candidates, records, tiles, hash, pieces, deferred;
   std::vector<Buffer> params;    // per slot, host visible
   std::vector<Buffer> readback;  // per slot: the counters after generation
   std::vector<bool> pending;     // per slot: readback holds counters not read yet
-  std::array<fg::ResourceState, 7> states{};  // counters, points, candidates, records, tiles, hash, pieces
-  std::array<fg::ResourceId, 7> ids{};
+  std::array<fg::ResourceState, 8> states{};  // counters, points, candidates, records, tiles, hash, pieces, deferred
+  std::array<fg::ResourceId, 8> ids{};
   PointSetStats stats;
-  std::array<Buffer*, 7> buffers() { return {&counters, &points, &candidates, &records, &tiles, &hash, &pieces}; }
+  std::array<Buffer*, 8> buffers() {
+    return {&counters, &points, &candidates, &records, &tiles, &hash, &pieces, &deferred};
+  }
 };
 
 VirPoints::VirPoints(Device& device) : device_(device) {}
@@ -208,7 +213,7 @@ VirPoints::~VirPoints() {
   static_maps_.reset();
   buffer_splat_.reset();
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
-  for (VkPipeline p : {generate_, split_, split_args_, tiles_, cull_, args_, splat_, count_})
+  for (VkPipeline p : {generate_, generate_full_, split_, split_args_, tiles_, cull_, args_, splat_, count_})
     vkDestroyPipeline(device_.device, p, nullptr);
   vkDestroyPipelineLayout(device_.device, point_layout_, nullptr);
   vkDestroyPipelineLayout(device_.device, splat_layout_, nullptr);
@@ -223,7 +228,7 @@ Status VirPoints::create_pipelines() {
   std::vector<DescriptorBinding> bindings;
   // 0-8 as vir_common.glsl names them; 9-11 levels 1-3 of the points (2 is
   // level 0); 12 the split queues (vir_split.glsl).
-  for (uint32_t b = 0; b <= 12; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1});
+  for (uint32_t b = 0; b <= 13; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1});
   point_descriptors_ = create_descriptor_layout(device_, bindings);
   const VkPushConstantRange point_push{compute, 0, sizeof(shader::VirDrawPush)};
   point_layout_ = create_pipeline_layout(device_, std::span(&point_descriptors_.layout, 1), std::span(&point_push, 1));
@@ -238,7 +243,8 @@ Status VirPoints::create_pipelines() {
   splat_layout_ = create_pipeline_layout(device_, std::span(&splat_descriptors_.layout, 1), std::span(&splat_push, 1));
 
   struct Named { const char* file; VkPipeline* pipeline; VkPipelineLayout layout; };
-  for (const Named& n : {Named{"vir_generate.comp", &generate_, point_layout_}, Named{"vir_split.comp", &split_, point_layout_},
+  for (const Named& n : {Named{"vir_generate.comp", &generate_, point_layout_},
+                         Named{"vir_generate_full.comp", &generate_full_, point_layout_}, Named{"vir_split.comp", &split_, point_layout_},
                          Named{"vir_split_args.comp", &split_args_, point_layout_}, Named{"vir_tiles.comp", &tiles_, point_layout_},
                          Named{"vir_cull.comp", &cull_, point_layout_}, Named{"vir_args.comp", &args_, point_layout_},
                          Named{"vir_splat.comp", &splat_, splat_layout_}, Named{"vir_count.comp", &count_, splat_layout_}}) {
@@ -309,6 +315,8 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
   s.probe_full = c[PENUMBRA_COUNTER_PROBE_FULL];
   s.pieces = c[PENUMBRA_COUNTER_PIECES];
   s.piece_capacity = set.piece_capacity;
+  s.deferred = c[PENUMBRA_COUNTER_DEFERRED];
+  s.deferred_capacity = set.deferred_capacity;
   s.split_levels = c[PENUMBRA_COUNTER_SPLIT_DEEPEST];
   // A part that wanted to split deeper than this generation ran: run every
   // level from now on and make the set again (it holds right but too many points).
@@ -327,6 +335,7 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
   grow(s.records, set.record_capacity, set.wanted_records);
   grow(s.tiles, set.tile_capacity, set.wanted_tiles);
   grow(s.pieces, set.piece_capacity, set.wanted_pieces);
+  grow(s.deferred, set.deferred_capacity, set.wanted_deferred);
   // Parts that found their queue full were sampled whole: nothing is lost,
   // but the set is denser than it need be until the queues have grown.
   if (s.overflow() > 0 || s.pieces > s.piece_capacity) set.valid = false;
@@ -364,9 +373,13 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   // Split parts: two queues of three vec4 (vertices) a part.
   const uint64_t piece_bytes = 2 * 3 * sizeof(glm::vec4);
   const uint64_t piece_capacity = sized(set.wanted_pieces, 4096, piece_bytes);
+  // Deferred triangles (three vec4 each): room for every triangle of the set.
+  const uint64_t deferred_bytes = 3 * sizeof(glm::vec4);
+  const uint64_t deferred_capacity = sized(set.wanted_deferred, std::max<uint64_t>(triangles, 1024), deferred_bytes);
   if (set.points.buffer && set.capacity == capacity && set.levels == vir.levels &&
       set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity &&
-      set.tile_capacity == tile_capacity && set.piece_capacity == piece_capacity)
+      set.tile_capacity == tile_capacity && set.piece_capacity == piece_capacity &&
+      set.deferred_capacity == deferred_capacity)
     return;
   vkDeviceWaitIdle(device_.device);  // rare (a new scene, settings or an overflow); earlier frames may use them
   for (Buffer* b : set.buffers())
@@ -383,6 +396,7 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   set.tiles = create_buffer(device_, tile_capacity * sizeof(glm::uvec2), storage, false);
   set.hash = create_buffer(device_, hash_size * 2 * sizeof(uint32_t), storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   set.pieces = create_buffer(device_, piece_capacity * piece_bytes, storage, false);
+  set.deferred = create_buffer(device_, deferred_capacity * deferred_bytes, storage, false);
   const char* prefix = set.dynamic ? "vir_dynamic_" : "vir_static_";
   name_object(device_, set.points.buffer, (std::string(prefix) + "points").c_str());
   name_object(device_, set.counters.buffer, (std::string(prefix) + "counters").c_str());
@@ -391,6 +405,7 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   set.record_capacity = record_capacity;
   set.tile_capacity = tile_capacity;
   set.piece_capacity = piece_capacity;
+  set.deferred_capacity = deferred_capacity;
   set.hash_size = hash_size;
   set.levels = vir.levels;
   set.states.fill(fg::ResourceState::undefined());
@@ -437,10 +452,11 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
     params.corners_y[k] = glm::dot(corner, axes.up);
   }
   params.tangents = inputs.tangents;
+  params.deferral = glm::vec4(static_cast<float>(set.deferred_capacity), 0.0f, 0.0f, 0.0f);
   std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
 
-  std::array<fg::BufferHandle, 7> handles;
-  const char* names[7] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces"};
+  std::array<fg::BufferHandle, 8> handles;
+  const char* names[8] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces", "deferred"};
   const std::string prefix = dynamic ? "vir_dynamic_" : "vir_static_";
   auto buffers = set.buffers();
   for (size_t i = 0; i < handles.size(); ++i) {
@@ -449,7 +465,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   }
   struct Generation {
     TriangleSources scene;
-    std::array<fg::BufferHandle, 7> out;
+    std::array<fg::BufferHandle, 8> out;
   };
   PointSet* s = &set;
   const Buffer* params_buffer = &set.params.at(slot);
@@ -469,7 +485,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
         b.side_effect();  // the points are kept for later frames, which the graph cannot see
       },
       [this, s, params_buffer, readback, arena, raster, draws = std::move(draws), to_origin,
-       split_levels = set.split_levels](const Generation& d, PassContext& ctx) {
+       split_levels = set.split_levels, fast_pass = vir.fast_pass](const Generation& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         std::vector<const Buffer*> skinned;
         for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&buffer_of(ctx.buffer(h).handle));
@@ -496,7 +512,8 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
             level_descriptor(9, *s, 1),
             level_descriptor(10, *s, 2),
             level_descriptor(11, *s, 3),
-            buffer_descriptor(device_, 12, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->pieces)};
+            buffer_descriptor(device_, 12, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->pieces),
+            buffer_descriptor(device_, 13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->deferred)};
         const VkPipelineBindPoint bind_point = raster ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
         if (!raster) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
         VkBuffer bound = VK_NULL_HANDLE;
@@ -515,6 +532,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
           push.model = glm::mat4(to_origin * glm::dmat4(draw.model));
           push.range = glm::vec4(as_float(draw.first_index), as_float(draw.index_count),
                                  as_float(static_cast<uint32_t>(draw.vertex_offset)), 0.0f);
+          push.flags.x = fast_pass ? 0.0f : 1.0f;  // 1: the fast pass defers every triangle
           vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
           if (raster) {
             // The dissertation's form: geometry shader, rasterizer, fragments
@@ -543,6 +561,10 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
           vkCmdDispatch(cmd, 1, 1, 1);
           after_compute(cmd);
         };
+        // The triangles the fast pass left to the general path.
+        args();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_full_);
+        vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_DEFERRED_DISPATCH * sizeof(uint32_t));
         // The split levels, breadth first: parts of depth d are read from
         // queue (d - 1) % 2 and split into the other. Levels nobody split
         // into dispatch no groups.

@@ -74,6 +74,7 @@ struct PointSetStats {
   uint64_t candidates = 0, candidate_capacity = 0;
   uint64_t records = 0, record_capacity = 0, tiles = 0, tile_capacity = 0;
   uint64_t pieces = 0, piece_capacity = 0;  // parts of split triangles: the most one level asked for, per queue
+  uint64_t deferred = 0, deferred_capacity = 0;  // triangles the fast pass left to the full one
   uint32_t split_levels = 0;                 // the deepest level steep big triangles were split to
   uint64_t triangles = 0, sub_pixel = 0, peri_pixel = 0, supra_pixel = 0;
   uint64_t degenerate = 0, behind = 0, clamped = 0, probe_full = 0;
@@ -179,7 +180,7 @@ class VirPoints {
   Device& device_;
   DescriptorLayout point_descriptors_, splat_descriptors_;
   VkPipelineLayout point_layout_ = VK_NULL_HANDLE, splat_layout_ = VK_NULL_HANDLE;
-  VkPipeline generate_ = VK_NULL_HANDLE, split_ = VK_NULL_HANDLE, split_args_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
+  VkPipeline generate_ = VK_NULL_HANDLE, generate_full_ = VK_NULL_HANDLE, split_ = VK_NULL_HANDLE, split_args_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
   VkPipeline splat_ = VK_NULL_HANDLE;
   VkPipeline count_ = VK_NULL_HANDLE;  // vir_count.comp, the sampling-rate view
   // The graphics-pipeline generator and splat; null where the device lacks their features.

@@ -53,6 +53,11 @@ struct VirSettings {
   // (steep triangles) keep their own grids. Compute generator, one level and
   // the worst-case rate only (uses_lattice); off: every triangle its own grid.
   bool lattice = true;
+  // Generation in two passes (shaders/points/vir_generate.comp): a fast pass
+  // samples the small, wholly visible triangles and defers the rest to the
+  // general path. Off: every triangle takes the general path (the A/B of
+  // docs/BENCHMARKS.md; the same points either way). Compute generator only.
+  bool fast_pass = true;
   // Raster or points per mesh (points/raster_or_points.h): the meshes that
   // the cost model finds cheaper to rasterize (a wall, the ground as its
   // outline) are drawn into the same maps the other meshes' points splat

@@ -1,7 +1,8 @@
 #version 460
 // Indirect dispatch arguments from the counters, clamped to capacity: the
-// tiles, the culling candidates and each level's splat. The consumers stride
-// over their items, so the group counts are capped without losing any.
+// triangles the fast pass deferred, the tiles, the culling candidates and
+// each level's splat. The consumers stride over their items, so the group
+// counts are capped without losing any.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/point_types.h"
 
@@ -21,6 +22,8 @@ void write_args(uint at, uint group_count) {
 
 void main() {
   write_args(PENUMBRA_COUNTER_TILE_DISPATCH, groups(min(counters[PENUMBRA_COUNTER_TILES], uint(params.culling.z)), 1u));
+  write_args(PENUMBRA_COUNTER_DEFERRED_DISPATCH,
+             groups(min(counters[PENUMBRA_COUNTER_DEFERRED], uint(params.deferral.x)), PENUMBRA_VIR_GROUP_SIZE));
   write_args(PENUMBRA_COUNTER_DISPATCH,
              groups(min(counters[PENUMBRA_COUNTER_CANDIDATES], uint(params.capacity.y)), PENUMBRA_VIR_GROUP_SIZE));
   for (uint level = 0u; level < PENUMBRA_MAX_POINT_LEVELS; ++level) {

@@ -93,6 +93,32 @@ vec3 light_frame(vec3 p) {
   return vec3(dot(d, params.view_right.xyz), dot(d, params.view_up.xyz), dot(d, params.light_normal.xyz));
 }
 
+// The worst stretch at one vertex (light frame) over the view centres (or the
+// light's centre alone in rate mode 1), and over the corners of the views'
+// tangent box: worst_stretch's two halves, shared with the three-vertex form
+// of the fast pass (vir_generate.comp) so that both compute the same bits.
+vec3 vertex_stretch(vec3 v, vec3 t, vec3 b, bool columns) {
+  bool centre_only = params.sampling.w > 0.5;
+  vec3 worst = vec3(0.0);
+  for (int k = 0; k < (centre_only ? 1 : 4); ++k) {
+    vec2 corner = centre_only ? vec2(0.0) : vec2(params.corners_x[k], params.corners_y[k]);
+    vec2 q = (v.xy - corner) / v.z;  // z >= near: the polygon is clipped there
+    worst.x = max(worst.x, plane_stretch(t, b, q));
+    if (columns) worst.yz = max(worst.yz, vec2(column_stretch(t, q), column_stretch(b, q)));
+  }
+  return worst;
+}
+vec3 frustum_stretch(vec3 t, vec3 b, bool columns) {
+  vec4 box = params.tangents;
+  vec3 frustum = vec3(0.0);
+  for (int k = 0; k < 4; ++k) {
+    vec2 q = vec2((k & 1) != 0 ? box.z : box.x, (k & 2) != 0 ? box.w : box.y);
+    frustum.x = max(frustum.x, plane_stretch(t, b, q));
+    if (columns) frustum.yz = max(frustum.yz, vec2(column_stretch(t, q), column_stretch(b, q)));
+  }
+  return frustum;
+}
+
 // The worst stretch over a convex polygon (the visible part of a triangle,
 // see visible_polygon, in the light's frame) and every view centre on the
 // light: the stretch is convex in q, and for each view centre q maps the
@@ -104,24 +130,9 @@ vec3 light_frame(vec3 p) {
 // same for the two columns of the map along the plane basis t, b (each convex
 // in q too), else 0.
 vec3 worst_stretch(vec3 poly[PENUMBRA_VISIBLE_VERTICES], uint count, vec3 t, vec3 b, bool columns) {
-  bool centre_only = params.sampling.w > 0.5;
   vec3 hull = vec3(0.0);
-  for (uint i = 0u; i < count; ++i) {
-    for (int k = 0; k < (centre_only ? 1 : 4); ++k) {
-      vec2 corner = centre_only ? vec2(0.0) : vec2(params.corners_x[k], params.corners_y[k]);
-      vec2 q = (poly[i].xy - corner) / poly[i].z;  // z >= near: the polygon is clipped there
-      hull.x = max(hull.x, plane_stretch(t, b, q));
-      if (columns) hull.yz = max(hull.yz, vec2(column_stretch(t, q), column_stretch(b, q)));
-    }
-  }
-  vec4 box = params.tangents;
-  vec3 frustum = vec3(0.0);
-  for (int k = 0; k < 4; ++k) {
-    vec2 q = vec2((k & 1) != 0 ? box.z : box.x, (k & 2) != 0 ? box.w : box.y);
-    frustum.x = max(frustum.x, plane_stretch(t, b, q));
-    if (columns) frustum.yz = max(frustum.yz, vec2(column_stretch(t, q), column_stretch(b, q)));
-  }
-  return min(hull, frustum);
+  for (uint i = 0u; i < count; ++i) hull = max(hull, vertex_stretch(poly[i], t, b, columns));
+  return min(hull, frustum_stretch(t, b, columns));
 }
 
 // The light rectangle's extent in the light's frame: xy its smallest corner, zw its largest.

@@ -18,6 +18,11 @@ layout(set = 0, binding = 12, std430) buffer Pieces { vec4 pieces[]; };
 
 uint piece_capacity() { return uint(params.view_right.w); }
 
+// Triangles the fast pass (vir_generate.comp) leaves to vir_generate_full.comp:
+// three vec4 (xyz: a vertex in the set's space) each.
+layout(set = 0, binding = 13, std430) buffer Deferred { vec4 deferred[]; };
+uint deferred_capacity() { return uint(params.deferral.x); }
+
 // Part `k` (0-2: the corner at vertex k, 3: the middle) of a triangle split
 // at its edge midpoints.
 void split_part(inout vec3 p[3], uint k) {

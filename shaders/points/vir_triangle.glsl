@@ -29,17 +29,19 @@ bool finite(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
 // for the triangle's own grid. The spacing is the ladder's step at or below
 // what that asks.
 const float kLatticeSlope = 2.0;
-void lattice_rate(vec3 lf[3], vec3 visible[PENUMBRA_VISIBLE_VERTICES], uint visible_count, float unit,
-                  inout VirTriangle tri) {
+// The depth gradient g, when the triangle faces the light closely enough for the lattice.
+bool lattice_gradient(vec3 lf[3], out vec2 g, out float det) {
   vec3 e1 = lf[1] - lf[0], e2 = lf[2] - lf[0];
-  float det = e1.x * e2.y - e1.y * e2.x;
+  det = e1.x * e2.y - e1.y * e2.x;
+  g = vec2(0.0);
   float edge = max(dot(e1.xy, e1.xy), dot(e2.xy, e2.xy));
-  if (!(abs(det) > 1e-6 * edge)) return;  // seen edge-on from the light
-  vec2 g = vec2(e1.z * e2.y - e2.z * e1.y, e1.x * e2.z - e2.x * e1.z) / det;
-  if (!(dot(g, g) <= kLatticeSlope * kLatticeSlope)) return;
-  vec3 f = params.light_normal.xyz;
-  float sigma = worst_stretch(visible, visible_count, params.view_right.xyz + g.x * f, params.view_up.xyz + g.y * f,
-                              false).x;
+  if (!(abs(det) > 1e-6 * edge)) return false;  // seen edge-on from the light
+  g = vec2(e1.z * e2.y - e2.z * e1.y, e1.x * e2.z - e2.x * e1.z) / det;
+  return dot(g, g) <= kLatticeSlope * kLatticeSlope;
+}
+// The lattice step for `sigma`, the worst stretch of the directions right +
+// g.x f and up + g.y f.
+void lattice_choose(float sigma, float unit, float det, inout VirTriangle tri) {
   float wanted = unit / sigma;
   if (!(wanted > 0.0) || isinf(wanted)) return;
   int step = int(floor(PENUMBRA_LATTICE_STEPS * log2(wanted / lattice_base())));
@@ -47,6 +49,15 @@ void lattice_rate(vec3 lf[3], vec3 visible[PENUMBRA_VISIBLE_VERTICES], uint visi
   float h = lattice_spacing(step);
   tri.lattice_step = step;
   tri.lattice_samples = 0.5 * abs(det) / (h * h);
+}
+void lattice_rate(vec3 lf[3], vec3 visible[PENUMBRA_VISIBLE_VERTICES], uint visible_count, float unit,
+                  inout VirTriangle tri) {
+  vec2 g;
+  float det;
+  if (!lattice_gradient(lf, g, det)) return;
+  vec3 f = params.light_normal.xyz;
+  lattice_choose(worst_stretch(visible, visible_count, params.view_right.xyz + g.x * f, params.view_up.xyz + g.y * f,
+                               false).x, unit, det, tri);
 }
 
 // The triangle in its plane and its unclamped spacing. False, counted as

@@ -34,13 +34,14 @@ PENUMBRA_STRUCT(VirParams) {
   vec4 corners_x;   // the rectangle's four corners along view_right, relative to its centre
   vec4 corners_y;   // ... along view_up
   vec4 tangents;    // the union of the views' tangent ranges: xy min, zw max
+  vec4 deferral;    // x: room for the triangles the fast pass defers (vir_generate_full.comp); yzw: unused
 };
 
 // Per-draw push constants of the generation pass (96 bytes).
 PENUMBRA_STRUCT(VirDrawPush) {
   mat4 model;    // object to the set's origin-relative space
   vec4 range;    // x: first index, y: index count (as float bits: uintBitsToFloat), z: vertex offset, w: draw id
-  vec4 unused;
+  vec4 flags;    // x: 1 when the fast pass defers every triangle (VirSettings::fast_pass off)
 };
 
 // Push constants of the splat (64 bytes).
@@ -53,7 +54,7 @@ PENUMBRA_STRUCT(SplatPush) {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(VirParams) == 10 * 16, "VirParams: ten vec4");
+static_assert(sizeof(VirParams) == 11 * 16, "VirParams: eleven vec4");
 static_assert(sizeof(VirDrawPush) == 96, "VirDrawPush: one mat4 and two vec4");
 static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 }  // namespace penumbra::shader
@@ -85,7 +86,9 @@ static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
 #define PENUMBRA_COUNTER_SPLIT_DISPATCH 64 // [3]: indirect dispatch over the queue vir_split.comp reads
 #define PENUMBRA_COUNTER_SPLIT_DEEPEST 68 // the deepest level parts were queued for
 #define PENUMBRA_COUNTER_SPLIT_CAPPED 69  // parts that would have split again past this generation's levels
-#define PENUMBRA_COUNTER_COUNT 72
+#define PENUMBRA_COUNTER_DEFERRED 70    // triangles the fast pass left to vir_generate_full.comp (may exceed capacity)
+#define PENUMBRA_COUNTER_DEFERRED_DISPATCH 72 // [3]: indirect dispatch over them
+#define PENUMBRA_COUNTER_COUNT 76
 // Steep big triangles are split at most this many times (vir_split.glsl).
 #define PENUMBRA_SPLIT_DEPTH 12
 

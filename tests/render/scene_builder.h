@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "render/mesh_shapes.h"
 #include "scene/asset.h"
 
 namespace penumbra::render::scene_building {
@@ -18,6 +19,17 @@ namespace penumbra::render::scene_building {
 // Every node hangs under one root whose TRS is the whole-scene
 // transform, so camera, light and geometry move and scale together (case 9);
 // the builder takes its coordinates in the untransformed frame.
+
+// A mesh of render/mesh_shapes.h as a primitive, moved by `offset`.
+inline scene::Primitive primitive_of(const MeshData& mesh, glm::vec3 offset) {
+  scene::Primitive p;
+  for (const Vertex& v : mesh.vertices) {
+    p.positions.push_back(v.position + offset);
+    p.normals.push_back(v.normal);
+  }
+  p.indices = mesh.indices;
+  return p;
+}
 
 // The rotation whose local -Z (the way lights shine and cameras look) points
 // along `direction`.

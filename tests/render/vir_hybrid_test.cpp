@@ -24,6 +24,7 @@ namespace penumbra::render {
 namespace {
 
 using scene_building::kDown;
+using scene_building::primitive_of;
 using scene_building::SceneBuilder;
 using vir_testing::compare_coverage;
 using vir_testing::Coverage;
@@ -155,16 +156,6 @@ TEST(RasterOrPoints, TheModelMatrixScalesAndTurnsTheSeenArea) {
   EXPECT_NEAR(points::price_mesh(f, views, points::HybridCosts{}).texels, 6.0 * flat, 1e-6 * flat);
   f.model = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(1.0f, 0.0f, 0.0f));  // edge-on
   EXPECT_LT(points::price_mesh(f, views, points::HybridCosts{}).texels, 1e-3 * flat);
-}
-
-scene::Primitive primitive_of(const MeshData& mesh, glm::vec3 offset) {
-  scene::Primitive p;
-  for (const Vertex& v : mesh.vertices) {
-    p.positions.push_back(v.position + offset);
-    p.normals.push_back(v.normal);
-  }
-  p.indices = mesh.indices;
-  return p;
 }
 
 // A gridded ground (the model rasterizes its outline) under a dense sphere

@@ -72,6 +72,7 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else if (name == "cull_cell") vir.cull_cell = static_cast<float>(value);
     else if (name == "levels") vir.levels = static_cast<uint32_t>(value);
     else if (name == "lattice") vir.lattice = value != 0.0;
+    else if (name == "fast_pass") vir.fast_pass = value != 0.0;
     else if (name == "hybrid") vir.hybrid = value != 0.0;
     else if (name == "resolve_stride") vir.resolve_stride = static_cast<uint32_t>(value);
     else if (name == "lod") vir.lod = static_cast<uint32_t>(value);
@@ -213,6 +214,7 @@ class GpuRunner : public Runner {
     result.extra.emplace_back("points_culled", total([&](const points::PointSetStats& p) { return p.culled.at(0); }));
     result.extra.emplace_back("points_overflow", total([](const points::PointSetStats& p) { return p.overflow(); }));
     result.extra.emplace_back("sub_pixel_triangles", total([](const points::PointSetStats& p) { return p.sub_pixel; }));
+    result.extra.emplace_back("deferred_triangles", total([](const points::PointSetStats& p) { return p.deferred; }));
     result.extra.emplace_back("vir_memory_mb", static_cast<double>(stats.memory_bytes) / 1e6);
     const render::HybridPlan& plan = loop.renderer().area_shadows().hybrid_plan();
     result.extra.emplace_back("raster_triangles", static_cast<double>(plan.raster_triangles));

@@ -1,0 +1,120 @@
+// VIR generation's fast pass (shaders/points/vir_generate.comp) on lavapipe,
+// under validation: it samples the small, wholly visible triangles itself and
+// defers the rest to the general path (vir_generate_full.comp). The points
+// must be the very points the general path alone makes, and the fast pass
+// must actually take most of a dense scene (else it is a no-op that the
+// equality alone would not catch).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "gpu/testing/gpu_test_fixture.h"
+#include "render/frame_loop.h"
+#include "render/mesh_shapes.h"
+#include "scene_builder.h"
+
+namespace penumbra::render {
+namespace {
+
+using scene_building::kDown;
+using scene_building::primitive_of;
+using scene_building::SceneBuilder;
+
+// Every kind of triangle the passes tell apart: a finely gridded floor facing
+// the light (small lattice triangles), a dense sphere (small ones on both
+// sides of the lattice's slope limit, its rim steep), a wall of two big
+// triangles (a grid of their own), a quad through the light's plane (clipped
+// at the near plane) and one above it (no view sees it).
+std::shared_ptr<const scene::Asset> mixed_scene() {
+  MeshData sphere = make_sphere(96, 192);
+  for (Vertex& v : sphere.vertices) v.position *= 0.5f;
+  SceneBuilder b;
+  b.grid(2.0f, 160)
+      .primitive(primitive_of(sphere, glm::vec3(-0.6f, 0.6f, 0.3f)))
+      .quad(glm::vec3(1.0f, 0.6f, -0.5f), glm::vec3(0.6f, 0.0f, 0.0f), glm::vec3(0.0f, 0.6f, 0.0f))
+      .quad(glm::vec3(1.2f, 3.0f, 1.0f), glm::vec3(0.3f, 0.0f, 0.0f), glm::vec3(0.0f, 0.5f, 0.0f))
+      .quad(glm::vec3(-1.5f, 3.6f, -1.5f), glm::vec3(0.0f, 0.0f, 0.3f), glm::vec3(0.3f, 0.0f, 0.0f))
+      .light(glm::vec3(0.3f, 3.0f, 0.2f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(0.0f, 4.0f, 5.0f), glm::vec3(0.0f));
+  return b.build();
+}
+
+class VirFastPassTest : public GpuTest {
+ protected:
+  struct Frame {
+    std::vector<float> maps;
+    std::vector<glm::uvec4> points;
+    points::PointSetStats stats;
+  };
+  Frame render(bool fast_pass, uint32_t resolution) {
+    FrameLoopOptions options;
+    options.width = 160;
+    options.height = 90;
+    options.scene_asset = asset_;
+    ShadowSettings s;
+    s.technique = ShadowTechnique::Vir;
+    s.views = 8;
+    s.resolution = resolution;
+    s.vir.fast_pass = fast_pass;
+    options.shadow_settings = s;
+    options.readback_shadow_maps = true;
+    auto loop = FrameLoop::create(device(), options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    if (!loop.ok()) return {};
+    // Three frames: a first frame may overflow (reported) and the set is made again with room.
+    for (int frame = 0; frame < 3; ++frame) {
+      const Status status = loop.value()->render_offscreen();
+      EXPECT_TRUE(status.ok()) << status.error().message;
+    }
+    Frame f{loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().vir().read_points(false, 0),
+            loop.value()->point_stats().static_set};
+    EXPECT_EQ(f.stats.overflow(), 0u);
+    // The buffer's order is the order of the appends' atomics: sort to compare sets.
+    std::sort(f.points.begin(), f.points.end(), [](const glm::uvec4& a, const glm::uvec4& b) {
+      return std::tie(a.x, a.y, a.z, a.w) < std::tie(b.x, b.y, b.z, b.w);
+    });
+    return f;
+  }
+  std::shared_ptr<const scene::Asset> asset_ = mixed_scene();
+};
+
+// The same points, bit for bit, and so the same maps; the same counts of
+// triangles by class, behind the views and degenerate. Measured: the fast
+// pass takes all but 384 of the 88,070 triangles at 256^2 and 384^2 (the
+// deferred: the wall, the clipped quad, the sphere's rim triangles that want
+// a grid of their own, lattice triangles touching more than 3 x 3 samples).
+// Broken on purpose (the fast pass's spacing 1e-4 finer), it fails.
+TEST_F(VirFastPassTest, FastPassMakesTheGeneralPathsPoints) {
+  for (uint32_t resolution : {256u, 384u}) {
+    const Frame fast = render(true, resolution);
+    const Frame general = render(false, resolution);
+    ASSERT_FALSE(general.points.empty());
+    const points::PointSetStats& f = fast.stats;
+    const points::PointSetStats& g = general.stats;
+    std::printf("R %u: %llu triangles, %llu deferred (general path alone: %llu), %zu points, %llu behind\n",
+                resolution, static_cast<unsigned long long>(f.triangles), static_cast<unsigned long long>(f.deferred),
+                static_cast<unsigned long long>(g.deferred), fast.points.size(),
+                static_cast<unsigned long long>(f.behind));
+    EXPECT_EQ(g.deferred, g.triangles) << "fast_pass off defers every triangle";
+    EXPECT_LT(f.deferred, f.triangles / 10) << "the fast pass must take most of a dense scene";
+    EXPECT_GE(f.deferred, 3u) << "the wall and the clipped quad take the general path";
+    EXPECT_EQ(f.triangles, g.triangles);
+    EXPECT_EQ(f.sub_pixel, g.sub_pixel);
+    EXPECT_EQ(f.peri_pixel, g.peri_pixel);
+    EXPECT_EQ(f.supra_pixel, g.supra_pixel);
+    EXPECT_EQ(f.behind, g.behind);
+    EXPECT_GE(f.behind, 2u) << "the quad above the light";
+    EXPECT_EQ(f.degenerate, g.degenerate);
+    EXPECT_EQ(f.culled.at(0), g.culled.at(0));
+    EXPECT_TRUE(fast.points == general.points) << resolution << ": " << fast.points.size() << " against "
+                                               << general.points.size() << " points";
+    EXPECT_TRUE(fast.maps == general.maps);
+  }
+}
+
+}  // namespace
+}  // namespace penumbra::render

@@ -491,10 +491,9 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
         for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&buffer_of(ctx.buffer(h).handle));
         const Buffer& vertices = buffer_of(ctx.buffer(d.scene.vertices).handle);
         const Buffer& indices = buffer_of(ctx.buffer(d.scene.indices).handle);
-        // Clear: counters to 0, hash keys to 0 (empty) and minima to ~0.
+        // Clear: counters to 0, the hash's keys and inverted minima to 0 (empty; vir_common.glsl).
         vkCmdFillBuffer(cmd, s->counters.buffer, 0, VK_WHOLE_SIZE, 0);
-        vkCmdFillBuffer(cmd, s->hash.buffer, 0, s->hash_size * 4, 0);
-        vkCmdFillBuffer(cmd, s->hash.buffer, s->hash_size * 4, s->hash_size * 4, ~0u);
+        vkCmdFillBuffer(cmd, s->hash.buffer, 0, VK_WHOLE_SIZE, 0);
         compute_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT |
                             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

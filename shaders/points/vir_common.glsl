@@ -21,7 +21,10 @@ layout(set = 0, binding = 3, std430) buffer Candidates { uvec4 candidates[]; };
 // flush to zero.
 layout(set = 0, binding = 4, std430) buffer Records { uvec4 records[]; };
 layout(set = 0, binding = 5, std430) buffer Tiles { uvec2 tiles[]; };
-// Spatial-coherence hash: [0, T) cell keys, [T, 2T) the smallest candidate key per cell.
+// Spatial-coherence hash, T slots of two words: the cell's key (0: empty) and
+// the smallest candidate key in it, inverted (so that the one clear to 0
+// means none yet, and atomicMax keeps the smallest). Side by side, a probe
+// touches one cache line.
 layout(set = 0, binding = 6, std430) buffer Hash { uint hash_table[]; };
 
 uint level_count() { return uint(params.sampling.z); }

@@ -64,7 +64,7 @@ void main() {
     uint slot = mix_bits(cell_key ^ 0x9e3779b9u) & (table_size - 1u);
     bool found = false;
     for (uint probe = 0u; probe < probes; ++probe) {
-      uint current = phase == 0u ? atomicCompSwap(hash_table[slot], 0u, cell_key) : hash_table[slot];
+      uint current = phase == 0u ? atomicCompSwap(hash_table[2u * slot], 0u, cell_key) : hash_table[2u * slot];
       if (current == 0u && phase == 0u) current = cell_key;  // this thread claimed the slot
       if (current == cell_key) {
         found = true;
@@ -74,7 +74,7 @@ void main() {
       slot = (slot + 1u) & (table_size - 1u);
     }
     if (phase == 0u) {
-      if (found) atomicMin(hash_table[table_size + slot], point_key);
+      if (found) atomicMax(hash_table[2u * slot + 1u], ~point_key);  // the smallest key, stored inverted
       continue;
     }
     if (owner) {  // a lattice sample's owner: always kept, it only culls the others
@@ -82,7 +82,7 @@ void main() {
     } else if (!found) {  // no slot within the probes: kept, and counted
       atomicAdd(counters[PENUMBRA_COUNTER_PROBE_FULL], 1u);
       append_point(level, p, packed);
-    } else if (hash_table[table_size + slot] == point_key) {
+    } else if (hash_table[2u * slot + 1u] == ~point_key) {
       append_point(level, p, packed);
     } else {
       atomicAdd(counters[PENUMBRA_COUNTER_CULLED + level], 1u);

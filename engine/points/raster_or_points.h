@@ -26,7 +26,12 @@ struct HybridCosts {
   double raster_triangle_view = 60.0;  // one triangle through one view's vertex stage and setup
   double raster_texel = 13.0;          // one fragment's atomic min into a map (measured 12-22)
   double point_view = 15.0;            // one point splatted into one view (the fully parallel splat)
-  double generate_triangle = 1500.0;   // one triangle through point generation (measured 1.5-1.8 us)
+  // One triangle through point generation: measured 1.5-1.8 us before the
+  // fast pass and 0.21-0.53 us with it (docs/BENCHMARKS.md). Kept at the old
+  // price: at the true one the model sends meshes to points at low R, where
+  // their conservative rim costs accuracy (RMSE 1.15x MVR's at 8 views, 256^2,
+  // the bench's quick scene); the model prices time, not error (issue #17).
+  double generate_triangle = 1500.0;
   double generate_point = 150.0;       // one point appended (and culled) by generation
   double points_per_texel = 2.6;       // points one covered texel costs at density 1.5 (VirLatticeTest: 2.4-2.5)
 };

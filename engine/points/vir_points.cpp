@@ -86,6 +86,20 @@ RateInputs rate_inputs(const VirFrame& frame) {
 
 uint64_t next_power_of_two(uint64_t x) { return std::bit_ceil(std::max<uint64_t>(x, 1)); }
 
+// Room for a set's first generation, before any counter has said what it
+// needs. A frame whose points overflow is not only incomplete but
+// nondeterministic (which appends miss the buffer depends on the order the
+// threads ran in), so the first one should not. The points follow the
+// texels the set covers (about 2.6 a texel at density 1.5, VirLatticeTest),
+// and a view holds at most R^2 of them. The skinned set (characters, small
+// triangles) covers far less: a centroid or a few samples a triangle.
+uint64_t first_frame_points(const VirSettings& vir, uint32_t resolution, uint64_t triangles, bool skinned) {
+  const double scale = vir.density / 1.5 * std::ldexp(1.0, -static_cast<int>(vir.lod));
+  double points = 2.6 * scale * scale * static_cast<double>(resolution) * static_cast<double>(resolution);
+  if (skinned) points = std::min(points, 8.0 * static_cast<double>(triangles));
+  return next_power_of_two(static_cast<uint64_t>(points));
+}
+
 void compute_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src, VkAccessFlags2 src_access,
                      VkPipelineStageFlags2 dst, VkAccessFlags2 dst_access) {
   const VkMemoryBarrier2 barrier = memory_barrier(src, src_access, dst, dst_access);
@@ -348,7 +362,7 @@ void VirPoints::collect_stats() {
   stats_.dynamic_set = sets_[1]->stats;
 }
 
-void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles) {
+void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles, uint64_t expected_points) {
   // Every buffer but the points is bound whole, so each stays within
   // maxStorageBufferRange; the points are bound one level at a time, so each
   // level may fill it (and all of them maxBufferSize).
@@ -357,7 +371,8 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   auto sized = [&](uint64_t wanted, uint64_t initial, uint64_t item_bytes) {
     return std::min(std::max(initial, grow ? wanted : 0), range / item_bytes);
   };
-  uint64_t capacity = sized(set.wanted_points, vir.point_capacity, sizeof(glm::uvec4));
+  const uint64_t first = grow && vir.first_frame_room ? expected_points : 0;
+  uint64_t capacity = sized(set.wanted_points, std::max<uint64_t>(vir.point_capacity, first), sizeof(glm::uvec4));
   if (const uint64_t most = device_.limits.maxBufferSize; most)
     capacity = std::min(capacity, most / (sizeof(glm::uvec4) * vir.levels));
   // Candidates: centroids of sub-pixel triangles at every level plus clamped
@@ -367,7 +382,9 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
       sized(set.wanted_candidates, std::max<uint64_t>(triangles * (vir.levels * 2 + (uses_lattice(vir) ? 2 : 0)), capacity / 4),
             sizeof(glm::uvec4));
   const uint64_t record_bytes = PENUMBRA_RECORD_VEC4S * sizeof(glm::vec4);
-  const uint64_t record_capacity = sized(set.wanted_records, std::max<uint64_t>(triangles / 4, 1024), record_bytes);
+  // Every triangle of a small set may be big (a room of walls): room for all of them up to 65,536.
+  const uint64_t record_capacity =
+      sized(set.wanted_records, std::max<uint64_t>(triangles / 4, std::min<uint64_t>(triangles, 65536)), record_bytes);
   const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
   const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
   // Split parts: two queues of three vec4 (vertices) a part.
@@ -646,7 +663,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
       set.stats.exists = false;
       continue;
     }
-    ensure_buffers(set, vir, triangles[s]);
+    ensure_buffers(set, vir, triangles[s], first_frame_points(vir, frame.resolution, triangles[s], s == 1));
     const bool stale = !set.valid || set.key != keys[s] || (s == 1 && posed) || !vir.cache_points;
     if (!stale) {
       graph.skip_pass(name, s == 1 ? "no pose, light or view change: last generation's points hold"

@@ -168,7 +168,7 @@ class VirPoints {
   explicit VirPoints(Device& device);
   Status create_pipelines();
   void read_counters(PointSet& set, uint32_t slot);
-  void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles);
+  void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles, uint64_t expected_points);
   // Binding `binding` to level `level` of the set's points (levels are ranges of one buffer).
   DescriptorWrite level_descriptor(uint32_t binding, const PointSet& set, uint32_t level) const;
   // Returns this frame's versions of the set's counters and points.

@@ -68,6 +68,10 @@ struct VirSettings {
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
   uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows
   bool grow_capacity = true;
+  // With grow_capacity, a set's first generation has room for R^2 views'
+  // worth of points (vir_points.cpp, first_frame_points): a frame that
+  // overflows is nondeterministic. Off: point_capacity (the growth test).
+  bool first_frame_room = true;
   // Reuse points while geometry and light hold still; off makes them every
   // frame (the benchmark times generation, as if everything moved).
   bool cache_points = true;

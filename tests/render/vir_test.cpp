@@ -218,6 +218,7 @@ TEST_F(VirTest, OverflowIsReportedAndTheCapacityGrows) {
   EXPECT_EQ(full.static_set.points(0), 1000u);
 
   s.vir.grow_capacity = true;
+  s.vir.first_frame_room = false;  // from point_capacity, not from R
   auto growing = make_loop(s);
   ASSERT_TRUE(growing);
   maps_of(*growing);
@@ -227,6 +228,31 @@ TEST_F(VirTest, OverflowIsReportedAndTheCapacityGrows) {
   EXPECT_EQ(grown.static_set.overflow(), 0u) << describe(grown);
   EXPECT_GT(grown.static_set.capacity, 1000u);
   EXPECT_EQ(grown.static_set.generations, 2u);
+}
+
+// The first frame has room for its points (first_frame_points: R^2 views'
+// worth), so it is complete and the same in every run: two loops' first
+// frames give the same maps. At 8 views, 1024^2 and density 2, without the
+// hybrid, the static set needs more than the default capacity of 1 M points;
+// the broken variant, sized from point_capacity alone, overflows.
+TEST_F(VirTest, TheFirstFrameHasRoomForItsPoints) {
+  ShadowSettings s = vir_settings(8, 1024);
+  s.vir.density = 2.0f;
+  auto first = make_loop(s);
+  auto again = make_loop(s);
+  ASSERT_TRUE(first && again);
+  const std::vector<float> maps = maps_of(*first);
+  const points::PointStats& stats = first->point_stats();
+  std::printf("first frame: %s\n", describe(stats).c_str());
+  EXPECT_EQ(stats.static_set.overflow() + stats.dynamic_set.overflow(), 0u);
+  EXPECT_GT(stats.static_set.points(0), uint64_t{s.vir.point_capacity}) << "the case the default would not hold";
+  EXPECT_TRUE(maps == maps_of(*again));
+
+  s.vir.first_frame_room = false;
+  auto small = make_loop(s);
+  ASSERT_TRUE(small);
+  maps_of(*small);
+  EXPECT_GT(small->point_stats().static_set.overflow(), 0u) << "the check sees an overflowing first frame";
 }
 
 // A mesh of degenerate triangles (a point, a line, NaN and Inf vertices) makes

@@ -382,9 +382,10 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
       sized(set.wanted_candidates, std::max<uint64_t>(triangles * (vir.levels * 2 + (uses_lattice(vir) ? 2 : 0)), capacity / 4),
             sizeof(glm::uvec4));
   const uint64_t record_bytes = PENUMBRA_RECORD_VEC4S * sizeof(glm::vec4);
-  // Every triangle of a small set may be big (a room of walls): room for all of them up to 65,536.
-  const uint64_t record_capacity =
-      sized(set.wanted_records, std::max<uint64_t>(triangles / 4, std::min<uint64_t>(triangles, 65536)), record_bytes);
+  // Every triangle of a small set may be big (a room of walls): room for all of them up to
+  // 65,536, and at least 1,024 (a few walls split into parts take hundreds).
+  const uint64_t record_capacity = sized(
+      set.wanted_records, std::max<uint64_t>({triangles / 4, std::min<uint64_t>(triangles, 65536), 1024}), record_bytes);
   const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
   const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
   // Split parts: two queues of three vec4 (vertices) a part.

@@ -137,8 +137,8 @@ std::string describe(const PointStats& stats) {
     if (!s.exists) return;
     out += std::string(" ") + name + " " + std::to_string(s.points(0)) + " from " + std::to_string(s.triangles) +
            " triangles (sub/peri/supra-pixel " + std::to_string(s.sub_pixel) + "/" + std::to_string(s.peri_pixel) + "/" +
-           std::to_string(s.supra_pixel) + ", " + std::to_string(s.deferred) + " to the full pass, culled " + std::to_string(s.culled.at(0)) + ", overflow " +
-           std::to_string(s.overflow()) + ", split " + std::to_string(s.split_levels) + " levels, made " +
+           std::to_string(s.supra_pixel) + ", " + std::to_string(s.deferred) + " to the full pass, culled " +
+           std::to_string(s.culled.at(0)) + ", overflow " + std::to_string(s.overflow()) + ", split " + std::to_string(s.split_levels) + " levels, made " +
            std::to_string(s.generations) + "x);";
   };
   set("static", stats.static_set);
@@ -241,7 +241,7 @@ Status VirPoints::create_pipelines() {
   const VkShaderStageFlags compute = kVirStages;
   std::vector<DescriptorBinding> bindings;
   // 0-8 as vir_common.glsl names them; 9-11 levels 1-3 of the points (2 is
-  // level 0); 12 the split queues (vir_split.glsl).
+  // level 0); 12 the split queues, 13 the fast pass's deferred triangles (vir_split.glsl).
   for (uint32_t b = 0; b <= 13; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1});
   point_descriptors_ = create_descriptor_layout(device_, bindings);
   const VkPushConstantRange point_push{compute, 0, sizeof(shader::VirDrawPush)};
@@ -391,9 +391,11 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   // Split parts: two queues of three vec4 (vertices) a part.
   const uint64_t piece_bytes = 2 * 3 * sizeof(glm::vec4);
   const uint64_t piece_capacity = sized(set.wanted_pieces, 4096, piece_bytes);
-  // Deferred triangles (three vec4 each): room for every triangle of the set.
+  // Deferred triangles (three vec4 each): room for every triangle of the set
+  // (the raster generator has no fast pass and defers none).
   const uint64_t deferred_bytes = 3 * sizeof(glm::vec4);
-  const uint64_t deferred_capacity = sized(set.wanted_deferred, std::max<uint64_t>(triangles, 1024), deferred_bytes);
+  const uint64_t deferrable = vir.generator == PointGenerator::Raster ? 0 : triangles;
+  const uint64_t deferred_capacity = sized(set.wanted_deferred, std::max<uint64_t>(deferrable, 1024), deferred_bytes);
   if (set.points.buffer && set.capacity == capacity && set.levels == vir.levels &&
       set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity &&
       set.tile_capacity == tile_capacity && set.piece_capacity == piece_capacity &&

@@ -180,7 +180,9 @@ class VirPoints {
   Device& device_;
   DescriptorLayout point_descriptors_, splat_descriptors_;
   VkPipelineLayout point_layout_ = VK_NULL_HANDLE, splat_layout_ = VK_NULL_HANDLE;
-  VkPipeline generate_ = VK_NULL_HANDLE, generate_full_ = VK_NULL_HANDLE, split_ = VK_NULL_HANDLE, split_args_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE, args_ = VK_NULL_HANDLE;
+  VkPipeline generate_ = VK_NULL_HANDLE, generate_full_ = VK_NULL_HANDLE;  // the fast pass and the general path
+  VkPipeline split_ = VK_NULL_HANDLE, split_args_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE,
+             args_ = VK_NULL_HANDLE;
   VkPipeline splat_ = VK_NULL_HANDLE;
   VkPipeline count_ = VK_NULL_HANDLE;  // vir_count.comp, the sampling-rate view
   // The graphics-pipeline generator and splat; null where the device lacks their features.

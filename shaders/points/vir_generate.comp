@@ -23,8 +23,9 @@ layout(set = 0, binding = 8, std430) readonly buffer Indices { uint indices[]; }
 layout(push_constant, std430) uniform Push { VirDrawPush draw; };
 
 // Small triangles on the lattice: at most this many samples' cells touch
-// their bounding box (a 3 x 3 block).
-const uint kFastLatticeSamples = 9u;
+// their bounding box (a 4 x 4 block: a heightfield's cells of one or two
+// samples each fit; 3 x 3 left a third of such a terrain to the full path).
+const uint kFastLatticeSamples = 16u;
 
 vec3 vertex(uint n) {
   uint index = indices[floatBitsToUint(draw.range.x) + n];
@@ -64,6 +65,9 @@ uint visibility(vec3 lf[3]) {
 
 // Samples the triangle when it is small and wholly visible, as process_piece
 // would, and drops it when no view sees it; false leaves it to the full path.
+// Small: under a sample on its own grid (its centroid), or on the lattice
+// within kFastLatticeSamples (triangle_plane gives such a triangle the same
+// isotropic spacing as here unless it is over a sample and stretched past 2).
 bool sample_small(vec3 p[3]) {
   vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
   vec3 cross_product = cross(e1, e2);
@@ -84,16 +88,15 @@ bool sample_small(vec3 p[3]) {
   vec3 t = normalize(e1);
   vec3 b = cross(n, t);
   float unit = zmin * params.sampling.x / params.sampling.y;
-  tri.h0 = vec2(unit / triangle_stretch(lf, t, b).x);
+  float sigma = triangle_stretch(lf, t, b).x;
+  tri.h0 = vec2(unit / sigma);
   tri.twice_area = twice_area;
   tri.normal_bits = pack_normal(n);
   tri.area_samples = 0.5 * twice_area / (tri.h0.x * tri.h0.y);
-  if (!(tri.area_samples < 1.0)) return false;  // a grid of its own, maybe anisotropic
-  // triangle_grid clamps a grid of more than 16384 samples a side (a needle):
-  // the full path counts it.
-  vec2 p2 = vec2(dot(e2, t), dot(e2, b));
-  vec2 reach = vec2(max(length(e1), p2.x) - min(0.0, p2.x), abs(p2.y));
-  if (!all(lessThanEqual(reach / tri.h0, vec2(16384.0)))) return false;
+  // Over a sample and stretched past 2, triangle_plane may give it an
+  // anisotropic grid, which changes area_samples: the full path decides.
+  bool over_a_sample = !(tri.area_samples < 1.0);
+  if (over_a_sample && sigma > 2.0) return false;
   vec2 g;
   float det;
   if (lattice_sampling() && !(params.sampling.w > 0.5) && lattice_gradient(lf, g, det)) {
@@ -112,6 +115,12 @@ bool sample_small(vec3 p[3]) {
       for (uint i = 0u; i <= range.x; ++i) lattice_sample(lt, first.x + int(i), first.y + int(j), tri.normal_bits);
     return true;
   }
+  if (over_a_sample) return false;  // a grid of its own
+  // triangle_grid clamps a grid of more than 16384 samples a side (a needle):
+  // the full path counts it.
+  vec2 p2 = vec2(dot(e2, t), dot(e2, b));
+  vec2 reach = vec2(max(length(e1), p2.x) - min(0.0, p2.x), abs(p2.y));
+  if (!all(lessThanEqual(reach / tri.h0, vec2(16384.0)))) return false;
   triangle_centroids(p, tri);  // sub-pixel: grid_levels 0, its centroid at every level
   return true;
 }

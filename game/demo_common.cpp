@@ -28,6 +28,7 @@ render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frame
   loop.shadow_views = options.views;
   loop.shadow_resolution = options.resolution;
   loop.vir_hybrid = options.vir_hybrid;
+  loop.vir_costs = options.vir_costs;
   if (!options.sampling_view_path.empty()) loop.vir_sampling_view = options.sampling_view_mode;
   return loop;
 }

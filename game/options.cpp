@@ -1,8 +1,12 @@
 #include "game/options.h"
 
+#include <cstdio>
 #include <map>
+#include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "points/hybrid_costs.h"
 
 namespace penumbra::game {
 
@@ -29,6 +33,9 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
                  "VIR: rasterize the meshes a cost model finds cheaper drawn than as points (on/off)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}))
       ->capture_default_str();
+  std::string vir_costs;
+  app.add_option("--vir-costs", vir_costs,
+                 "VIR: the hybrid's cost constants from this file (penumbra-bench --fit-costs; default: lavapipe's)");
   app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");
   app.add_option("--frames", options.frames, "Frames to render (headless default 60; windowed: until closed)")
       ->check(CLI::PositiveNumber);
@@ -65,6 +72,14 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
     return app.exit(e);
   }
   if (options.sync_validation) options.validate = true;
+  if (!vir_costs.empty()) {
+    auto costs = points::load_hybrid_costs(vir_costs);
+    if (!costs) {
+      std::fprintf(stderr, "--vir-costs: %s\n", costs.error().message.c_str());
+      return 2;
+    }
+    options.vir_costs = costs.value();
+  }
   return std::nullopt;
 }
 

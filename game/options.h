@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fg_vulkan/vulkan_backend.h"
+#include "points/raster_or_points.h"
 
 namespace penumbra::game {
 
@@ -36,6 +37,7 @@ struct DemoOptions {
   // VIR: raster or points per mesh by the cost model (VirSettings::hybrid);
   // the demo plays with it, the engine's default leaves it to the caller.
   bool vir_hybrid = true;
+  std::optional<points::HybridCosts> vir_costs;  // --vir-costs FILE, loaded (points/hybrid_costs.h)
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

@@ -12,7 +12,8 @@
 //
 // The constants are per device: HybridCosts' defaults are lavapipe's, from
 // penumbra-bench's pass times (docs/BENCHMARKS.md, "Raster or points");
-// another device should measure its own (not yet automated).
+// another device fits its own with `penumbra-bench --fit-costs FILE` and
+// loads them with `--vir-costs FILE` (points/hybrid_costs.h).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -77,6 +77,7 @@ Status FrameLoop::load_asset_scene() {
   if (options_.shadow_resolution) light.settings.resolution = *options_.shadow_resolution;
   if (options_.vir_sampling_view) light.settings.vir.sampling_view = *options_.vir_sampling_view;
   if (options_.vir_hybrid) light.settings.vir.hybrid = *options_.vir_hybrid;
+  if (options_.vir_costs) light.settings.vir.costs = *options_.vir_costs;
   if (Status fits = renderer_->check_shadow_settings(light.settings); !fits) return fits;
   scene_.light = registry_.create();
   registry_.add(scene_.light, light.light);

@@ -46,6 +46,7 @@ struct FrameLoopOptions {
   std::optional<uint32_t> shadow_resolution;
   std::optional<uint32_t> vir_sampling_view;  // VirSettings::sampling_view
   std::optional<bool> vir_hybrid;             // VirSettings::hybrid
+  std::optional<points::HybridCosts> vir_costs;  // VirSettings::costs (points/hybrid_costs.h: a device's fitted file)
   bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
   bool readback_shadow_maps = false; // and the V shadow maps (read_shadow_maps)
 };

@@ -34,6 +34,10 @@ points::HybridViews hybrid_views(const points::VirFrame& frame) {
   return views;
 }
 
+points::MeshFootprint footprint(const points::TriangleDraw& d) {
+  return {d.index_count / 3, d.outline_index_count / 3, d.axis_areas, d.model, d.centre};
+}
+
 uint64_t views_key(const points::HybridViews& views, const points::HybridCosts& costs, float density) {
   uint64_t h = 0x4859425249440000ull;  // "HYBRID"
   for (float f : {views.eye.x, views.eye.y, views.eye.z, views.axis.x, views.axis.y, views.axis.z,
@@ -82,13 +86,14 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
   plan_.point_draws.clear();
   plan_.raster_meshes = plan_.point_meshes = 0;
   plan_.raster_triangles = plan_.point_triangles = 0;
+  plan_.raster_texels = plan_.point_texels = 0.0;
+  points::HybridCosts costs = vir.costs;
+  costs.points_per_texel *= (vir.density / 1.5) * (vir.density / 1.5);  // the defaults are for density 1.5
+  const points::HybridViews views = frame.views.empty() ? points::HybridViews{} : hybrid_views(frame);
   if (!vir.hybrid || frame.views.empty()) {
     std::fill(plan_.raster.begin(), plan_.raster.end(), uint8_t{0});
     key_ = 0;
   } else {
-    points::HybridCosts costs = vir.costs;
-    costs.points_per_texel *= (vir.density / 1.5) * (vir.density / 1.5);  // the defaults are for density 1.5
-    const points::HybridViews views = hybrid_views(frame);
     // With the static maps kept (VirSettings::cache_static_maps), a static
     // mesh's points are splatted once while the views hold, and each frame
     // only copies them: nothing a per-frame raster pass could beat. Those
@@ -103,19 +108,20 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
       std::fill(plan_.raster.begin(), plan_.raster.end(), uint8_t{0});
       for (const points::TriangleDraw& d : draws) {
         if (kept && d.skinned_vertices < 0) continue;
-        points::MeshFootprint mesh{d.index_count / 3, d.outline_index_count / 3, d.axis_areas, d.model,
-                                   d.centre};
-        plan_.raster.at(d.draw_item) = points::price_mesh(mesh, views, costs).raster() ? 1 : 0;
+        plan_.raster.at(d.draw_item) = points::price_mesh(footprint(d), views, costs).raster() ? 1 : 0;
       }
     }
   }
   for (const points::TriangleDraw& d : draws) {
+    const double texels = frame.views.empty() ? 0.0 : points::price_mesh(footprint(d), views, costs).texels;
     if (plan_.raster.at(d.draw_item)) {
       ++plan_.raster_meshes;
       plan_.raster_triangles += d.outline_index_count / 3;
+      plan_.raster_texels += texels;
     } else {
       ++plan_.point_meshes;
       plan_.point_triangles += d.index_count / 3;
+      plan_.point_texels += texels;
       plan_.point_draws.push_back(d);
     }
   }

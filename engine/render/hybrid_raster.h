@@ -40,6 +40,9 @@ struct HybridPlan {
   uint32_t raster_meshes = 0, point_meshes = 0;
   uint64_t raster_triangles = 0;                // as drawn: their outlines
   uint64_t point_triangles = 0;
+  // The model's estimate of the texels each side covers in one view
+  // (MeshPrice::texels): what `penumbra-bench --fit-costs` fits against.
+  double raster_texels = 0.0, point_texels = 0.0;
   uint64_t choices_made = 0;                    // how often the model chose (the views changed)
 };
 

@@ -30,7 +30,7 @@ set_tests_properties(bench_quick PROPERTIES LABELS gpu
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME bench_vir_ratio_run
   COMMAND penumbra-bench --quick --validate --techniques mvr,vir --vir-set hybrid=1 --views 1,8
-          --out ${CMAKE_BINARY_DIR}/bench-vir-ratio)
+          --out ${CMAKE_BINARY_DIR}/bench-vir-ratio --fit-costs ${CMAKE_BINARY_DIR}/bench-vir-ratio/costs.json)
 # Its exit code decides (no PASS_REGULAR_EXPRESSION, which would hide it);
 # a configuration that fails leaves a row the check then rejects.
 set_tests_properties(bench_vir_ratio_run PROPERTIES LABELS gpu FIXTURES_SETUP vir_ratio
@@ -42,3 +42,15 @@ set_tests_properties(bench_vir_ratio_check PROPERTIES LABELS gpu FIXTURES_REQUIR
 add_test(NAME vir_ratio_check_script
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vir_ratio_check_test.py)
 set_tests_properties(vir_ratio_check_script PROPERTIES LABELS unit)
+
+# The cost constants that run fitted (--fit-costs) load back into the hybrid
+# (--vir-costs); a broken file is refused with exit status 2 before anything runs.
+add_test(NAME bench_vir_costs_load
+  COMMAND penumbra-bench --quick --validate --no-ground-truth --techniques vir --vir-set hybrid=1 --views 8
+          --vir-costs ${CMAKE_BINARY_DIR}/bench-vir-ratio/costs.json --out ${CMAKE_BINARY_DIR}/bench-vir-costs)
+set_tests_properties(bench_vir_costs_load PROPERTIES LABELS gpu FIXTURES_REQUIRED vir_ratio
+  FAIL_REGULAR_EXPRESSION "VUID-|validation errors|failed=[1-9]")
+add_test(NAME bench_vir_costs_refused
+  COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench> -DOUT=${CMAKE_BINARY_DIR}/bench-vir-costs-bad
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/vir_costs_refused.cmake)
+set_tests_properties(bench_vir_costs_refused PROPERTIES LABELS unit)

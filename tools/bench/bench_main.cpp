@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "bench/driver.h"
+#include "bench/fit_costs.h"
 #include "bench/runner.h"
 #include "bench/sweep.h"
 
@@ -37,6 +38,12 @@ int main(int argc, char** argv) {
     std::cout << options.value().help;
     return 0;
   }
+  if (const std::string& costs = options.value().vir_costs; !costs.empty()) {
+    if (auto loaded = penumbra::points::load_hybrid_costs(costs); !loaded) {
+      std::fprintf(stderr, "penumbra-bench --vir-costs: %s\n", loaded.error().message.c_str());
+      return kExitUsage;
+    }
+  }
   penumbra::Result<std::unique_ptr<Runner>> runner =
       make_gpu_runner(options.value().device, options.value().validate);
   if (!runner || !runner.value()) {
@@ -45,5 +52,13 @@ int main(int argc, char** argv) {
     UnavailableRunner unavailable(message);
     return run_benchmark(options.value(), unavailable, std::cout).exit_code();
   }
-  return run_benchmark(options.value(), *runner.value(), std::cout).exit_code();
+  const BenchmarkOutcome outcome = run_benchmark(options.value(), *runner.value(), std::cout);
+  if (const std::string& fit = options.value().fit_costs; !fit.empty()) {
+    if (penumbra::Status written = write_fitted_costs(fit, outcome.rows, runner.value()->device_name(), std::cout);
+        !written) {
+      std::fprintf(stderr, "%s\n", written.error().message.c_str());
+      return 1;
+    }
+  }
+  return outcome.exit_code();
 }

@@ -12,6 +12,7 @@
 
 #include "bench/runner.h"
 #include "core/log.h"
+#include "points/hybrid_costs.h"
 #include "gpu/device.h"
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
@@ -60,6 +61,11 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     vir.views_per_traversal = static_cast<uint32_t>(std::stoul(splat.substr(8)));
   } else if (splat != "parallel") return Error{"penumbra-bench: unknown splat method " + config.splat};
   if (config.vir_generator == "raster") vir.generator = render::PointGenerator::Raster;
+  if (!config.vir_costs.empty()) {
+    auto costs = points::load_hybrid_costs(config.vir_costs, vir.costs);
+    if (!costs) return costs.error();
+    vir.costs = costs.value();
+  }
   for (const std::string& assignment : config.vir_set) {
     const size_t eq = assignment.find('=');
     if (eq == std::string::npos) return Error{"penumbra-bench: --vir-set " + assignment + ": expected name=value"};
@@ -109,6 +115,12 @@ Coverage compare_coverage(const std::vector<float>& mvr, const std::vector<float
 class GpuRunner : public Runner {
  public:
   explicit GpuRunner(std::unique_ptr<Device> device) : device_(std::move(device)) {}
+  std::string device_name() const override {
+    return std::string(device_->properties.deviceName) + " (driver " +
+           std::to_string(device_->properties.driverVersion) + ", Vulkan " +
+           std::to_string(VK_API_VERSION_MAJOR(device_->properties.apiVersion)) + "." +
+           std::to_string(VK_API_VERSION_MINOR(device_->properties.apiVersion)) + ")";
+  }
   ~GpuRunner() override {
     destroy_device(*device_);
     if (const uint32_t errors = device_->validation_error_count(); errors > 0)
@@ -221,6 +233,9 @@ class GpuRunner : public Runner {
     result.extra.emplace_back("point_triangles", static_cast<double>(plan.point_triangles));
     result.extra.emplace_back("raster_meshes", static_cast<double>(plan.raster_meshes));
     result.extra.emplace_back("point_meshes", static_cast<double>(plan.point_meshes));
+    result.extra.emplace_back("raster_texels", plan.raster_texels);
+    result.extra.emplace_back("point_texels", plan.point_texels);
+    result.extra.emplace_back("density", settings.vir.density);
     if (config.holes) {
       loop.set_readback_shadow_maps(true);
       if (Status status = loop.render_offscreen(); !status) return status;

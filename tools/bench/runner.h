@@ -49,6 +49,7 @@ struct BenchConfig {
   std::vector<std::string> vir_set;
   bool holes = true;          // VIR: also render MVR's maps of the frame and count texels VIR leaves empty
   bool native_splat = false;  // VIR: time a multithreaded C++ splat of the same points into the same buffers
+  std::string vir_costs;      // VIR: a hybrid cost file (points/hybrid_costs.h); empty: the defaults
 };
 struct PassTimes { std::string pass; std::vector<double> ms; };   // one entry per timed frame
 struct RunResult {
@@ -68,6 +69,7 @@ class Runner {
  public:
   virtual ~Runner() = default;
   virtual Result<RunResult> run(const BenchConfig& config) = 0;
+  virtual std::string device_name() const { return "unknown"; }  // as the driver names it
 };
 // Made by the GPU side (gpu_runner.cpp, not yours): nullptr + message on failure.
 Result<std::unique_ptr<Runner>> make_gpu_runner(const std::string& device_name, bool validate);

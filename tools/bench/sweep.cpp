@@ -136,6 +136,10 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
   app.add_option("--vir-set", options.vir_set,
                  "VIR tuning name=value (repeatable): density, conservative, centre_rate, culling, cull_cell, levels, lattice, fast_pass, hybrid, resolve_stride, lod, "
                  "slope_bias, normal_offset, depth_bias");
+  app.add_option("--vir-costs", options.vir_costs,
+                 "VIR: the hybrid's cost constants from this file (written by --fit-costs; default: lavapipe's)");
+  app.add_option("--fit-costs", options.fit_costs,
+                 "VIR: fit the hybrid's cost constants from this run's VIR rows and write them to this file");
   bool no_holes = false;
   app.add_flag("--no-holes", no_holes, "VIR: skip the MVR coverage comparison (holes column NaN)");
   app.add_flag("--native-splat", options.native_splat,
@@ -224,6 +228,7 @@ std::vector<BenchConfig> expand_sweep(const SweepOptions& options) {
                 config.holes = options.holes;
                 config.vir_set = options.vir_set;
                 config.native_splat = options.native_splat;
+                config.vir_costs = options.vir_costs;
                 configs.push_back(config);
               }
       }

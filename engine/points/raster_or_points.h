@@ -14,6 +14,7 @@
 // penumbra-bench's pass times (docs/BENCHMARKS.md, "Raster or points");
 // another device fits its own with `penumbra-bench --fit-costs FILE` and
 // loads them with `--vir-costs FILE` (points/hybrid_costs.h).
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -35,6 +36,15 @@ struct HybridCosts {
   double generate_triangle = 1500.0;
   double generate_point = 150.0;       // one point appended (and culled) by generation
   double points_per_texel = 2.6;       // points one covered texel costs at density 1.5 (VirLatticeTest: 2.4-2.5)
+};
+
+// A mesh's raster outlines, finest first (render/mesh_outline.h): each
+// level's triangles and its largest distance from the mesh (object units).
+inline constexpr size_t kOutlineLevels = 6;
+struct OutlineLevels {
+  uint32_t count = 1;  // levels made (1: the finest only)
+  std::array<uint32_t, kOutlineLevels> triangles{};
+  std::array<float, kOutlineLevels> error{};
 };
 
 // What the model knows of one draw.
@@ -65,6 +75,18 @@ struct MeshPrice {
 };
 
 MeshPrice price_mesh(const MeshFootprint& mesh, const HybridViews& views, const HybridCosts& costs);
+
+// How far a rasterized outline may lie from the mesh, in texels at the
+// mesh's nearest depth: a quarter of a texel moves a map's depth by less
+// than the receivers' normal offset (a texel) and an edge by less than the
+// rasterizer's own sub-pixel snapping could.
+inline constexpr float kOutlineTexels = 0.25f;
+
+// The coarsest outline level whose error, scaled by the model matrix, stays
+// within kOutlineTexels of the texel at the nearest depth of the draw's
+// world box (centre, half extent) from the views' eye.
+uint32_t choose_outline(const OutlineLevels& levels, const glm::mat4& model, glm::vec3 centre, glm::vec3 half_extent,
+                        const HybridViews& views);
 
 // One choice per mesh: true where it is rasterized.
 std::vector<uint8_t> choose_raster(std::span<const MeshFootprint> meshes, const HybridViews& views,

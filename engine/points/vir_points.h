@@ -58,9 +58,10 @@ struct TriangleDraw {
   uint32_t mesh = 0;              // for the cache key
   // For the hybrid's cost model (points/raster_or_points.h).
   uint32_t draw_item = 0;            // its index in the frame's draws
-  uint32_t outline_index_count = 0;  // of its raster outline (index_count where it has none)
+  OutlineLevels outlines;            // its raster outlines (index_count / 3 at level 0 where it has none)
   glm::vec3 axis_areas{0.0f};        // object-space Σ area·|n| per axis
   glm::vec3 centre{0.0f};            // of its world bounds
+  glm::vec3 half_extent{0.0f};
 };
 
 // What the counters said after a set was last generated.

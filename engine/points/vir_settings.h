@@ -63,6 +63,10 @@ struct VirSettings {
   // outline) are drawn into the same maps the other meshes' points splat
   // into; one resolve reads both. Each choice holds until the views change.
   bool hybrid = false;
+  // The raster meshes (and MVR's with ShadowSettings::mvr_outlines) drawn at
+  // the coarsest outline level within a quarter texel (points::choose_outline);
+  // off: always the finest outline (the A/B of docs/BENCHMARKS.md).
+  bool outline_levels = true;
   HybridCosts costs;  // the model's per-device constants
   bool coherence_culling = true;
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)

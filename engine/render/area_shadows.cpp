@@ -342,6 +342,10 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
   const Buffer* view_buffer = &slots_.at(slot).views;
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   const ShadowSettings settings = area.settings;
+  // mvr_outline draws the outline levels the hybrid would (the same views pick them).
+  const points::HybridViews outline_views =
+      settings.vir.outline_levels ? hybrid_views_of(area.views, glm::dvec3(packet.world.camera_position), resolution)
+                                  : points::HybridViews{};
   const MapPass& pass = graph.add_pass<MapPass>(
       name,
       [&](PassBuilder& b, MapPass& d) {
@@ -351,11 +355,11 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
         d.maps = b.write(b.create_image("shadow_maps", desc), Use::DepthAttachmentWrite);
       },
       [this, slot_views = &slots_.at(slot).layer_views, view_buffer, arena, settings, views, resolution, layered,
-       multiview, pipeline, draw](const MapPass& d, PassContext& ctx) {
+       multiview, pipeline, draw, outline_views](const MapPass& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const Image& maps = image_of(ctx.image(d.maps).handle);
         const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
-        const DrawSubset subset{{}, settings.mvr_outlines};
+        const DrawSubset subset{{}, settings.mvr_outlines, &outline_views};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdSetDepthBias(cmd, settings.raster_constant_bias, 0.0f, settings.slope_bias);
         const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);

@@ -109,9 +109,15 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const F
     }
     shader::DrawPushConstants push{glm::mat4(to_relative * glm::dmat4(draw.model)), draw.base_color, draw_params};
     vkCmdPushConstants(cmd, layout, kDrawPushStages, 0, sizeof(push), &push);
-    if (subset.outlines)
-      vkCmdDrawIndexed(cmd, mesh.outline_index_count, instances, mesh.outline_first_index, mesh.vertex_offset, 0);
-    else
+    if (subset.outlines) {
+      uint32_t level =
+          subset.outline_views ? points::choose_outline(mesh.outlines, draw.model, bounds_centre(draw.world_bounds),
+                                                        bounds_half_extent(draw.world_bounds), *subset.outline_views)
+                               : 0;
+      if (debug.coarsest_outlines) level = mesh.outlines.count - 1;
+      vkCmdDrawIndexed(cmd, 3 * mesh.outlines.triangles[level], instances, mesh.outline_first[level],
+                       mesh.vertex_offset, 0);
+    } else
       vkCmdDrawIndexed(cmd, mesh.index_count, instances, mesh.first_index, mesh.vertex_offset, 0);
   }
 }
@@ -186,9 +192,10 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, item.skinned_vertices,
                                item.model, item.mesh};
         t.draw_item = static_cast<uint32_t>(i);
-        t.outline_index_count = mesh.outline_index_count;
+        t.outlines = mesh.outlines;
         t.axis_areas = mesh.axis_areas;
-        t.centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
+        t.centre = bounds_centre(item.world_bounds);
+        t.half_extent = bounds_half_extent(item.world_bounds);
         triangles.push_back(t);
       }
     }

@@ -20,22 +20,14 @@ using fg::Use;
 using fg_vulkan::image_of;
 using fg_vulkan::VulkanBackend;
 
-// The views as the cost model sees them: view 0 stands for all (world space,
-// so that a camera that moves changes nothing).
 points::HybridViews hybrid_views(const points::VirFrame& frame) {
-  const shader::ShadowView& v = frame.views.front();
-  points::HybridViews views;
-  views.eye = glm::vec3(glm::dvec3(v.eye) + frame.camera_position);
-  views.axis = glm::vec3(v.axis);
-  views.texel_per_depth = v.eye.w;
-  views.near = v.range.x;
-  views.resolution = frame.resolution;
-  views.count = static_cast<uint32_t>(frame.views.size());
-  return views;
+  return hybrid_views_of(frame.views, frame.camera_position, frame.resolution);
 }
 
-points::MeshFootprint footprint(const points::TriangleDraw& d) {
-  return {d.index_count / 3, d.outline_index_count / 3, d.axis_areas, d.model, d.centre};
+// The draw as the model prices it: rasterized as the outline level the views ask for.
+points::MeshFootprint footprint(const points::TriangleDraw& d, const points::HybridViews& views) {
+  const uint32_t level = points::choose_outline(d.outlines, d.model, d.centre, d.half_extent, views);
+  return {d.index_count / 3, d.outlines.triangles[level], d.axis_areas, d.model, d.centre};
 }
 
 uint64_t views_key(const points::HybridViews& views, const points::HybridCosts& costs, float density) {
@@ -50,6 +42,20 @@ uint64_t views_key(const points::HybridViews& views, const points::HybridCosts& 
 }
 
 }  // namespace
+
+points::HybridViews hybrid_views_of(std::span<const shader::ShadowView> views, glm::dvec3 camera_position,
+                                    uint32_t resolution) {
+  points::HybridViews out;
+  if (views.empty()) return out;
+  const shader::ShadowView& v = views.front();
+  out.eye = glm::vec3(glm::dvec3(v.eye) + camera_position);
+  out.axis = glm::vec3(v.axis);
+  out.texel_per_depth = v.eye.w;
+  out.near = v.range.x;
+  out.resolution = resolution;
+  out.count = static_cast<uint32_t>(views.size());
+  return out;
+}
 
 Status HybridRaster::supported(const Device& device) {
   if (!device.features.core.fragmentStoresAndAtomics)
@@ -89,7 +95,10 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
   plan_.raster_texels = plan_.point_texels = 0.0;
   points::HybridCosts costs = vir.costs;
   costs.points_per_texel *= (vir.density / 1.5) * (vir.density / 1.5);  // the defaults are for density 1.5
-  const points::HybridViews views = frame.views.empty() ? points::HybridViews{} : hybrid_views(frame);
+  // With outline levels off, views with no texel size pick the finest outline.
+  const points::HybridViews views = hybrid_views(frame);
+  points::HybridViews outline_views = vir.outline_levels ? views : points::HybridViews{};
+  plan_.views = outline_views;
   if (!vir.hybrid || frame.views.empty()) {
     std::fill(plan_.raster.begin(), plan_.raster.end(), uint8_t{0});
     key_ = 0;
@@ -100,7 +109,8 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
     // meshes stay points; the model prices the rest (and every mesh where
     // points are made each frame, as in the bench).
     const bool kept = vir.cache_points && vir.cache_static_maps;
-    uint64_t key = lights::hash_combine(views_key(views, costs, vir.density), kept ? 1u : 0u);
+    uint64_t key = lights::hash_combine(views_key(views, costs, vir.density),
+                                        (kept ? 1u : 0u) | (vir.outline_levels ? 2u : 0u));
     for (const points::TriangleDraw& d : draws) key = lights::hash_combine(lights::hash_combine(key, d.draw_item), d.mesh);
     if (key != key_) {  // the views (or the meshes drawn) changed: choose again
       key_ = key;
@@ -108,15 +118,17 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
       std::fill(plan_.raster.begin(), plan_.raster.end(), uint8_t{0});
       for (const points::TriangleDraw& d : draws) {
         if (kept && d.skinned_vertices < 0) continue;
-        plan_.raster.at(d.draw_item) = points::price_mesh(footprint(d), views, costs).raster() ? 1 : 0;
+        const points::MeshPrice price = points::price_mesh(footprint(d, outline_views), views, costs);
+        plan_.raster.at(d.draw_item) = price.raster() ? 1 : 0;
       }
     }
   }
   for (const points::TriangleDraw& d : draws) {
-    const double texels = frame.views.empty() ? 0.0 : points::price_mesh(footprint(d), views, costs).texels;
+    const points::MeshFootprint mesh = footprint(d, outline_views);
+    const double texels = frame.views.empty() ? 0.0 : points::price_mesh(mesh, views, costs).texels;
     if (plan_.raster.at(d.draw_item)) {
       ++plan_.raster_meshes;
-      plan_.raster_triangles += d.outline_index_count / 3;
+      plan_.raster_triangles += mesh.raster_triangles;
       plan_.raster_texels += texels;
     } else {
       ++plan_.point_meshes;
@@ -143,8 +155,8 @@ fg::ImageHandle HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle ma
         d.scene = read_scene(b, scene, Stage::Vertex);
         d.maps = b.write(maps, Use::StorageWrite, Stage::Fragment);
       },
-      [this, view_buffer, arena, view_count, resolution, draw, only = plan_.raster](const Raster& d,
-                                                                                     PassContext& ctx) {
+      [this, view_buffer, arena, view_count, resolution, draw, only = plan_.raster, views = plan_.views](
+          const Raster& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         // No attachments: the fragments' output is the atomic min into the maps.
         VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -162,7 +174,8 @@ fg::ImageHandle HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle ma
                              VK_IMAGE_LAYOUT_GENERAL)};
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, writes, arena);
         // Instance v of each outline draws view v.
-        draw(cmd, layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), view_count, DrawSubset{only, true});
+        // Each outline at the level the plan priced (points::choose_outline).
+        draw(cmd, layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), view_count, DrawSubset{only, true, &views});
         vkCmdEndRendering(cmd);
       });
   return pass.maps;

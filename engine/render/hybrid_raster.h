@@ -38,13 +38,19 @@ struct HybridPlan {
   std::vector<uint8_t> raster;                  // by FramePacket::draws index
   std::vector<points::TriangleDraw> point_draws;
   uint32_t raster_meshes = 0, point_meshes = 0;
-  uint64_t raster_triangles = 0;                // as drawn: their outlines
+  uint64_t raster_triangles = 0;                // as drawn: their outlines, at the level chosen for the views
   uint64_t point_triangles = 0;
   // The model's estimate of the texels each side covers in one view
   // (MeshPrice::texels): what `penumbra-bench --fit-costs` fits against.
   double raster_texels = 0.0, point_texels = 0.0;
   uint64_t choices_made = 0;                    // how often the model chose (the views changed)
+  points::HybridViews views;                    // as the model saw them; they pick the outlines' levels
 };
+
+// The views as the cost model sees them: view 0 stands for all (world space,
+// so that a camera that moves changes nothing). Empty views: all zero.
+points::HybridViews hybrid_views_of(std::span<const shader::ShadowView> views, glm::dvec3 camera_position,
+                                    uint32_t resolution);
 
 class HybridRaster {
  public:

@@ -32,5 +32,7 @@ struct Bounds {
   glm::vec3 max{0.0f};
 };
 Bounds mesh_bounds(const MeshData& mesh);
+inline glm::vec3 bounds_centre(const Bounds& b) { return 0.5f * (b.min + b.max); }
+inline glm::vec3 bounds_half_extent(const Bounds& b) { return 0.5f * (b.max - b.min); }
 
 }  // namespace penumbra::render

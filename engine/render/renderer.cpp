@@ -145,18 +145,29 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
     // Index-only meshes are drawn from their own skinned-vertex buffer, from vertex 0.
     const int32_t vertex_offset = mesh.vertices.empty() ? 0 : static_cast<int32_t>(vertices.size());
     const auto first = static_cast<uint32_t>(indices.size()), count = static_cast<uint32_t>(mesh.indices.size());
-    meshes_.push_back({first, count, vertex_offset, first, count, axis_projected_areas(mesh)});
+    MeshRange range{first, count, vertex_offset};
+    range.outlines.triangles[0] = count / 3;
+    range.outline_first[0] = first;
+    range.axis_areas = axis_projected_areas(mesh);
+    meshes_.push_back(range);
     vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
     indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
   }
   // The outlines VIR's hybrid rasterizes (render/mesh_outline.h), after every
   // mesh's own indices. Skinned meshes have none: a pose bends their planes.
   for (size_t m = 0; m < meshes.size(); ++m) {
-    MeshOutline outline = mesh_outline(meshes[m]);
-    if (outline.indices.size() >= meshes[m].indices.size()) continue;
-    meshes_[m].outline_first_index = static_cast<uint32_t>(indices.size());
-    meshes_[m].outline_index_count = static_cast<uint32_t>(outline.indices.size());
-    indices.insert(indices.end(), outline.indices.begin(), outline.indices.end());
+    if (meshes[m].vertices.empty()) continue;  // skinned: drawn from its own vertices, no outline
+    const std::vector<MeshOutline> levels = mesh_outlines(meshes[m]);
+    MeshRange& range = meshes_[m];
+    range.outlines.count = static_cast<uint32_t>(std::min(levels.size(), points::kOutlineLevels));
+    for (uint32_t k = 0; k < range.outlines.count; ++k) {
+      const MeshOutline& outline = levels[k];
+      range.outlines.error[k] = outline.error;
+      range.outlines.triangles[k] = static_cast<uint32_t>(outline.indices.size() / 3);
+      if (outline.indices.size() >= meshes[m].indices.size()) continue;  // the mesh's own range
+      range.outline_first[k] = static_cast<uint32_t>(indices.size());
+      indices.insert(indices.end(), outline.indices.begin(), outline.indices.end());
+    }
   }
   // (A scene of skinned meshes only has no static vertices; Vulkan buffers cannot be empty.)
   const VkDeviceSize vertex_bytes = std::max<VkDeviceSize>(vertices.size() * sizeof(Vertex), sizeof(Vertex));

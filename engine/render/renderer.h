@@ -11,6 +11,7 @@
 //   readback       color                    → host buffer (read back)          headless / capture
 //   (overlay)      swapchain image / color  → the same, drawn over (after present_blit, before readback;
 //                                                                   only with FrameOutput::overlay)
+#include <array>
 #include <memory>
 #include <span>
 #include <vector>
@@ -23,6 +24,7 @@
 #include "gpu/image.h"
 #include "render/components.h"
 #include "render/debug_view.h"
+#include "points/raster_or_points.h"
 #include "render/mesh_shapes.h"
 #include "render/overlay_hook.h"
 #include "render/scene_inputs.h"
@@ -53,6 +55,7 @@ struct RenderDebug {
   bool shadow_pass_writes_nothing = false;  // the shadow pass clears but draws nothing
   bool skip_skinned_draws = false;          // skinned meshes are not drawn by any pass
   bool vir_raster_meshes_draw_nothing = false;  // VIR's hybrid leaves its raster meshes out of the maps
+  bool coarsest_outlines = false;  // outlines are drawn at their coarsest level, whatever the texel (broken on purpose)
 };
 
 class Renderer {
@@ -97,10 +100,11 @@ class Renderer {
     uint32_t first_index = 0;
     uint32_t index_count = 0;
     int32_t vertex_offset = 0;
-    // The raster outline (render/mesh_outline.h), later in the same index
-    // buffer; the mesh's own range where it has none (skinned meshes).
-    uint32_t outline_first_index = 0;
-    uint32_t outline_index_count = 0;
+    // The raster outlines (render/mesh_outline.h), finest first, later in the
+    // same index buffer; one level, the mesh's own range, where it has none
+    // (skinned meshes).
+    points::OutlineLevels outlines;
+    std::array<uint32_t, points::kOutlineLevels> outline_first{};
     glm::vec3 axis_areas{0.0f};
   };
   struct Pipelines {

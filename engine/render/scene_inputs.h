@@ -13,6 +13,10 @@
 #include "fg/pass_builder.h"
 #include "fg/pass_context.h"
 
+namespace penumbra::points {
+struct HybridViews;
+}  // namespace penumbra::points
+
 namespace penumbra::render {
 
 struct SceneInputs {
@@ -30,6 +34,8 @@ std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, fg::PassContext&
 struct DrawSubset {
   std::span<const uint8_t> only;  // by FramePacket::draws index, non-zero: drawn; empty: every draw
   bool outlines = false;          // each mesh's raster outline (render/mesh_outline.h) instead of its triangles
+  // With outlines: the views that pick each mesh's level (points::choose_outline); null: the finest.
+  const points::HybridViews* outline_views = nullptr;
 };
 
 // Records the frame's draws (`subset` of them) with `layout`'s push constants

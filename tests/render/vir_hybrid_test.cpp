@@ -195,6 +195,9 @@ class VirHybridTest : public GpuTest {
     s.slope_bias = 0.0f;
     s.vir.hybrid = hybrid;
     s.vir.cache_points = cache_points;  // off: made every frame, as the bench does
+    // The finest outlines: at a coarse level the sphere rasterizes too
+    // (outline_levels_test.cpp covers the levels).
+    s.vir.outline_levels = false;
     options.shadow_settings = s;
     options.readback_shadow_maps = true;
     auto loop = FrameLoop::create(device(), options);

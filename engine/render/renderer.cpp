@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <iterator>
 
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
@@ -155,6 +156,7 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   }
   // The outlines VIR's hybrid rasterizes (render/mesh_outline.h), after every
   // mesh's own indices. Skinned meshes have none: a pose bends their planes.
+  static_assert(std::size(kOutlineErrors) <= points::kOutlineLevels, "OutlineLevels holds every outline level");
   for (size_t m = 0; m < meshes.size(); ++m) {
     if (meshes[m].vertices.empty()) continue;  // skinned: drawn from its own vertices, no outline
     const std::vector<MeshOutline> levels = mesh_outlines(meshes[m]);

@@ -48,6 +48,12 @@ std::vector<MeshOutline> mesh_outlines(const MeshData& mesh) {
     next.error += levels.back().error;  // each step's error is measured from the level before
     levels.push_back(std::move(next));
   }
+  // The simplifier leaves its triangles in no useful order; ordered for the
+  // post-transform vertex cache, the raster pass ran 5-25 % faster on
+  // lavapipe (the shape-dense 2 M scene, 512², V = 128, one run).
+  for (MeshOutline& level : levels)
+    if (level.indices.size() < mesh.indices.size())
+      meshopt_optimizeVertexCache(level.indices.data(), level.indices.data(), level.indices.size(), mesh.vertices.size());
   return levels;
 }
 

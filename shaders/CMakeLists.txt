@@ -16,9 +16,11 @@ penumbra_shaders(penumbra_shaders SOURCES
   shadow/shadow_multiview.vert
   shadow/vir_raster_meshes.vert
   shadow/vir_raster_meshes.frag
+  shadow/vir_merge_raster_depth.comp
   shadow/resolve_mvr.comp
   shadow/resolve_pcss.comp
   shadow/resolve_vir.comp
+  shadow/resolve_vir_raster.comp
   points/vir_generate.comp
   points/vir_generate_full.comp
   points/vir_split.comp

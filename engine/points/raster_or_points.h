@@ -26,7 +26,10 @@ namespace penumbra::points {
 // Nanoseconds per unit of work on one device.
 struct HybridCosts {
   double raster_triangle_view = 60.0;  // one triangle through one view's vertex stage and setup
-  double raster_texel = 13.0;          // one fragment's atomic min into a map (measured 12-22)
+  // One covered texel of one view: 12-22 ns by atomic min, 4-8 ns depth-tested
+  // (VirSettings::raster_depth_maps, the default). Kept at 13: at 8 the model
+  // chose the same split on every shape-dense ladder configuration.
+  double raster_texel = 13.0;
   double point_view = 15.0;            // one point splatted into one view (the fully parallel splat)
   // One triangle through point generation: measured 1.5-1.8 us before the
   // fast pass and 0.21-0.53 us with it (docs/BENCHMARKS.md). Kept at the old

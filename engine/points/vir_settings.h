@@ -63,6 +63,12 @@ struct VirSettings {
   // outline) are drawn into the same maps the other meshes' points splat
   // into; one resolve reads both. Each choice holds until the views change.
   bool hybrid = false;
+  // The hybrid's raster meshes drawn depth-tested into a D32 map array of
+  // their own, one render pass per view as MVR draws, which the resolve reads
+  // beside the points' maps (the nearer of the two); off: drawn into the
+  // points' maps by atomic min from the fragment shader (the A/B of
+  // docs/BENCHMARKS.md; the same shadows bit for bit either way).
+  bool raster_depth_maps = true;
   // The raster meshes (and MVR's with ShadowSettings::mvr_outlines) drawn at
   // the coarsest outline level within a quarter texel (points::choose_outline);
   // off: always the finest outline (the A/B of docs/BENCHMARKS.md).
@@ -94,7 +100,7 @@ struct VirSettings {
   // scene_2m (128 views, 1024^2: 0.0592 against 0.0607 at 1) and on scene_10k
   // (32 views, 1024^2: 0.0542 against 0.0559).
   float slope_bias_texels = 0.5f;
-  // The resolve (shaders/shadow/resolve_vir.comp) traces the V tests at every
+  // The resolve (shaders/shadow/resolve_vir.glsl) traces the V tests at every
   // resolve_stride-th pixel in x and y only (1: every pixel; 0: the image
   // height / 180, see resolve_stride() below). A pixel between
   // takes the bilinear blend of the four traced around it when the five lie

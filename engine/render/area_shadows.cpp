@@ -11,6 +11,7 @@
 #include "gpu/shader.h"
 #include "gpu/vk_check.h"
 #include "lights/poisson_disk.h"
+#include "render/depth_rendering.h"
 #include "render/mesh_shapes.h"
 #include "render/readback_pass.h"
 
@@ -39,27 +40,7 @@ VkSampler make_sampler(const Device& device, VkFilter filter, bool compare) {
   return sampler;
 }
 
-void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution, uint32_t layers,
-                           uint32_t view_mask = 0) {
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = view;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  depth.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  info.renderArea = {{0, 0}, {resolution, resolution}};
-  info.layerCount = view_mask ? 0 : layers;  // multiview: the view mask names the layers
-  info.viewMask = view_mask;
-  info.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &info);
-  const VkViewport viewport{0.0f, 0.0f, static_cast<float>(resolution), static_cast<float>(resolution), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, {resolution, resolution}};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
-}
-
-// resolve_vir.comp's push constants.
+// resolve_vir.glsl's push constants.
 struct VirResolvePush {
   float blend_spread = 0.0f;
   float same_surface = 0.0f;
@@ -116,7 +97,8 @@ AreaShadows::~AreaShadows() {
   for (VkPipeline p : {serial_, layered_, resolve_mvr_}) vkDestroyPipeline(device_.device, p, nullptr);
   for (auto& [stride, forms] : resolve_vir_)
     for (VkPipeline p : {forms.trace, forms.fill, forms.edges}) vkDestroyPipeline(device_.device, p, nullptr);
-  if (resolve_vir_shader_) vkDestroyShaderModule(device_.device, resolve_vir_shader_, nullptr);
+  for (VkShaderModule m : {resolve_vir_shader_, resolve_vir_raster_shader_})
+    if (m) vkDestroyShaderModule(device_.device, m, nullptr);
   for (auto& [counts, p] : resolve_pcss_) vkDestroyPipeline(device_.device, p, nullptr);
   if (resolve_pcss_shader_) vkDestroyShaderModule(device_.device, resolve_pcss_shader_, nullptr);
   for (VkPipeline p : multiview_) vkDestroyPipeline(device_.device, p, nullptr);
@@ -134,7 +116,9 @@ Status AreaShadows::create_pipelines() {
   auto resolve_mvr = load_shader(device_, "resolve_mvr.comp");
   auto resolve_pcss = load_shader(device_, "resolve_pcss.comp");
   auto resolve_vir = load_shader(device_, "resolve_vir.comp");
-  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss, &resolve_vir})
+  auto resolve_vir_raster = load_shader(device_, "resolve_vir_raster.comp");
+  for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr, &resolve_pcss, &resolve_vir,
+                  &resolve_vir_raster})
     if (!s->ok()) return s->error();
 
   GraphicsPipelineInfo serial;
@@ -193,6 +177,7 @@ Status AreaShadows::create_pipelines() {
   for (auto* s : {&view_vert, &layered_vert, &layered_geom, &resolve_mvr})
     vkDestroyShaderModule(device_.device, s->value(), nullptr);
   resolve_vir_shader_ = resolve_vir.value();  // specialized per stride on first use
+  resolve_vir_raster_shader_ = resolve_vir_raster.value();
   resolve_pcss_shader_ = resolve_pcss.value();  // specialized per sample count on first use
   if (device_.features.vulkan11.multiview) {
     auto multiview_vert = load_shader(device_, "shadow_multiview.vert");
@@ -217,10 +202,10 @@ VkPipeline AreaShadows::pcss_pipeline(uint32_t blocker_samples, uint32_t filter_
   return pipeline;
 }
 
-const AreaShadows::VirResolvePipelines& AreaShadows::vir_resolve_pipelines(uint32_t stride) {
-  VirResolvePipelines& forms = resolve_vir_[stride];
+const AreaShadows::VirResolvePipelines& AreaShadows::vir_resolve_pipelines(uint32_t stride, bool raster_depth) {
+  VirResolvePipelines& forms = resolve_vir_[{stride, raster_depth}];
   if (forms.trace) return forms;
-  // resolve_vir.comp's kForm (0 trace, 1 fill, 2 edges) and kStride.
+  // resolve_vir.glsl's kForm (0 trace, 1 fill, 2 edges) and kStride.
   const std::array<std::pair<VkPipeline*, uint32_t>, 3> by_form = {
       {{&forms.trace, 0u}, {&forms.fill, 1u}, {&forms.edges, 2u}}};
   for (auto& [pipeline, form] : by_form) {
@@ -229,7 +214,8 @@ const AreaShadows::VirResolvePipelines& AreaShadows::vir_resolve_pipelines(uint3
         {{0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}}};
     const VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(), sizeof(constants),
                                               constants.data()};
-    *pipeline = create_compute_pipeline(device_, vir_resolve_layout_, resolve_vir_shader_, &specialization);
+    *pipeline = create_compute_pipeline(device_, vir_resolve_layout_,
+                                        raster_depth ? resolve_vir_raster_shader_ : resolve_vir_shader_, &specialization);
     name_object(device_, *pipeline, "shadow_resolve_vir");
   }
   return forms;
@@ -267,7 +253,7 @@ Status AreaShadows::check_settings(const ShadowSettings& settings) const {
   if (vir)
     if (Status fits = vir_->check_settings(settings.vir); !fits) return fits;
   if (vir && settings.vir.hybrid)
-    if (Status fits = HybridRaster::supported(device_); !fits) return fits;
+    if (Status fits = HybridRaster::supported(device_, settings.vir.raster_depth_maps); !fits) return fits;
   ImageCreateInfo info;
   info.format = vir ? VK_FORMAT_R32_UINT : kShadowFormat;
   info.extent = {settings.resolution, settings.resolution};
@@ -408,6 +394,8 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   write_slot(slot, packet, width, height);
   const bool vir = packet.area.technique == ShadowTechnique::Vir;
   points::VirPoints::Outputs vir_outputs;
+  HybridRaster::Maps hybrid_maps;
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   if (vir) {
     const AreaShadowPacket& area = packet.area;
     const points::VirFrame frame{area.settings.vir, area.settings.resolution, area.shape, area.views,
@@ -417,13 +405,15 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
     const HybridPlan& plan = hybrid_->plan(frame, triangles, packet.draws.size());
     vir_outputs = vir_->add_passes(graph, frame, slot, {scene.vertices, scene.indices, scene.skinned},
                                    plan.point_draws, slots_.at(slot).views);
-    vir_outputs.maps = hybrid_->add_pass(graph, vir_outputs.maps, scene, draw, slots_.at(slot).views,
-                                         arenas_.empty() ? nullptr : &arenas_.at(slot),
-                                         static_cast<uint32_t>(area.views.size()), area.settings.resolution);
+    hybrid_maps = hybrid_->add_pass(graph, vir_outputs.maps, scene, draw, slots_.at(slot).views, arena,
+                                    static_cast<uint32_t>(area.views.size()), area.settings.resolution,
+                                    area.settings.vir.raster_depth_maps, &slots_.at(slot).layer_views);
   }
-  const fg::ImageHandle maps = vir ? vir_outputs.maps : add_shadow_map_pass(graph, packet, slot, scene, draw);
+  const fg::ImageHandle maps = vir ? hybrid_maps.points : add_shadow_map_pass(graph, packet, slot, scene, draw);
+  // What reads the maps whole sees one array with the raster meshes in it.
+  const fg::ImageHandle whole_maps = vir ? hybrid_->merged(graph, hybrid_maps, arena, nearest_) : maps;
   debug_sources_ = {};
-  debug_sources_.maps = maps;
+  debug_sources_.maps = whole_maps;
   debug_sources_.splatted = vir;
   debug_sources_.map_resolution = packet.area.settings.resolution;
   debug_sources_.map_layers = static_cast<uint32_t>(packet.area.views.size());
@@ -432,9 +422,9 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   if (vir_outputs.counts.valid()) add_sampling_view(graph, packet, slot, scene, draw, vir_outputs.counts);
 
   slots_.at(slot).maps_read = readback_maps;
-  if (readback_maps) add_maps_readback(graph, slot, maps, vir);
+  if (readback_maps) add_maps_readback(graph, slot, whole_maps, vir);
 
-  if (vir) return add_vir_resolve(graph, packet, slot, depth, maps, width, height);
+  if (vir) return add_vir_resolve(graph, packet, slot, depth, hybrid_maps, width, height);
   struct Resolve { fg::ImageHandle depth, maps, visibility; };
   const bool pcss = packet.area.technique == ShadowTechnique::Pcss;
   const bool pcf = packet.area.settings.pcf;
@@ -444,7 +434,6 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                            std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}))
            : resolve_mvr_;
   const Slot* uniforms = &slots_.at(slot);
-  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   const Resolve& resolve = graph.add_pass<Resolve>(
       "shadow_resolve",
       [&](PassBuilder& b, Resolve& d) {
@@ -479,26 +468,31 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
 }
 
 fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
-                                             fg::ImageHandle depth, fg::ImageHandle maps, uint32_t width,
-                                             uint32_t height) {
+                                             fg::ImageHandle depth, const HybridRaster::Maps& maps,
+                                             uint32_t width, uint32_t height) {
   const VirSettings& vir = packet.area.settings.vir;
   VirResolvePush push;
   push.blend_spread = vir.resolve_blend_spread;
   push.same_surface = vir.resolve_same_surface;
   const uint32_t stride = points::resolve_stride(vir, height);
-  const VirResolvePipelines& forms = vir_resolve_pipelines(stride);
+  const bool raster_depth = maps.raster_depth.valid();
+  const VirResolvePipelines& forms = vir_resolve_pipelines(stride, raster_depth);
   const bool fill_in = stride > 1;
   const Slot* uniforms = &slots_.at(slot);
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   // Every form binds the same eight: the edge count and list (6, 7) are the
   // trace's too, which resets the count for the fill (at stride 1 it touches
   // neither and they alias the count, a 16-byte buffer).
-  struct Resolve { fg::ImageHandle depth, maps, visibility; fg::BufferHandle count, edges; };
+  struct Resolve { fg::ImageHandle depth, maps, raster_depth, visibility; fg::BufferHandle count, edges; };
   enum class Dispatch { Grid, Cells, Edges };
   auto record = [this, uniforms, arena, push, stride, width, height](const Resolve& d, PassContext& ctx,
                                                                      VkPipeline pipeline, Dispatch dispatch) {
     VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
     const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
+    // Binding 5 is the PCSS blocker search's; VIR reads it only for the
+    // raster depth maps (resolve_vir_raster.comp), and binds its maps there
+    // otherwise (resolve_vir.comp never reads it).
+    const VkImageView raster_view = d.raster_depth.valid() ? image_of(ctx.image(d.raster_depth).handle).view : maps_view;
     const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     const Buffer& count = buffer_of(ctx.buffer(d.count).handle);
     const Buffer& edges = d.edges.valid() ? buffer_of(ctx.buffer(d.edges).handle) : count;
@@ -510,7 +504,7 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
         buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
         image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
                          VK_IMAGE_LAYOUT_GENERAL),
-        image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
+        image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, raster_view, read, nearest_),
         buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count),
         buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, edges)};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
@@ -530,7 +524,8 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
       fill_in ? "shadow_resolve_trace" : "shadow_resolve",
       [&](PassBuilder& b, Resolve& d) {
         d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
-        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(maps.points, Use::SampledRead, Stage::Compute);
+        if (maps.raster_depth.valid()) d.raster_depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
         d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
                                Stage::Compute);
         d.count = b.write(b.create_buffer("vir_resolve_edge_count", {sizeof(glm::uvec4)}), Use::StorageWrite,
@@ -542,7 +537,8 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
       "shadow_resolve",
       [&](PassBuilder& b, Resolve& d) {
         d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
-        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(maps.points, Use::SampledRead, Stage::Compute);
+        if (maps.raster_depth.valid()) d.raster_depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
         d.visibility = b.write(trace.visibility, Use::StorageWrite, Stage::Compute);
         d.count = b.write(trace.count, Use::StorageWrite, Stage::Compute);
         d.edges = b.write(b.create_buffer("vir_resolve_edges", {uint64_t{width} * height * sizeof(uint32_t)}),
@@ -555,7 +551,8 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
       "shadow_resolve_edges",
       [&](PassBuilder& b, Resolve& d) {
         d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
-        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(maps.points, Use::SampledRead, Stage::Compute);
+        if (maps.raster_depth.valid()) d.raster_depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
         d.visibility = b.write(fill.visibility, Use::StorageWrite, Stage::Compute);
         b.read(fill.count, Use::IndirectBuffer, Stage::DrawIndirect);
         d.count = b.read(fill.count, Use::StorageRead, Stage::Compute);

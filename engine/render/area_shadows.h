@@ -12,9 +12,9 @@
 //
 // VIR's resolve traces only every points::resolve_stride()-th pixel in x and
 // y (every third at 540 lines) when the stride is above 1, and fills in the
-// rest (resolve_vir.comp):
+// rest (resolve_vir.glsl):
 //
-//   shadow_resolve_trace  depth + splat_maps   → visibility at the traced grid
+//   shadow_resolve_trace  depth + splat_maps (+ vir_raster_depth) → visibility at the traced grid
 //   shadow_resolve        depth + visibility   → visibility blended between grid pixels that agree, + edge list
 //   shadow_resolve_edges  depth + splat_maps   → visibility traced at the listed edges
 //
@@ -125,19 +125,23 @@ class AreaShadows {
   DescriptorLayout resolve_descriptors_;
   VkPipelineLayout resolve_layout_ = VK_NULL_HANDLE;
   VkPipeline resolve_mvr_ = VK_NULL_HANDLE;
-  // VIR's resolve (resolve_vir.comp) in its three forms (trace; blend
+  // VIR's resolve (resolve_vir.glsl) in its three forms (trace; blend
   // between traced pixels and list the rest; trace the listed), specialized
-  // for each stride on first use: bindings 0-5 as the other resolves', 6 and
-  // 7 the edge count and list; push constants VirResolvePush.
+  // for each stride, and with or without the hybrid's raster depth maps, on
+  // first use: bindings 0-5 as the other resolves' (5: the raster depth maps
+  // when there are some), 6 and 7 the edge count and list; push constants
+  // VirResolvePush.
   DescriptorLayout vir_resolve_descriptors_;
   VkPipelineLayout vir_resolve_layout_ = VK_NULL_HANDLE;
-  VkShaderModule resolve_vir_shader_ = VK_NULL_HANDLE;
+  VkShaderModule resolve_vir_shader_ = VK_NULL_HANDLE;         // the points' maps alone
+  VkShaderModule resolve_vir_raster_shader_ = VK_NULL_HANDLE;  // and the hybrid's raster depth maps
   struct VirResolvePipelines { VkPipeline trace = VK_NULL_HANDLE, fill = VK_NULL_HANDLE, edges = VK_NULL_HANDLE; };
-  std::map<uint32_t, VirResolvePipelines> resolve_vir_;  // by stride
-  const VirResolvePipelines& vir_resolve_pipelines(uint32_t stride);
+  std::map<std::pair<uint32_t, bool>, VirResolvePipelines> resolve_vir_;  // by stride, raster depth maps
+  const VirResolvePipelines& vir_resolve_pipelines(uint32_t stride, bool raster_depth);
   // VIR's resolve passes (above); returns the visibility image.
   fg::ImageHandle add_vir_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
-                                  fg::ImageHandle depth, fg::ImageHandle maps, uint32_t width, uint32_t height);
+                                  fg::ImageHandle depth, const HybridRaster::Maps& maps, uint32_t width,
+                                  uint32_t height);
   std::unique_ptr<points::VirPoints> vir_;
   std::unique_ptr<HybridRaster> hybrid_;  // VIR's raster meshes
   // resolve_pcss.comp specialized for (blocker, filter) sample counts, made on first use.

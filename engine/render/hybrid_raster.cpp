@@ -5,9 +5,11 @@
 
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/debug_label.h"
+#include "gpu/image.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
 #include "lights/hash.h"
+#include "render/depth_rendering.h"
 #include "render/mesh_shapes.h"
 
 namespace penumbra::render {
@@ -57,8 +59,8 @@ points::HybridViews hybrid_views_of(std::span<const shader::ShadowView> views, g
   return out;
 }
 
-Status HybridRaster::supported(const Device& device) {
-  if (!device.features.core.fragmentStoresAndAtomics)
+Status HybridRaster::supported(const Device& device, bool depth_maps) {
+  if (!depth_maps && !device.features.core.fragmentStoresAndAtomics)
     return Error{"vir hybrid: the device lacks fragmentStoresAndAtomics (the raster meshes' atomic min)"};
   return Ok{};
 }
@@ -66,24 +68,47 @@ Status HybridRaster::supported(const Device& device) {
 Result<std::unique_ptr<HybridRaster>> HybridRaster::create(Device& device, VkPipelineLayout draw_layout,
                                                            const DescriptorLayout& draw_descriptors) {
   std::unique_ptr<HybridRaster> hybrid(new HybridRaster(device, draw_layout, draw_descriptors));
-  if (!supported(device)) return hybrid;  // check_settings refuses the hybrid; nothing to make
   auto vert = load_shader(device, "vir_raster_meshes.vert");
   auto frag = load_shader(device, "vir_raster_meshes.frag");
-  for (auto* s : {&vert, &frag})
+  auto depth_vert = load_shader(device, "shadow_view.vert");
+  auto merge = load_shader(device, "vir_merge_raster_depth.comp");
+  for (auto* s : {&vert, &frag, &depth_vert, &merge})
     if (!s->ok()) return s->error();
   GraphicsPipelineInfo info;
-  info.vertex = vert.value();
-  info.fragment = frag.value();
+  info.vertex = depth_vert.value();
   info.vertex_bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   info.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)}};
   info.cull_mode = VK_CULL_MODE_NONE;  // as MVR's: thin occluders are single sheets
-  hybrid->pipeline_ = create_graphics_pipeline(device, draw_layout, info);
-  name_object(device, hybrid->pipeline_, "vir_raster_meshes");
-  for (auto* s : {&vert, &frag}) vkDestroyShaderModule(device.device, s->value(), nullptr);
+  // MVR's pipeline without its raster bias: the VIR resolve adds its own.
+  info.depth_test = info.depth_write = true;
+  info.depth_format = VK_FORMAT_D32_SFLOAT;
+  hybrid->depth_pipeline_ = create_graphics_pipeline(device, draw_layout, info);
+  name_object(device, hybrid->depth_pipeline_, "vir_raster_meshes_depth");
+  if (supported(device, false)) {  // else check_settings refuses the atomic form
+    info.vertex = vert.value();
+    info.fragment = frag.value();
+    info.depth_test = info.depth_write = false;
+    info.depth_format = VK_FORMAT_UNDEFINED;
+    hybrid->pipeline_ = create_graphics_pipeline(device, draw_layout, info);
+    name_object(device, hybrid->pipeline_, "vir_raster_meshes");
+  }
+  const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
+  const std::array<DescriptorBinding, 3> bindings = {{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
+                                                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
+                                                      {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1}}};
+  hybrid->merge_descriptors_ = create_descriptor_layout(device, bindings);
+  hybrid->merge_layout_ = create_pipeline_layout(device, std::span(&hybrid->merge_descriptors_.layout, 1));
+  hybrid->merge_pipeline_ = create_compute_pipeline(device, hybrid->merge_layout_, merge.value());
+  name_object(device, hybrid->merge_pipeline_, "vir_merge_raster_depth");
+  for (auto* s : {&vert, &frag, &depth_vert, &merge}) vkDestroyShaderModule(device.device, s->value(), nullptr);
   return hybrid;
 }
 
-HybridRaster::~HybridRaster() { vkDestroyPipeline(device_.device, pipeline_, nullptr); }
+HybridRaster::~HybridRaster() {
+  for (VkPipeline p : {pipeline_, depth_pipeline_, merge_pipeline_}) vkDestroyPipeline(device_.device, p, nullptr);
+  vkDestroyPipelineLayout(device_.device, merge_layout_, nullptr);
+  destroy_descriptor_layout(device_, merge_descriptors_);
+}
 
 const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<const points::TriangleDraw> draws,
                                      size_t draw_items) {
@@ -140,13 +165,57 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
   return plan_;
 }
 
-fg::ImageHandle HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
-                                       const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
-                                       uint32_t view_count, uint32_t resolution) {
+HybridRaster::Maps HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene,
+                                          const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
+                                          uint32_t view_count, uint32_t resolution, bool depth_maps,
+                                          std::vector<VkImageView>* layer_views) {
   if (plan_.raster_meshes == 0) {
     if (key_ != 0) graph.skip_pass("vir_raster_meshes", "hybrid: the cost model chose points for every mesh");
-    return maps;
+    return {points_maps, {}};
   }
+  if (depth_maps)
+    return {points_maps, add_depth_pass(graph, scene, draw, views, arena, view_count, resolution, layer_views)};
+  return {add_atomic_pass(graph, points_maps, scene, draw, views, arena, view_count, resolution), {}};
+}
+
+fg::ImageHandle HybridRaster::add_depth_pass(fg::FrameGraph& graph, const SceneInputs& scene, const DrawScene& draw,
+                                             const Buffer& views, DescriptorArena* arena, uint32_t view_count,
+                                             uint32_t resolution, std::vector<VkImageView>* layer_views) {
+  struct Raster { SceneInputs scene; fg::ImageHandle depth; };
+  const Buffer* view_buffer = &views;
+  const Raster& pass = graph.add_pass<Raster>(
+      "vir_raster_meshes",
+      [&](PassBuilder& b, Raster& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex);
+        fg::ImageDesc desc{resolution, resolution, view_count, fg::Format::D32F};
+        desc.array_view = true;  // the resolve indexes layers, also when there is one
+        d.depth = b.write(b.create_image("vir_raster_depth", desc), Use::DepthAttachmentWrite);
+      },
+      [this, view_buffer, arena, view_count, resolution, draw, layer_views, only = plan_.raster,
+       views = plan_.views](const Raster& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const Image& image = image_of(ctx.image(d.depth).handle);
+        const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
+        const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_pipeline_);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, std::span(&write, 1),
+                         arena);
+        // As MVR draws its maps: one depth-only render pass per view, each
+        // outline at the level the plan priced (points::choose_outline).
+        for (uint32_t v = 0; v < view_count; ++v) {
+          layer_views->push_back(create_layer_view(device_, image, v));
+          begin_depth_rendering(cmd, layer_views->back(), resolution, 1);
+          draw(cmd, layout_, skinned, glm::vec4(0.0f, static_cast<float>(v), 0.0f, 0.0f), 1,
+               DrawSubset{only, true, &views});
+          vkCmdEndRendering(cmd);
+        }
+      });
+  return pass.depth;
+}
+
+fg::ImageHandle HybridRaster::add_atomic_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
+                                              const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
+                                              uint32_t view_count, uint32_t resolution) {
   struct Raster { SceneInputs scene; fg::ImageHandle maps; };
   const Buffer* view_buffer = &views;
   const Raster& pass = graph.add_pass<Raster>(
@@ -173,12 +242,40 @@ fg::ImageHandle HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle ma
             image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.maps).handle).view,
                              VK_IMAGE_LAYOUT_GENERAL)};
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, writes, arena);
-        // Instance v of each outline draws view v.
-        // Each outline at the level the plan priced (points::choose_outline).
+        // Instance v of each outline draws view v, at the level the plan priced.
         draw(cmd, layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), view_count, DrawSubset{only, true, &views});
         vkCmdEndRendering(cmd);
       });
   return pass.maps;
+}
+
+fg::ImageHandle HybridRaster::merged(fg::FrameGraph& graph, const Maps& maps, DescriptorArena* arena,
+                                     VkSampler nearest) {
+  if (!maps.raster_depth.valid()) return maps.points;
+  struct Merge { fg::ImageHandle points, depth, merged; };
+  const fg::ImageDesc desc = graph.desc(maps.points);
+  const Merge& pass = graph.add_pass<Merge>(
+      "vir_merge_raster_depth",
+      [&](PassBuilder& b, Merge& d) {
+        d.points = b.read(maps.points, Use::StorageRead, Stage::Compute);
+        d.depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
+        d.merged = b.write(b.create_image("vir_merged_maps", desc), Use::StorageWrite, Stage::Compute);
+      },
+      [this, arena, nearest, desc](const Merge& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const std::array<DescriptorWrite, 3> writes = {
+            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.points).handle).view,
+                             VK_IMAGE_LAYOUT_GENERAL),
+            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, nearest),
+            image_descriptor(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.merged).handle).view,
+                             VK_IMAGE_LAYOUT_GENERAL)};
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, merge_pipeline_);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, merge_layout_, 0, merge_descriptors_, writes,
+                         arena);
+        vkCmdDispatch(cmd, (desc.width + 7) / 8, (desc.height + 7) / 8, desc.layers);
+      });
+  return pass.merged;
 }
 
 }  // namespace penumbra::render

@@ -3,15 +3,24 @@
 // (points/raster_or_points.h) sends each mesh one of two ways, and the
 // meshes it rasterizes are drawn into the maps the points were splatted into:
 //
-//   vir_points_*, vir_splat     the point meshes                → splat_maps
-//   vir_raster_meshes           the raster meshes' outlines      → splat_maps (atomic min, the splat's encoding)
+//   vir_points_*, vir_splat      the point meshes             → splat_maps
+//   vir_raster_meshes            the raster meshes' outlines  → vir_raster_depth (D32, V layers)
+//   shadow_resolve*              splat_maps + vir_raster_depth, the nearer of the two
+//   vir_merge_raster_depth       splat_maps + vir_raster_depth → vir_merged_maps, only
+//                                when something reads the maps whole (readback, debug view)
 //
-// The raster pass draws each outline once per view (instance v into layer v)
-// with no attachments; its fragments write by atomic min, as the splat does,
-// so the order of the two does not change a bit and the static maps' cache
-// (points/static_maps.h) is untouched. A depth-only layered pass and a merge
-// into the maps was measured slower on lavapipe (docs/ARCHITECTURE.md, "Raster
-// or points"): its compute merge costs ~18 ns a texel of the V x R x R array.
+// By default (VirSettings::raster_depth_maps) the raster meshes are drawn as
+// MVR draws: depth-tested, one depth-only render pass per view, into a map
+// array of their own that the resolve reads beside the points' maps. On
+// lavapipe that is 1.6x (1024²) to 3.6x (the 10 k scenes) faster than the
+// other form, which draws each outline once per view (instance v into layer
+// v) with no attachments and writes the points' maps by atomic min from the
+// fragment shader; the atomic form is kept for the A/B. One depth-tested pass
+// over every layer (gl_Layer from the vertex shader) measured as fast at 2 M
+// triangles and 1.8x slower at 10 k, and merging the depth map into the
+// points' maps every frame costs ~18 ns a texel of the V x R x R array, so
+// the merge runs only for the readbacks. Either form gives the same shadows
+// bit for bit, and the static maps' cache (points/static_maps.h) is untouched.
 //
 // The choice holds for as long as the views do (a mesh that moves keeps it),
 // so the point sets stay cached while only meshes move. With the static maps
@@ -62,8 +71,9 @@ class HybridRaster {
   HybridRaster(const HybridRaster&) = delete;
   HybridRaster& operator=(const HybridRaster&) = delete;
 
-  // Error when the device cannot draw the raster meshes (fragment atomics).
-  static Status supported(const Device& device);
+  // Error when the device cannot draw the raster meshes in the form asked
+  // for (the atomic form needs fragment stores and atomics).
+  static Status supported(const Device& device, bool depth_maps);
 
   // Splits `draws` (`draw_items` in the frame). With the hybrid off, every
   // draw is a point draw.
@@ -71,12 +81,23 @@ class HybridRaster {
                          size_t draw_items);
   const HybridPlan& last_plan() const { return plan_; }
 
-  // Draws the plan's raster meshes into `maps` (V layers, r32ui); returns its
-  // next version. When the plan rasterizes nothing no pass is added (with the
-  // hybrid on, the plan lists vir_raster_meshes as skipped, and why).
-  fg::ImageHandle add_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
-                           const DrawScene& draw, const Buffer& views, DescriptorArena* arena, uint32_t view_count,
-                           uint32_t resolution);
+  struct Maps {
+    fg::ImageHandle points;        // the points' maps (r32ui), with the raster meshes in them in the atomic form
+    fg::ImageHandle raster_depth;  // the raster meshes' own maps (D32) in the depth form; invalid otherwise
+  };
+  // Draws the plan's raster meshes: into `points_maps` (V layers, r32ui) by
+  // atomic min, or with `depth_maps` into a depth map array of their own
+  // whose per-view layer views go to `layer_views` (the caller destroys them
+  // once the frame is done). When the plan rasterizes nothing no pass is
+  // added (with the hybrid on, the plan lists vir_raster_meshes as skipped).
+  Maps add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene, const DrawScene& draw,
+                const Buffer& views, DescriptorArena* arena, uint32_t view_count, uint32_t resolution, bool depth_maps,
+                std::vector<VkImageView>* layer_views);
+  // `maps` as one r32ui array (the splat's encoding): the points' maps
+  // themselves when there is no raster depth map, else both folded by
+  // vir_merge_raster_depth, a pass the graph culls when nothing reads it.
+  // `nearest`: a non-comparison sampler for the depth map.
+  fg::ImageHandle merged(fg::FrameGraph& graph, const Maps& maps, DescriptorArena* arena, VkSampler nearest);
 
  private:
   HybridRaster(Device& device, VkPipelineLayout layout, const DescriptorLayout& descriptors)
@@ -84,7 +105,17 @@ class HybridRaster {
   Device& device_;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   DescriptorLayout descriptors_;  // the renderer's; not owned
-  VkPipeline pipeline_ = VK_NULL_HANDLE;  // vir_raster_meshes.vert + .frag
+  fg::ImageHandle add_atomic_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
+                                  const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
+                                  uint32_t view_count, uint32_t resolution);
+  fg::ImageHandle add_depth_pass(fg::FrameGraph& graph, const SceneInputs& scene, const DrawScene& draw,
+                                 const Buffer& views, DescriptorArena* arena, uint32_t view_count,
+                                 uint32_t resolution, std::vector<VkImageView>* layer_views);
+  VkPipeline pipeline_ = VK_NULL_HANDLE;  // vir_raster_meshes.vert + .frag (the atomic form)
+  VkPipeline depth_pipeline_ = VK_NULL_HANDLE;  // shadow_view.vert, depth-tested (the depth form)
+  VkPipeline merge_pipeline_ = VK_NULL_HANDLE;  // vir_merge_raster_depth.comp
+  VkPipelineLayout merge_layout_ = VK_NULL_HANDLE;
+  DescriptorLayout merge_descriptors_;  // owned
   HybridPlan plan_;
   uint64_t key_ = 0;  // of the views and meshes the choices were made for
 };

@@ -8,7 +8,7 @@ layout(local_size_x = PENUMBRA_RESOLVE_GROUP_SIZE, local_size_y = PENUMBRA_RESOL
 layout(set = 0, binding = 0) uniform sampler2D camera_depth;
 #ifdef PENUMBRA_SPLATTED_MAPS
 // VIR's maps: depth as float bits in r32ui texels (no comparison sampler
-// can read them; resolve_vir.comp filters by hand).
+// can read them; resolve_vir.glsl filters by hand).
 layout(set = 0, binding = 1) uniform usampler2DArray shadow_maps;
 #else
 layout(set = 0, binding = 1) uniform sampler2DArrayShadow shadow_maps;  // compare; linear filter = 2x2 PCF

@@ -1,9 +1,11 @@
-#version 460
 // VIR resolve: MVR's resolve (resolve_mvr.comp) over splatted maps. The maps
 // hold depth as float bits in r32ui texels (+inf where no point landed, which
 // is lit), so the 2x2 PCF is done by hand: one gather of four texels, each a
 // binary test, weighted bilinearly like the hardware's comparison filter.
 //
+// Two shaders include this: resolve_vir.comp reads the points' maps alone,
+// resolve_vir_raster.comp (PENUMBRA_RASTER_DEPTH) also the hybrid's raster
+// depth maps (a define, not a constant: the other never names binding 5).
 // Three forms, by specialization constant (render/area_shadows.h):
 //   kTrace: the V tests at every kStride-th pixel in x and y (every pixel
 //     at stride 1), into `visibility`;
@@ -17,7 +19,6 @@
 // them inside the fill made the fill cost two and a half times as much.
 #define PENUMBRA_SPLATTED_MAPS
 #define PENUMBRA_VISIBILITY_READ_WRITE
-#extension GL_GOOGLE_include_directive : require
 #include "resolve_common.glsl"
 
 #define GROUP_INVOCATIONS uint(PENUMBRA_RESOLVE_GROUP_SIZE * PENUMBRA_RESOLVE_GROUP_SIZE)
@@ -40,15 +41,25 @@ layout(push_constant, std430) uniform Push {
 float splatted_test(vec2 uv, int layer, float reference) {
   int resolution = int(u.counts.y);
   if (u.bias.z < 0.5) {
-    ivec2 texel = clamp(ivec2(uv * float(resolution)), ivec2(0), ivec2(resolution - 1));
-    return reference <= uintBitsToFloat(texelFetch(shadow_maps, ivec3(texel, layer), 0).r) ? 1.0 : 0.0;
+    ivec3 texel = ivec3(clamp(ivec2(uv * float(resolution)), ivec2(0), ivec2(resolution - 1)), layer);
+    float nearest = uintBitsToFloat(texelFetch(shadow_maps, texel, 0).r);
+#ifdef PENUMBRA_RASTER_DEPTH
+    nearest = min(nearest, texelFetch(shadow_depths, texel, 0).r);
+#endif
+    return reference <= nearest ? 1.0 : 0.0;
   }
   // One gather of the 2 x 2 texels (w: lower left, z: lower right, x: upper
   // left, y: upper right), clamped at the edges by the sampler: on lavapipe a
   // quarter of the cost of four fetches.
   vec2 weight = fract(uv * float(resolution) - 0.5);
-  uvec4 texels = textureGather(shadow_maps, vec3(uv, float(layer)), 0);
-  vec4 lit = vec4(lessThanEqual(vec4(reference), uintBitsToFloat(texels)));
+  vec4 nearest = uintBitsToFloat(textureGather(shadow_maps, vec3(uv, float(layer)), 0));
+#ifdef PENUMBRA_RASTER_DEPTH
+  // The hybrid's raster meshes in a depth map of their own (D32, bound as
+  // shadow_depths; VirSettings::raster_depth_maps): the nearer of the two
+  // maps' depths, as if both had been drawn into one.
+  nearest = min(nearest, textureGather(shadow_depths, vec3(uv, float(layer)), 0));
+#endif
+  vec4 lit = vec4(lessThanEqual(vec4(reference), nearest));
   return mix(mix(lit.w, lit.z, weight.x), mix(lit.x, lit.y, weight.x), weight.y);
 }
 

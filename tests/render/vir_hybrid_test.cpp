@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -177,9 +178,10 @@ class VirHybridTest : public GpuTest {
   struct Frame {
     std::vector<float> maps;
     HybridPlan plan;
+    std::vector<float> visibility;
   };
   Frame render(ShadowTechnique technique, bool hybrid, bool outlines = false, bool broken = false,
-               bool cache_points = false) {
+               bool cache_points = false, bool raster_depth_maps = true) {
     FrameLoopOptions options;
     options.width = 160;
     options.height = 90;
@@ -198,8 +200,10 @@ class VirHybridTest : public GpuTest {
     // The finest outlines: at a coarse level the sphere rasterizes too
     // (outline_levels_test.cpp covers the levels).
     s.vir.outline_levels = false;
+    s.vir.raster_depth_maps = raster_depth_maps;
     options.shadow_settings = s;
     options.readback_shadow_maps = true;
+    options.readback_visibility = true;
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
@@ -208,7 +212,8 @@ class VirHybridTest : public GpuTest {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
     }
-    return {loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().hybrid_plan()};
+    return {loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().hybrid_plan(),
+            loop.value()->read_visibility()};
   }
   std::shared_ptr<const scene::Asset> asset_ = ground_and_sphere();
 };
@@ -271,6 +276,48 @@ TEST_F(VirHybridTest, RasterMeshesGiveMvrsDepth) {
   uint64_t extra = 0;  // texels the hybrid covers that MVR does not
   for (size_t i = 0; i < hybrid.maps.size(); ++i) extra += std::isfinite(hybrid.maps[i]) && !(outline.maps[i] < 1.0f);
   EXPECT_EQ(extra, 0u);
+}
+
+// The raster meshes' two forms (VirSettings::raster_depth_maps): drawn into
+// a depth map of their own that the resolve reads beside the points' maps,
+// or into the points' maps by atomic min. The same rasterizer writes the
+// same depths, so the maps (folded into one for the readback) and the
+// shadows are the same bit for bit. The box rasterizes and casts a shadow
+// beside the sphere's points; broken on purpose (the raster meshes left out
+// of the maps), its shadow goes and the test must see it.
+TEST_F(VirHybridTest, DepthMapsAndAtomicMinGiveTheSameShadows) {
+  MeshData sphere = make_sphere(224, 224);
+  for (Vertex& v : sphere.vertices) v.position *= 0.5f;
+  SceneBuilder b;
+  b.primitive(primitive_of(gridded_plane(4.0f, 64), glm::vec3(0.0f)))
+      .primitive(primitive_of(sphere, glm::vec3(-0.6f, 0.6f, 0.0f)))
+      .box(glm::vec3(0.8f, 0.5f, 0.0f), glm::vec3(0.3f))
+      .light(glm::vec3(0.3f, 3.0f, 0.2f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(0.0f, 4.0f, 5.0f), glm::vec3(0.0f));
+  asset_ = b.build();
+  const Frame depth_maps = render(ShadowTechnique::Vir, true);
+  const Frame atomic = render(ShadowTechnique::Vir, true, false, false, false, false);
+  EXPECT_EQ(depth_maps.plan.raster_meshes, 2u);
+  EXPECT_EQ(depth_maps.plan.point_meshes, 1u);
+  ASSERT_FALSE(depth_maps.visibility.empty());
+  ASSERT_EQ(depth_maps.maps.size(), atomic.maps.size());
+  ASSERT_EQ(depth_maps.visibility.size(), atomic.visibility.size());
+  size_t maps_differ = 0, pixels_differ = 0, shadowed = 0;
+  for (size_t i = 0; i < atomic.maps.size(); ++i)
+    maps_differ += std::bit_cast<uint32_t>(atomic.maps[i]) != std::bit_cast<uint32_t>(depth_maps.maps[i]);
+  for (size_t i = 0; i < atomic.visibility.size(); ++i) {
+    pixels_differ += atomic.visibility[i] != depth_maps.visibility[i];
+    shadowed += atomic.visibility[i] < 0.99f;
+  }
+  EXPECT_EQ(maps_differ, 0u);
+  EXPECT_EQ(pixels_differ, 0u);
+  ASSERT_GT(shadowed, atomic.visibility.size() / 50);  // the shadows are in the image
+
+  const Frame broken = render(ShadowTechnique::Vir, true, false, true);
+  size_t lost = 0;  // pixels the raster meshes shadow that the broken maps light
+  for (size_t i = 0; i < atomic.visibility.size(); ++i) lost += broken.visibility[i] > atomic.visibility[i] + 0.1f;
+  std::printf("raster depth maps: %zu pixels in shadow, %zu lit without the raster meshes\n", shadowed, lost);
+  EXPECT_GT(lost, shadowed / 10);
 }
 
 // With the static maps kept (the engine's default, the demo's), static

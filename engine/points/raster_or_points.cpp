@@ -43,7 +43,7 @@ uint32_t choose_outline(const OutlineLevels& levels, const glm::mat4& model, glm
   const float scale = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
   const float reach = glm::dot(half_extent, glm::abs(views.axis));
   const float nearest = std::max(glm::dot(centre - views.eye, views.axis) - reach, views.near);
-  const float allowed = kOutlineTexels * views.texel_per_depth * nearest;
+  const float allowed = views.outline_texels * views.texel_per_depth * nearest;
   uint32_t chosen = 0;
   for (uint32_t level = 1; level < std::min<uint32_t>(levels.count, kOutlineLevels); ++level)
     if (levels.error[level] * scale <= allowed) chosen = level;

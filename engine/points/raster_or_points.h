@@ -59,6 +59,15 @@ struct MeshFootprint {
   glm::vec3 centre{0.0f};          // of its bounds, in the views' space
 };
 
+// How far a rasterized outline may lie from the mesh by default
+// (VirSettings::outline_texels), in texels at the mesh's nearest depth. Half
+// a texel moves a map's edge by no more than the rasterizer's own coverage
+// rule does (a texel is in or out by its centre) and its depth by half the
+// receivers' normal offset (a texel). On the shape-dense 2 M scene at V = 128
+// it halved VIR's time against a quarter texel with the RMSE the same to
+// four digits (docs/BENCHMARKS.md, "The outlines' tolerance").
+inline constexpr float kOutlineTexels = 0.5f;
+
 // What the model knows of the views: one view stands for all V (the views
 // of one area light look the same way from nearby points).
 struct HybridViews {
@@ -68,6 +77,7 @@ struct HybridViews {
   float near = 0.0f;
   uint32_t resolution = 0;
   uint32_t count = 0;      // V
+  float outline_texels = kOutlineTexels;  // how far an outline may lie from its mesh
 };
 
 struct MeshPrice {
@@ -79,15 +89,9 @@ struct MeshPrice {
 
 MeshPrice price_mesh(const MeshFootprint& mesh, const HybridViews& views, const HybridCosts& costs);
 
-// How far a rasterized outline may lie from the mesh, in texels at the
-// mesh's nearest depth: a quarter of a texel moves a map's depth by less
-// than the receivers' normal offset (a texel) and an edge by less than the
-// rasterizer's own sub-pixel snapping could.
-inline constexpr float kOutlineTexels = 0.25f;
-
 // The coarsest outline level whose error, scaled by the model matrix, stays
-// within kOutlineTexels of the texel at the nearest depth of the draw's
-// world box (centre, half extent) from the views' eye.
+// within views.outline_texels of the texel at the nearest depth of the
+// draw's world box (centre, half extent) from the views' eye.
 uint32_t choose_outline(const OutlineLevels& levels, const glm::mat4& model, glm::vec3 centre, glm::vec3 half_extent,
                         const HybridViews& views);
 

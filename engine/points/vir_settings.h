@@ -69,10 +69,19 @@ struct VirSettings {
   // points' maps by atomic min from the fragment shader (the A/B of
   // docs/BENCHMARKS.md; the same shadows bit for bit either way).
   bool raster_depth_maps = true;
+  // ... when the raster meshes cover at least this fraction of a view (the
+  // model's estimate, HybridPlan::raster_texels over R²): their fill is 2-3x
+  // cheaper depth-tested, but the resolve's second gather costs more than it
+  // saves where they cover little (the demo's characters: 20.5 fps by atomic
+  // min, 19.2 in depth maps). 0: depth maps whenever raster_depth_maps is on.
+  float raster_depth_coverage = 0.1f;
   // The raster meshes (and MVR's with ShadowSettings::mvr_outlines) drawn at
-  // the coarsest outline level within a quarter texel (points::choose_outline);
+  // the coarsest outline level within half a texel (points::choose_outline);
   // off: always the finest outline (the A/B of docs/BENCHMARKS.md).
   bool outline_levels = true;
+  // How far a rasterized outline may lie from its mesh, in texels at the
+  // mesh's nearest depth (points::choose_outline).
+  float outline_texels = kOutlineTexels;
   HybridCosts costs;  // the model's per-device constants
   bool coherence_culling = true;
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)

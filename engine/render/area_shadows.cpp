@@ -274,7 +274,8 @@ const std::vector<glm::vec2>& AreaShadows::disk(Disk& cache, uint32_t count, uin
   return cache.points;
 }
 
-void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uint32_t width, uint32_t height) {
+void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uint32_t width, uint32_t height,
+                             glm::vec4 raster_rect) {
   Slot& slot = slots_.at(slot_index);
   const AreaShadowPacket& area = packet.area;
   const VkDeviceSize view_bytes = std::max<size_t>(area.views.size(), 1) * sizeof(shader::ShadowView);
@@ -299,6 +300,7 @@ void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uin
   const uint32_t blockers = std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
   const uint32_t filters = std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});
   u.pcss = glm::vec4(static_cast<float>(blockers), static_cast<float>(filters), equal_area_radius(area.shape), 0.0f);
+  u.raster_rect = raster_rect;
   if (area.technique == ShadowTechnique::Pcss) {
     // Two independent disks, so blocker search and filter do not line up.
     const std::vector<glm::vec2>& blocker_disk = disk(blocker_disk_, blockers, s.seed);
@@ -330,7 +332,8 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
   const ShadowSettings settings = area.settings;
   // mvr_outline draws the outline levels the hybrid would (the same views pick them).
   const points::HybridViews outline_views =
-      settings.vir.outline_levels ? hybrid_views_of(area.views, glm::dvec3(packet.world.camera_position), resolution)
+      settings.vir.outline_levels ? hybrid_views_of(area.views, glm::dvec3(packet.world.camera_position), resolution,
+                                                    settings.vir.outline_texels)
                                   : points::HybridViews{};
   const MapPass& pass = graph.add_pass<MapPass>(
       name,
@@ -391,23 +394,23 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   // The slot's previous frame has finished: its descriptors and views can go.
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   release_layer_views(slots_.at(slot));
-  write_slot(slot, packet, width, height);
   const bool vir = packet.area.technique == ShadowTechnique::Vir;
+  const AreaShadowPacket& area = packet.area;
+  const points::VirFrame frame{area.settings.vir, area.settings.resolution, area.shape, area.views,
+                               glm::dvec3(packet.world.camera_position)};
+  const HybridPlan* plan = vir ? &hybrid_->plan(frame, triangles, packet.draws.size()) : nullptr;
+  write_slot(slot, packet, width, height, plan ? plan->raster_rect : glm::vec4(0.0f));
   points::VirPoints::Outputs vir_outputs;
   HybridRaster::Maps hybrid_maps;
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   if (vir) {
-    const AreaShadowPacket& area = packet.area;
-    const points::VirFrame frame{area.settings.vir, area.settings.resolution, area.shape, area.views,
-                                 glm::dvec3(packet.world.camera_position)};
-    // The hybrid's raster meshes go into the maps after the points: both
-    // write by atomic min, so the order does not change a bit.
-    const HybridPlan& plan = hybrid_->plan(frame, triangles, packet.draws.size());
+    // The hybrid's raster meshes are drawn after the points (the atomic form
+    // writes the same maps by atomic min: the order does not change a bit).
     vir_outputs = vir_->add_passes(graph, frame, slot, {scene.vertices, scene.indices, scene.skinned},
-                                   plan.point_draws, slots_.at(slot).views);
+                                   plan->point_draws, slots_.at(slot).views);
     hybrid_maps = hybrid_->add_pass(graph, vir_outputs.maps, scene, draw, slots_.at(slot).views, arena,
                                     static_cast<uint32_t>(area.views.size()), area.settings.resolution,
-                                    area.settings.vir.raster_depth_maps, &slots_.at(slot).layer_views);
+                                    &slots_.at(slot).layer_views);
   }
   const fg::ImageHandle maps = vir ? hybrid_maps.points : add_shadow_map_pass(graph, packet, slot, scene, draw);
   // What reads the maps whole sees one array with the raster meshes in it.

@@ -101,7 +101,8 @@ class AreaShadows {
       : device_(device), draw_layout_(draw_layout), draw_descriptors_(draw_descriptors) {}
   Status create_pipelines();
   void release_layer_views(Slot& slot);
-  void write_slot(uint32_t slot, const FramePacket& packet, uint32_t width, uint32_t height);
+  // `raster_rect`: the hybrid's (HybridPlan::raster_rect), for the VIR resolve.
+  void write_slot(uint32_t slot, const FramePacket& packet, uint32_t width, uint32_t height, glm::vec4 raster_rect);
   void add_maps_readback(fg::FrameGraph& graph, uint32_t slot, fg::ImageHandle maps, bool splatted);
   void add_sampling_view(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const SceneInputs& scene,
                          const DrawScene& draw, fg::ImageHandle counts);

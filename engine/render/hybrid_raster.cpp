@@ -1,5 +1,6 @@
 #include "render/hybrid_raster.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 
@@ -23,7 +24,7 @@ using fg_vulkan::image_of;
 using fg_vulkan::VulkanBackend;
 
 points::HybridViews hybrid_views(const points::VirFrame& frame) {
-  return hybrid_views_of(frame.views, frame.camera_position, frame.resolution);
+  return hybrid_views_of(frame.views, frame.camera_position, frame.resolution, frame.vir.outline_texels);
 }
 
 // The draw as the model prices it: rasterized as the outline level the views ask for.
@@ -43,11 +44,31 @@ uint64_t views_key(const points::HybridViews& views, const points::HybridCosts& 
   return lights::hash_combine(lights::hash_combine(h, views.resolution), views.count);
 }
 
+// The draw's world bounds projected into every view (camera-relative, as the
+// views' matrices are): the uv rectangle of the maps it may cover, grown into
+// `rect`. A corner behind a view's eye makes it the whole map.
+void grow_footprint(glm::vec4& rect, const points::TriangleDraw& d, const points::VirFrame& frame) {
+  const glm::vec3 centre = glm::vec3(glm::dvec3(d.centre) - frame.camera_position);
+  const float pad = 2.0f / static_cast<float>(std::max(frame.resolution, 1u));  // the gather's neighbours
+  for (const shader::ShadowView& view : frame.views)
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 sign((corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f, (corner & 4) ? 1.0f : -1.0f);
+      const glm::vec4 clip = view.view_proj * glm::vec4(centre + sign * d.half_extent, 1.0f);
+      if (clip.w <= 0.0f) {
+        rect = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
+        return;
+      }
+      const glm::vec2 uv = glm::vec2(clip) / clip.w * 0.5f + 0.5f;
+      rect = glm::vec4(glm::min(glm::vec2(rect), uv - pad), glm::max(glm::vec2(rect.z, rect.w), uv + pad));
+    }
+}
+
 }  // namespace
 
 points::HybridViews hybrid_views_of(std::span<const shader::ShadowView> views, glm::dvec3 camera_position,
-                                    uint32_t resolution) {
+                                    uint32_t resolution, float outline_texels) {
   points::HybridViews out;
+  out.outline_texels = outline_texels;
   if (views.empty()) return out;
   const shader::ShadowView& v = views.front();
   out.eye = glm::vec3(glm::dvec3(v.eye) + camera_position);
@@ -148,10 +169,12 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
       }
     }
   }
+  plan_.raster_rect = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f);
   for (const points::TriangleDraw& d : draws) {
     const points::MeshFootprint mesh = footprint(d, outline_views);
     const double texels = frame.views.empty() ? 0.0 : points::price_mesh(mesh, views, costs).texels;
     if (plan_.raster.at(d.draw_item)) {
+      grow_footprint(plan_.raster_rect, d, frame);
       ++plan_.raster_meshes;
       plan_.raster_triangles += mesh.raster_triangles;
       plan_.raster_texels += texels;
@@ -162,18 +185,21 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
       plan_.point_draws.push_back(d);
     }
   }
+  const double map_texels = static_cast<double>(frame.resolution) * frame.resolution;
+  plan_.depth_maps = vir.raster_depth_maps && (plan_.raster_texels >= vir.raster_depth_coverage * map_texels ||
+                                               !device_.features.core.fragmentStoresAndAtomics);
   return plan_;
 }
 
 HybridRaster::Maps HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene,
                                           const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
-                                          uint32_t view_count, uint32_t resolution, bool depth_maps,
+                                          uint32_t view_count, uint32_t resolution,
                                           std::vector<VkImageView>* layer_views) {
   if (plan_.raster_meshes == 0) {
     if (key_ != 0) graph.skip_pass("vir_raster_meshes", "hybrid: the cost model chose points for every mesh");
     return {points_maps, {}};
   }
-  if (depth_maps)
+  if (plan_.depth_maps)
     return {points_maps, add_depth_pass(graph, scene, draw, views, arena, view_count, resolution, layer_views)};
   return {add_atomic_pass(graph, points_maps, scene, draw, views, arena, view_count, resolution), {}};
 }

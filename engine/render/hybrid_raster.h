@@ -52,14 +52,23 @@ struct HybridPlan {
   // The model's estimate of the texels each side covers in one view
   // (MeshPrice::texels): what `penumbra-bench --fit-costs` fits against.
   double raster_texels = 0.0, point_texels = 0.0;
+  // The raster meshes in depth maps of their own this frame (else by atomic
+  // min into the points' maps): VirSettings::raster_depth_maps and
+  // raster_depth_coverage, or a device without fragment atomics.
+  bool depth_maps = false;
   uint64_t choices_made = 0;                    // how often the model chose (the views changed)
+  // Where in the maps (uv: min xy, max zw) some view may see a raster mesh:
+  // their world bounds projected into every view, two texels wider; made
+  // every frame (skinned meshes move). Empty (min > max) with none.
+  glm::vec4 raster_rect{1.0f, 1.0f, 0.0f, 0.0f};
   points::HybridViews views;                    // as the model saw them; they pick the outlines' levels
 };
 
 // The views as the cost model sees them: view 0 stands for all (world space,
 // so that a camera that moves changes nothing). Empty views: all zero.
+// `outline_texels`: VirSettings::outline_texels.
 points::HybridViews hybrid_views_of(std::span<const shader::ShadowView> views, glm::dvec3 camera_position,
-                                    uint32_t resolution);
+                                    uint32_t resolution, float outline_texels);
 
 class HybridRaster {
  public:
@@ -86,12 +95,12 @@ class HybridRaster {
     fg::ImageHandle raster_depth;  // the raster meshes' own maps (D32) in the depth form; invalid otherwise
   };
   // Draws the plan's raster meshes: into `points_maps` (V layers, r32ui) by
-  // atomic min, or with `depth_maps` into a depth map array of their own
+  // atomic min, or (HybridPlan::depth_maps) into a depth map array of their own
   // whose per-view layer views go to `layer_views` (the caller destroys them
   // once the frame is done). When the plan rasterizes nothing no pass is
   // added (with the hybrid on, the plan lists vir_raster_meshes as skipped).
   Maps add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene, const DrawScene& draw,
-                const Buffer& views, DescriptorArena* arena, uint32_t view_count, uint32_t resolution, bool depth_maps,
+                const Buffer& views, DescriptorArena* arena, uint32_t view_count, uint32_t resolution,
                 std::vector<VkImageView>* layer_views);
   // `maps` as one r32ui array (the splat's encoding): the points' maps
   // themselves when there is no raster depth map, else both folded by

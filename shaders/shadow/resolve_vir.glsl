@@ -44,7 +44,8 @@ float splatted_test(vec2 uv, int layer, float reference) {
     ivec3 texel = ivec3(clamp(ivec2(uv * float(resolution)), ivec2(0), ivec2(resolution - 1)), layer);
     float nearest = uintBitsToFloat(texelFetch(shadow_maps, texel, 0).r);
 #ifdef PENUMBRA_RASTER_DEPTH
-    nearest = min(nearest, texelFetch(shadow_depths, texel, 0).r);
+    if (all(greaterThanEqual(uv, u.raster_rect.xy)) && all(lessThanEqual(uv, u.raster_rect.zw)))
+      nearest = min(nearest, texelFetch(shadow_depths, texel, 0).r);
 #endif
     return reference <= nearest ? 1.0 : 0.0;
   }
@@ -56,8 +57,11 @@ float splatted_test(vec2 uv, int layer, float reference) {
 #ifdef PENUMBRA_RASTER_DEPTH
   // The hybrid's raster meshes in a depth map of their own (D32, bound as
   // shadow_depths; VirSettings::raster_depth_maps): the nearer of the two
-  // maps' depths, as if both had been drawn into one.
-  nearest = min(nearest, textureGather(shadow_depths, vec3(uv, float(layer)), 0));
+  // maps' depths, as if both had been drawn into one. Only where a raster
+  // mesh may be: the second gather nearly doubles the resolve, and the
+  // demo's raster meshes (its characters) cover a corner of the maps.
+  if (all(greaterThanEqual(uv, u.raster_rect.xy)) && all(lessThanEqual(uv, u.raster_rect.zw)))
+    nearest = min(nearest, textureGather(shadow_depths, vec3(uv, float(layer)), 0));
 #endif
   vec4 lit = vec4(lessThanEqual(vec4(reference), nearest));
   return mix(mix(lit.w, lit.z, weight.x), mix(lit.x, lit.y, weight.x), weight.y);

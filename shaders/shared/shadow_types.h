@@ -33,12 +33,15 @@ PENUMBRA_STRUCT(ResolveUniforms) {
   vec4 counts;           // x: views, y: shadow-map resolution, z: visibility width, w: visibility height
   vec4 bias;             // x: normal offset in texels, y: constant depth bias (NDC depth), z: 1 when PCF is on, w: VIR's slope bias in texels
   vec4 pcss;             // x: blocker samples, y: filter samples, z: light radius (world), w: unused
+  // VIR's hybrid: where in the maps (uv, xy to zw) any view may see a raster
+  // mesh; the resolve reads the raster depth maps only inside it.
+  vec4 raster_rect;
   vec4 poisson[64];      // xy: the blocker-search disk, zw: the filter disk (unit disk)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(ShadowView) == 192, "ShadowView: one mat4 and eight vec4");
-static_assert(sizeof(ResolveUniforms) == 64 + 4 * 16 + 64 * 16, "ResolveUniforms: std140 without padding");
+static_assert(sizeof(ResolveUniforms) == 64 + 5 * 16 + 64 * 16, "ResolveUniforms: std140 without padding");
 }  // namespace penumbra::shader
 #endif
 

@@ -104,6 +104,7 @@ TEST(OutlineLevels, TheLevelFollowsTheTexelAtTheNearestDepthAndTheScale) {
   views.axis = glm::vec3(0.0f, -1.0f, 0.0f);
   views.texel_per_depth = 0.01f;
   views.near = 0.5f;
+  views.outline_texels = 0.25f;
   const glm::vec3 half(1.0f, 0.5f, 1.0f);
   // Nearest depth 6.5: a texel of 6.5 cm, a quarter of it 1.6 cm: level 2.
   EXPECT_EQ(points::choose_outline(levels, glm::mat4(1.0f), glm::vec3(0.0f), half, views), 2u);
@@ -112,11 +113,14 @@ TEST(OutlineLevels, TheLevelFollowsTheTexelAtTheNearestDepthAndTheScale) {
   // Nearer, at 1.7 m: 0.425 cm allowed, level 1 fits; at 0.5 m (the near plane) none does.
   EXPECT_EQ(points::choose_outline(levels, glm::mat4(1.0f), glm::vec3(0.0f, 4.8f, 0.0f), half, views), 1u);
   EXPECT_EQ(points::choose_outline(levels, glm::mat4(1.0f), glm::vec3(0.0f, 6.5f, 0.0f), half, views), 0u);
+  // Half a texel (the default, kOutlineTexels) allows 3.25 cm: level 3.
+  views.outline_texels = 0.5f;
+  EXPECT_EQ(points::choose_outline(levels, glm::mat4(1.0f), glm::vec3(0.0f), half, views), 3u);
   // Views the model has not seen (zero texel): the finest.
   EXPECT_EQ(points::choose_outline(levels, glm::mat4(1.0f), glm::vec3(0.0f), half, points::HybridViews{}), 0u);
 }
 
-constexpr uint32_t kResolution = 128;  // texels of 3 cm at the relief: its fine bumps are below a quarter
+constexpr uint32_t kResolution = 256;  // texels of 1.5 cm at the relief: its fine bumps are below half
 
 class OutlineLevelsGpuTest : public GpuTest {
  protected:
@@ -188,10 +192,10 @@ DepthGap depth_gap(const std::vector<float>& a, const std::vector<float>& b, con
 
 // The hybrid rasterizes the relief at a coarse outline level (under a third
 // of its 51,200 triangles) and its maps stay with MVR's of the whole mesh:
-// every texel both cover within the rule's quarter texel of depth, and
-// coverage differing on under 0.2 % of them. Measured at 128^2: 11,917
-// triangles, depth gap 0.050 texels at the 99th percentile, 0.206 at most;
-// broken on purpose (every outline at its coarsest level) 0.192 and 0.428,
+// every texel both cover within the rule's half texel of depth, and
+// coverage differing on under 0.2 % of them. Measured at 256^2: 11,917
+// triangles, depth gap 0.100 texels at the 99th percentile, 0.426 at most;
+// broken on purpose (every outline at its coarsest level) 0.385 and 0.860,
 // and the test fails.
 TEST_F(OutlineLevelsGpuTest, ACoarseOutlineKeepsTheMapsWithinItsTolerance) {
   const Frame hybrid = render(ShadowTechnique::Vir, true);
@@ -205,7 +209,7 @@ TEST_F(OutlineLevelsGpuTest, ACoarseOutlineKeepsTheMapsWithinItsTolerance) {
               static_cast<unsigned long long>(gap.both), static_cast<unsigned long long>(gap.one));
   ASSERT_GT(gap.both, 100000u);
   EXPECT_LT(gap.p99_texels, points::kOutlineTexels);
-  EXPECT_LT(gap.max_texels, points::kOutlineTexels) << "nowhere further than the rule's quarter texel";
+  EXPECT_LT(gap.max_texels, points::kOutlineTexels) << "nowhere further than the rule's half texel";
   EXPECT_LT(static_cast<double>(gap.one), 2e-3 * static_cast<double>(gap.both));
 
   const Frame broken = render(ShadowTechnique::Vir, true, true);

@@ -4,6 +4,7 @@
 // scene split between raster and points against MVR's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -181,7 +182,7 @@ class VirHybridTest : public GpuTest {
     std::vector<float> visibility;
   };
   Frame render(ShadowTechnique technique, bool hybrid, bool outlines = false, bool broken = false,
-               bool cache_points = false, bool raster_depth_maps = true) {
+               bool cache_points = false, bool raster_depth_maps = true, float depth_coverage = 0.0f) {
     FrameLoopOptions options;
     options.width = 160;
     options.height = 90;
@@ -201,6 +202,7 @@ class VirHybridTest : public GpuTest {
     // (outline_levels_test.cpp covers the levels).
     s.vir.outline_levels = false;
     s.vir.raster_depth_maps = raster_depth_maps;
+    s.vir.raster_depth_coverage = depth_coverage;  // 0: the form asked for, however little the raster meshes cover
     options.shadow_settings = s;
     options.readback_shadow_maps = true;
     options.readback_visibility = true;
@@ -299,6 +301,11 @@ TEST_F(VirHybridTest, DepthMapsAndAtomicMinGiveTheSameShadows) {
   const Frame atomic = render(ShadowTechnique::Vir, true, false, false, false, false);
   EXPECT_EQ(depth_maps.plan.raster_meshes, 2u);
   EXPECT_EQ(depth_maps.plan.point_meshes, 1u);
+  EXPECT_TRUE(depth_maps.plan.depth_maps);
+  EXPECT_FALSE(atomic.plan.depth_maps);
+  // At the default coverage rule the ground is enough for the depth maps.
+  const float rule = points::VirSettings{}.raster_depth_coverage;
+  EXPECT_TRUE(render(ShadowTechnique::Vir, true, false, false, false, true, rule).plan.depth_maps);
   ASSERT_FALSE(depth_maps.visibility.empty());
   ASSERT_EQ(depth_maps.maps.size(), atomic.maps.size());
   ASSERT_EQ(depth_maps.visibility.size(), atomic.visibility.size());
@@ -318,6 +325,62 @@ TEST_F(VirHybridTest, DepthMapsAndAtomicMinGiveTheSameShadows) {
   for (size_t i = 0; i < atomic.visibility.size(); ++i) lost += broken.visibility[i] > atomic.visibility[i] + 0.1f;
   std::printf("raster depth maps: %zu pixels in shadow, %zu lit without the raster meshes\n", shadowed, lost);
   EXPECT_GT(lost, shadowed / 10);
+}
+
+// The resolve reads the raster depth maps only inside HybridPlan::raster_rect,
+// the raster meshes' bounds projected into every view. With no ground, a
+// box (raster) over a sphere (points) covers a small part of the maps, and
+// the shadow it casts on the sphere must be the atomic form's bit for bit.
+TEST_F(VirHybridTest, TheRasterMapsAreReadOnlyWhereARasterMeshMayBe) {
+  MeshData sphere = make_sphere(224, 224);
+  for (Vertex& v : sphere.vertices) v.position *= 0.5f;
+  SceneBuilder b;
+  b.primitive(primitive_of(sphere, glm::vec3(0.0f, 0.6f, 0.0f)))
+      .box(glm::vec3(0.1f, 1.5f, 0.0f), glm::vec3(0.15f))
+      .light(glm::vec3(0.3f, 3.0f, 0.2f), kDown, 1.0f, 1.0f)
+      .camera(glm::vec3(0.0f, 3.0f, 3.0f), glm::vec3(0.0f, 0.6f, 0.0f));
+  asset_ = b.build();
+  const Frame depth_maps = render(ShadowTechnique::Vir, true);
+  const Frame atomic = render(ShadowTechnique::Vir, true, false, false, false, false);
+  ASSERT_EQ(depth_maps.plan.raster_meshes, 1u);
+  ASSERT_EQ(depth_maps.plan.point_meshes, 1u);
+  // The box covers about a tenth of each view by the model's estimate: a rule
+  // asking for half of the map's texels draws it by atomic min.
+  EXPECT_TRUE(depth_maps.plan.depth_maps);
+  EXPECT_FALSE(render(ShadowTechnique::Vir, true, false, false, false, true, 0.5f).plan.depth_maps);
+  const glm::vec4 rect = depth_maps.plan.raster_rect;
+  const float area = std::max(rect.z - rect.x, 0.0f) * std::max(rect.w - rect.y, 0.0f);
+  std::printf("raster rect (%.3f, %.3f) to (%.3f, %.3f): %.1f %% of the maps\n", rect.x, rect.y, rect.z, rect.w,
+              100.0f * area);
+  EXPECT_GT(area, 0.0f);
+  EXPECT_LT(area, 0.5f);
+  // Every texel a raster mesh covers lies inside the rectangle: where the
+  // atomic form's maps are nearer than those with the raster meshes left out
+  // (broken on purpose: only the sphere's points), the box is.
+  const Frame broken = render(ShadowTechnique::Vir, true, false, true);
+  const size_t texels = 256 * 256;
+  ASSERT_EQ(atomic.maps.size(), 64 * texels);
+  ASSERT_EQ(broken.maps.size(), atomic.maps.size());
+  size_t box_texels = 0, outside = 0;
+  for (size_t i = 0; i < atomic.maps.size(); ++i) {
+    if (!(atomic.maps[i] < broken.maps[i])) continue;
+    ++box_texels;
+    const glm::vec2 uv((static_cast<float>(i % 256) + 0.5f) / 256.0f, (static_cast<float>(i % texels / 256) + 0.5f) / 256.0f);
+    outside += uv.x < rect.x || uv.y < rect.y || uv.x > rect.z || uv.y > rect.w;
+  }
+  EXPECT_GT(box_texels, 64u * 100u);
+  EXPECT_EQ(outside, 0u);
+  size_t pixels_differ = 0, shadowed = 0;
+  for (size_t i = 0; i < atomic.visibility.size(); ++i) {
+    pixels_differ += atomic.visibility[i] != depth_maps.visibility[i];
+    shadowed += atomic.visibility[i] < 0.99f;
+  }
+  EXPECT_EQ(pixels_differ, 0u);
+  // Broken, the box casts no shadow: the test sees its shadow go.
+  size_t lost = 0;
+  for (size_t i = 0; i < atomic.visibility.size(); ++i) lost += broken.visibility[i] > atomic.visibility[i] + 0.1f;
+  std::printf("box over sphere: %zu pixels in shadow, %zu lit without the box\n", shadowed, lost);
+  EXPECT_GT(lost, 50u);
 }
 
 // With the static maps kept (the engine's default, the demo's), static

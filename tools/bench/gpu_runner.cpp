@@ -82,6 +82,7 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else if (name == "hybrid") vir.hybrid = value != 0.0;
     else if (name == "outline_levels") vir.outline_levels = value != 0.0;
     else if (name == "raster_depth") vir.raster_depth_maps = value != 0.0;
+    else if (name == "outline_texels") vir.outline_texels = static_cast<float>(value);
     else if (name == "resolve_stride") vir.resolve_stride = static_cast<uint32_t>(value);
     else if (name == "lod") vir.lod = static_cast<uint32_t>(value);
     else if (name == "slope_bias") vir.slope_bias_texels = static_cast<float>(value);

@@ -16,6 +16,10 @@ void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resol
   info.viewMask = view_mask;
   info.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &info);
+  set_square_viewport(cmd, resolution);
+}
+
+void set_square_viewport(VkCommandBuffer cmd, uint32_t resolution) {
   const VkViewport viewport{0.0f, 0.0f, static_cast<float>(resolution), static_cast<float>(resolution), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, {resolution, resolution}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);

@@ -13,4 +13,7 @@ namespace penumbra::render {
 void begin_depth_rendering(VkCommandBuffer cmd, VkImageView view, uint32_t resolution, uint32_t layers,
                            uint32_t view_mask = 0);
 
+// The whole resolution x resolution square as viewport (depth 0 to 1) and scissor.
+void set_square_viewport(VkCommandBuffer cmd, uint32_t resolution);
+
 }  // namespace penumbra::render

@@ -258,10 +258,7 @@ fg::ImageHandle HybridRaster::add_atomic_pass(fg::FrameGraph& graph, fg::ImageHa
         rendering.renderArea = {{0, 0}, {resolution, resolution}};
         rendering.layerCount = 1;
         vkCmdBeginRendering(cmd, &rendering);
-        const VkViewport viewport{0.0f, 0.0f, static_cast<float>(resolution), static_cast<float>(resolution), 0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, {resolution, resolution}};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        set_square_viewport(cmd, resolution);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
         const std::array<DescriptorWrite, 2> writes = {
             buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),

@@ -621,7 +621,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
 
 VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
                                          const TriangleSources& scene, std::span<const TriangleDraw> draws,
-                                         const Buffer& views) {
+                                         const Buffer& views, bool drawn_into_after) {
   const VirSettings& vir = frame.vir;
   const lights::AreaLightShape& shape = frame.shape;
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
@@ -756,9 +756,11 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
       static_maps_->splatting(key);
     }
     const std::vector<SetRead> moving(reads.begin() + 1, reads.end());
-    if (moving.empty()) {
-      maps = kept;  // nothing else to splat: the resolve reads the kept maps themselves
-    } else if (auto buffered = add_buffer_splat(graph, moving, kept, maps_desc, frame, base, views, slot, arena)) {
+    if (moving.empty() && !drawn_into_after) {
+      maps = kept;  // nothing else to splat or draw: the resolve reads the kept maps themselves
+    } else if (auto buffered = moving.empty() ? std::nullopt
+                                              : add_buffer_splat(graph, moving, kept, maps_desc, frame, base, views,
+                                                                 slot, arena)) {
       maps = *buffered;
     } else {
       struct Copy { fg::ImageHandle from, to; };
@@ -777,7 +779,7 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
                            VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image_of(ctx.image(d.to).handle).image,
                            VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
           });
-      maps = add_splat(graph, "vir_splat", moving, copy.to, frame, base, views, arena, false);
+      maps = moving.empty() ? copy.to : add_splat(graph, "vir_splat", moving, copy.to, frame, base, views, arena, false);
     }
   } else if (auto buffered = add_buffer_splat(graph, reads, std::nullopt, maps_desc, frame, base, views, slot, arena)) {
     maps = *buffered;

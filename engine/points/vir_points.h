@@ -126,13 +126,15 @@ class VirPoints {
 
   // Adds the passes above and returns the maps. `views` is the slot's
   // ShadowView buffer (host-written before submission). The slot's previous
-  // frame has finished: its counters are read first.
+  // frame has finished: its counters are read first. `drawn_into_after`: a
+  // later pass writes the returned maps (the hybrid's atomic raster form), so
+  // they are never the kept static maps themselves but this frame's copy.
   struct Outputs {
     fg::ImageHandle maps;
     fg::ImageHandle counts;  // points per texel of view 0 (r32ui, 1 layer), with VirSettings::sampling_view
   };
   Outputs add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot, const TriangleSources& scene,
-                     std::span<const TriangleDraw> draws, const Buffer& views);
+                     std::span<const TriangleDraw> draws, const Buffer& views, bool drawn_into_after);
 
   // After compile: the imported point buffers' end states, for next frame.
   void end_frame(const fg::FrameGraph& graph);

@@ -406,8 +406,11 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   if (vir) {
     // The hybrid's raster meshes are drawn after the points (the atomic form
     // writes the same maps by atomic min: the order does not change a bit).
+    // The atomic form draws into the points' maps, which must then be this
+    // frame's copy of the kept static maps, not the kept maps themselves.
+    const bool atomic_raster = plan->raster_meshes > 0 && !plan->depth_maps && !test_hooks.raster_into_kept_maps;
     vir_outputs = vir_->add_passes(graph, frame, slot, {scene.vertices, scene.indices, scene.skinned},
-                                   plan->point_draws, slots_.at(slot).views);
+                                   plan->point_draws, slots_.at(slot).views, atomic_raster);
     hybrid_maps = hybrid_->add_pass(graph, vir_outputs.maps, scene, draw, slots_.at(slot).views, arena,
                                     static_cast<uint32_t>(area.views.size()), area.settings.resolution,
                                     &slots_.at(slot).layer_views);

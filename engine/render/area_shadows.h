@@ -84,6 +84,11 @@ class AreaShadows {
   // The views buffer of `slot` (the raster pipelines bind it at binding 2).
   const Buffer& views_buffer(uint32_t slot) const { return slots_.at(slot).views; }
 
+  // Broken on purpose for the tests (RenderDebug), set by the renderer each frame.
+  struct TestHooks {
+    bool raster_into_kept_maps = false;  // the hybrid's atomic form draws into the kept static maps themselves
+  } test_hooks;
+
  private:
   DebugSources debug_sources_;
   struct Slot {  // rewritten when the slot's previous frame has finished

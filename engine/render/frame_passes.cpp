@@ -199,6 +199,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         triangles.push_back(t);
       }
     }
+    area_->test_hooks.raster_into_kept_maps = debug.raster_into_kept_maps;
     visibility = area_->add_passes(graph, packet, slot, depth_pass.depth, scene, width, height, draw, triangles,
                                    output.readback_shadow_maps);
   } else if (!packet.area_light) {

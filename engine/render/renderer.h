@@ -56,6 +56,7 @@ struct RenderDebug {
   bool skip_skinned_draws = false;          // skinned meshes are not drawn by any pass
   bool vir_raster_meshes_draw_nothing = false;  // VIR's hybrid leaves its raster meshes out of the maps
   bool coarsest_outlines = false;  // outlines are drawn at their coarsest level, whatever the texel (broken on purpose)
+  bool raster_into_kept_maps = false;  // VIR's hybrid draws moving raster meshes into the kept static maps (trails)
 };
 
 class Renderer {

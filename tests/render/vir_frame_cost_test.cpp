@@ -118,6 +118,46 @@ TEST_F(VirFrameCostTest, KeptStaticMapsAreAFreshSplatsBitsAndFollowTheLightAndSt
   EXPECT_EQ(kept->point_stats().static_map_splats, 3u);
 }
 
+// The hybrid's raster meshes drawn by atomic min (VirSettings::raster_depth_maps
+// off) over kept static maps: the characters walk, so each frame must draw
+// them into a copy of the kept maps. The reference draws them into depth maps
+// of their own (which never touch the kept maps), read back merged: the two
+// forms give the same bits (VirHybridTest.DepthMapsAndAtomicMinGiveTheSameShadows).
+// Drawn into the kept maps themselves (RenderDebug::raster_into_kept_maps,
+// broken on purpose) the characters leave trails.
+TEST_F(VirFrameCostTest, RasterMeshesOverKeptStaticMapsLeaveNoTrails) {
+  auto raster_characters = [](bool atomic) {
+    ShadowSettings s = vir_settings(true);
+    s.vir.hybrid = true;
+    s.vir.raster_depth_maps = !atomic;
+    s.vir.raster_depth_coverage = 0.0f;  // the depth maps wherever they are on
+    s.vir.costs.raster_triangle_view = s.vir.costs.raster_texel = 0.0;  // the characters rasterized
+    return s;
+  };
+  for (bool broken : {false, true}) {
+    auto kept = make_loop(raster_characters(true));
+    auto fresh = make_loop(raster_characters(false));  // the reference: depth maps of their own
+    ASSERT_TRUE(kept && fresh);
+    kept->renderer().debug.raster_into_kept_maps = broken;
+    size_t differ = 0;
+    for (int frame = 0; frame < 4; ++frame) {
+      render(*kept);
+      render(*fresh);
+      differ += texels_differing(kept->read_shadow_maps(), fresh->read_shadow_maps());
+    }
+    std::printf("%s: %zu texels differ over 4 frames\n", broken ? "drawn into the kept maps" : "drawn into a copy",
+                differ);
+    EXPECT_GT(kept->renderer().area_shadows().hybrid_plan().raster_meshes, 0u) << "the characters are rasterized";
+    EXPECT_NE(kept->plan_text().find("] vir_raster_meshes (declared"), std::string::npos) << kept->plan_text();
+    if (broken) {
+      EXPECT_GT(differ, 0u) << "the trails of the broken variant are caught";
+    } else {
+      EXPECT_EQ(differ, 0u);
+      EXPECT_NE(kept->plan_text().find("] vir_copy_static_maps (declared"), std::string::npos) << kept->plan_text();
+    }
+  }
+}
+
 struct FillError {
   size_t traced_differ = 0;  // grid pixels whose value is not the traced one, bit for bit
   size_t off = 0;            // other pixels more than 0.2 from the traced value

@@ -38,13 +38,24 @@ layout(push_constant, std430) uniform Push {
   float same_surface;   // relative tolerance of the one-plane test (fill_cell)
 } push;
 
-float splatted_test(vec2 uv, int layer, float reference) {
-  int resolution = int(u.counts.y);
-  if (u.bias.z < 0.5) {
+// What the per-view loop reads of `u`, read once per pixel: on lavapipe each
+// read of a storage buffer is a loop over the SIMD lanes, and the compiler
+// does not hoist them out of the loop (a fifth of the trace).
+struct TraceConstants {
+  vec4 bias;         // u.bias
+  vec4 raster_rect;  // u.raster_rect
+  int resolution;    // u.counts.y
+};
+
+TraceConstants trace_constants() { return TraceConstants(u.bias, u.raster_rect, int(u.counts.y)); }
+
+float splatted_test(vec2 uv, int layer, float reference, TraceConstants c) {
+  int resolution = c.resolution;
+  if (c.bias.z < 0.5) {
     ivec3 texel = ivec3(clamp(ivec2(uv * float(resolution)), ivec2(0), ivec2(resolution - 1)), layer);
     float nearest = uintBitsToFloat(texelFetch(shadow_maps, texel, 0).r);
 #ifdef PENUMBRA_RASTER_DEPTH
-    if (all(greaterThanEqual(uv, u.raster_rect.xy)) && all(lessThanEqual(uv, u.raster_rect.zw)))
+    if (all(greaterThanEqual(uv, c.raster_rect.xy)) && all(lessThanEqual(uv, c.raster_rect.zw)))
       nearest = min(nearest, texelFetch(shadow_depths, texel, 0).r);
 #endif
     return reference <= nearest ? 1.0 : 0.0;
@@ -60,7 +71,7 @@ float splatted_test(vec2 uv, int layer, float reference) {
   // maps' depths, as if both had been drawn into one. Only where a raster
   // mesh may be: the second gather nearly doubles the resolve, and the
   // demo's raster meshes (its characters) cover a corner of the maps.
-  if (all(greaterThanEqual(uv, u.raster_rect.xy)) && all(lessThanEqual(uv, u.raster_rect.zw)))
+  if (all(greaterThanEqual(uv, c.raster_rect.xy)) && all(lessThanEqual(uv, c.raster_rect.zw)))
     nearest = min(nearest, textureGather(shadow_depths, vec3(uv, float(layer)), 0));
 #endif
   vec4 lit = vec4(lessThanEqual(vec4(reference), nearest));
@@ -78,6 +89,7 @@ float vir_visibility(vec3 p, vec3 n) {
   vec3 frame_p = vec3(dot(p, right), dot(p, up), dot(p, axis));
   vec3 frame_n = vec3(dot(n, right), dot(n, up), dot(n, axis));
   uint count = uint(u.counts.x);
+  const TraceConstants c = trace_constants();
   float lit = 0.0;
   for (uint v = 0u; v < count; ++v) {
     vec4 eye = views[v].frame_eye;  // w: f / (f - n)
@@ -86,7 +98,7 @@ float vir_visibility(vec3 p, vec3 n) {
     float texel = views[v].eye.w;   // world size of a texel per unit depth
     float near = views[v].range.x;
     // Normal offset: bias.x texels of this view at the receiver's depth.
-    vec3 q = d + frame_n * (u.bias.x * texel * max(d.z, near));
+    vec3 q = d + frame_n * (c.bias.x * texel * max(d.z, near));
     // Slope-scaled bias on the receiver's side: splatted depth is exact at
     // each point but constant over the texel it lands in, so a surface the
     // sample sees at angle theta is off by up to a texel times tan(theta);
@@ -94,7 +106,7 @@ float vir_visibility(vec3 p, vec3 n) {
     vec3 to_eye = q * (-1.0 / length(q));
     float cos_theta = clamp(dot(frame_n, to_eye), 0.05, 1.0);
     float tan_theta = min(sqrt(1.0 - cos_theta * cos_theta) / cos_theta, 10.0);
-    q += to_eye * (u.bias.w * texel * max(q.z, near) * tan_theta);
+    q += to_eye * (c.bias.w * texel * max(q.z, near) * tan_theta);
     // The view's projection (project_to_view in splat_common.glsl); outside
     // the view nothing it saw can shadow q.
     vec4 map = views[v].tangent_map;
@@ -105,7 +117,7 @@ float vir_visibility(vec3 p, vec3 n) {
       lit += 1.0;
       continue;
     }
-    lit += splatted_test(uv, int(v), depth - u.bias.y);
+    lit += splatted_test(uv, int(v), depth - c.bias.y, c);
   }
   return lit / float(count);
 }
@@ -119,16 +131,23 @@ float traced_visibility(ivec2 px) {
 // row of the inverse view-projection alone. It is affine in the pixel
 // position across any plane, so the blend of four pixels' values predicts a
 // fifth pixel's exactly when all five lie on one plane.
-float inverse_view_depth(ivec2 px, float depth) {
-  vec2 ndc = (vec2(px) + 0.5) / vec2(image_size()) * 2.0 - 1.0;
+// The row is passed in (w_row() once per cell): on lavapipe each read of a
+// storage buffer is a loop over the SIMD lanes.
+vec4 w_row() {
   mat4 m = camera_relative_inverse();
-  return m[0][3] * ndc.x + m[1][3] * ndc.y + m[2][3] * depth + m[3][3];
+  vec2 size = vec2(image_size());
+  // ndc = (px + 0.5) / size * 2 - 1, folded into the row: w = row . (px, depth, 1).
+  vec2 per_px = vec2(m[0][3], m[1][3]) * 2.0 / size;
+  return vec4(per_px, m[2][3], m[3][3] - m[0][3] - m[1][3] + dot(per_px, vec2(0.5)));
 }
+float inverse_view_depth(vec4 row, ivec2 px, float depth) { return dot(row, vec4(vec2(px), depth, 1.0)); }
 
 void list_edge(ivec2 px) {
   uint slot = atomicAdd(edge_count.w, 1u);
   edges[slot] = uint(px.x) | (uint(px.y) << 16);
-  atomicMax(edge_count.x, min(slot / GROUP_INVOCATIONS + 1u, 65535u));  // the least maxComputeWorkGroupCount
+  // The workgroup count grows only at each GROUP_INVOCATIONS-th slot.
+  if (slot % GROUP_INVOCATIONS == 0u)
+    atomicMax(edge_count.x, min(slot / GROUP_INVOCATIONS + 1u, 65535u));  // the least maxComputeWorkGroupCount
 }
 
 // The cell whose first corner is traced pixel cell * kStride: its other
@@ -141,11 +160,12 @@ void fill_cell(ivec2 cell) {
   ivec2 size = image_size();
   bool corners = all(lessThan((cell + 1) * s, size));
   vec4 values = vec4(0.0), inverse_depths = vec4(0.0);
+  const vec4 row = w_row();
   for (int i = 0; i < 4 && corners; ++i) {
     ivec2 corner = (cell + ivec2(i & 1, i >> 1)) * s;
     float depth = texelFetch(camera_depth, corner, 0).r;
     corners = depth < 1.0;
-    inverse_depths[i] = inverse_view_depth(corner, depth);
+    inverse_depths[i] = inverse_view_depth(row, corner, depth);
     values[i] = imageLoad(visibility, corner).r;
   }
   float spread = max(max(values.x, values.y), max(values.z, values.w)) - min(min(values.x, values.y), min(values.z, values.w));
@@ -161,7 +181,7 @@ void fill_cell(ivec2 cell) {
       }
       vec2 f = vec2(x, y) / float(s);
       vec4 weights = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
-      float own = inverse_view_depth(px, depth);
+      float own = inverse_view_depth(row, px, depth);
       if (agree && abs(dot(weights, inverse_depths) - own) <= push.same_surface * abs(own))
         imageStore(visibility, px, vec4(dot(weights, values)));
       else

@@ -41,7 +41,7 @@ struct DemoControls {
   uint32_t views = 16;       // V
   uint32_t resolution = 512;  // R
   uint32_t lod = 0;          // VIR level the views splat
-  bool hybrid = true;        // VIR: raster or points per mesh (VirSettings::hybrid)
+  bool hybrid = false;       // VIR: raster or points per mesh (VirSettings::hybrid; --vir-hybrid)
   DebugView debug_view = DebugView::Shaded;
   uint32_t shadow_map_layer = 0;  // DebugView::ShadowMap: which of the V maps
   uint32_t sampling_view_mode = 0;  // VirSettings::sampling_view outside DebugView::SamplingRate (--sampling-view)

@@ -34,9 +34,11 @@ struct DemoOptions {
   uint32_t sampling_view_mode = 1;       // 1 basic, 2 oversampling ramp
   std::optional<uint32_t> lod;           // VIR level the views splat; default: the file's
   uint32_t resolution = 512;             // R
-  // VIR: raster or points per mesh by the cost model (VirSettings::hybrid);
-  // the demo plays with it, the engine's default leaves it to the caller.
-  bool vir_hybrid = true;
+  // VIR: raster or points per mesh by the cost model (VirSettings::hybrid).
+  // Off by default: with the static maps kept the model prices only the
+  // walking characters, and it sends them to raster where their points are
+  // 7-10 ms a frame cheaper (docs/BENCHMARKS.md, "The demo's frame rate").
+  bool vir_hybrid = false;
   std::optional<points::HybridCosts> vir_costs;  // --vir-costs FILE, loaded (points/hybrid_costs.h)
 };
 

@@ -40,6 +40,13 @@ VkSampler make_sampler(const Device& device, VkFilter filter, bool compare) {
   return sampler;
 }
 
+// The resolves' views (binding 2, a uniform buffer: resolve_common.glsl),
+// bound as far as this frame's views reach.
+DescriptorWrite views_descriptor(const Device& device, const Buffer& views, size_t view_count) {
+  return buffer_descriptor(device, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, views, 0,
+                           std::max<size_t>(view_count, 1) * sizeof(shader::ShadowView));
+}
+
 // resolve_vir.glsl's push constants.
 struct VirResolvePush {
   float blend_spread = 0.0f;
@@ -143,7 +150,7 @@ Status AreaShadows::create_pipelines() {
   const std::array<DescriptorBinding, 6> bindings = {{
       {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
-      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
+      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, compute, 1},  // the views (resolve_common.glsl)
       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
       {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
@@ -249,6 +256,14 @@ Status AreaShadows::check_settings(const ShadowSettings& settings) const {
       return Error{"shadow technique mvr_multiview: " + std::to_string(views) + " views, but this device renders at most " +
                    std::to_string(device_.limits.maxMultiviewViewCount) + " in one multiview pass (use mvr or mvr_layered)"};
   }
+  // The resolves read the views from a uniform buffer (resolve_common.glsl).
+  const uint64_t view_bytes = uint64_t{views} * sizeof(shader::ShadowView);
+  if (views > PENUMBRA_MAX_RESOLVE_VIEWS || view_bytes > device_.limits.maxUniformBufferRange)
+    return Error{"shadow settings: " + std::to_string(views) + " light-sample views, but the resolve reads at most " +
+                 std::to_string(std::min<uint64_t>(PENUMBRA_MAX_RESOLVE_VIEWS, device_.limits.maxUniformBufferRange /
+                                                                                  sizeof(shader::ShadowView))) +
+                 " on this device (its uniform buffer holds " + std::to_string(device_.limits.maxUniformBufferRange) +
+                 " bytes, " + std::to_string(sizeof(shader::ShadowView)) + " a view)"};
   const bool vir = settings.technique == ShadowTechnique::Vir;
   if (vir)
     if (Status fits = vir_->check_settings(settings.vir); !fits) return fits;
@@ -281,7 +296,8 @@ void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uin
   const VkDeviceSize view_bytes = std::max<size_t>(area.views.size(), 1) * sizeof(shader::ShadowView);
   if (!slot.views.buffer || slot.views.size < view_bytes) {
     if (slot.views.buffer) destroy_buffer(device_, slot.views);  // the slot's previous frame has finished
-    slot.views = create_buffer(device_, view_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    slot.views = create_buffer(device_, view_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                               true);
     name_object(device_, slot.views.buffer, "shadow_views");
   }
   std::memcpy(slot.views.mapped, area.views.data(), area.views.size() * sizeof(shader::ShadowView));
@@ -440,6 +456,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                            std::clamp(s.pcss_filter_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES}))
            : resolve_mvr_;
   const Slot* uniforms = &slots_.at(slot);
+  const size_t view_count = packet.area.views.size();
   const Resolve& resolve = graph.add_pass<Resolve>(
       "shadow_resolve",
       [&](PassBuilder& b, Resolve& d) {
@@ -448,7 +465,8 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
         d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
                                Stage::Compute);
       },
-      [this, uniforms, arena, pcss, pcf, resolve_pipeline, width, height](const Resolve& d, PassContext& ctx) {
+      [this, uniforms, view_count, arena, pcss, pcf, resolve_pipeline, width, height](const Resolve& d,
+                                                                                          PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
         const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
@@ -459,7 +477,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
             image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
                              read, nearest_),
             image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, compare),
-            buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->views),
+            views_descriptor(device_, uniforms->views, view_count),
             buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
             image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
                              VK_IMAGE_LAYOUT_GENERAL),
@@ -485,14 +503,15 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
   const VirResolvePipelines& forms = vir_resolve_pipelines(stride, raster_depth);
   const bool fill_in = stride > 1;
   const Slot* uniforms = &slots_.at(slot);
+  const size_t view_count = packet.area.views.size();
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   // Every form binds the same eight: the edge count and list (6, 7) are the
   // trace's too, which resets the count for the fill (at stride 1 it touches
   // neither and they alias the count, a 16-byte buffer).
   struct Resolve { fg::ImageHandle depth, maps, raster_depth, visibility; fg::BufferHandle count, edges; };
   enum class Dispatch { Grid, Cells, Edges };
-  auto record = [this, uniforms, arena, push, stride, width, height](const Resolve& d, PassContext& ctx,
-                                                                     VkPipeline pipeline, Dispatch dispatch) {
+  auto record = [this, uniforms, view_count, arena, push, stride, width, height](
+                    const Resolve& d, PassContext& ctx, VkPipeline pipeline, Dispatch dispatch) {
     VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
     const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
     // Binding 5 is the PCSS blocker search's; VIR reads it only for the
@@ -506,7 +525,7 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
         image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view, read,
                          nearest_),
         image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
-        buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->views),
+        views_descriptor(device_, uniforms->views, view_count),
         buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
         image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
                          VK_IMAGE_LAYOUT_GENERAL),

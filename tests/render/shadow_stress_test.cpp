@@ -612,9 +612,10 @@ TEST_F(ShadowStress, TranslatedAndScaledScenesKeepTheirError) {
   }
 }
 
-// 10. V at both ends: one view is a hard shadow; the device's maximum layer
-// count is accepted (or refused with a message that names the limit) and
-// renders, and one more is refused with a message that names the limit.
+// 10. V at both ends: one view is a hard shadow; the most views a resolve
+// reads (PENUMBRA_MAX_RESOLVE_VIEWS, its uniform buffer, or fewer where the
+// device's image layers or uniform range end first) are accepted and render,
+// and one more is refused with a message that names the limit.
 TEST_F(ShadowStress, ViewCountAtTheDeviceLimits) {
   auto loop = make_loop(box_on_ground().build(), settings_for(ShadowTechnique::Mvr, 1, 256));
   ASSERT_TRUE(loop);
@@ -625,32 +626,27 @@ TEST_F(ShadowStress, ViewCountAtTheDeviceLimits) {
   std::printf("V = 1: |e| > 0.5 at %.4f of %zu receivers\n", s.bad_rate, s.pixel_count);
   EXPECT_LE(s.bad_rate, 0.01);
 
-  const uint32_t max_layers = device().properties.limits.maxImageArrayLayers;
-  const Status at_max = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, max_layers, 256));
-  std::printf("V = %u at R = 256: %s\n", max_layers, at_max.ok() ? "accepted" : at_max.error().message.c_str());
-  if (!at_max.ok()) {
-    EXPECT_NE(at_max.error().message.find("maxImageArrayLayers"), std::string::npos);
-  }
-  const Status beyond = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, max_layers + 1, 256));
+  const auto& limits = device().properties.limits;
+  const uint32_t views = std::min({uint32_t{PENUMBRA_MAX_RESOLVE_VIEWS}, limits.maxImageArrayLayers,
+                                   static_cast<uint32_t>(limits.maxUniformBufferRange / sizeof(shader::ShadowView))});
+  const Status at_max = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, views, 256));
+  ASSERT_TRUE(at_max.ok()) << at_max.error().message;
+  const Status beyond = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, views + 1, 256));
   ASSERT_FALSE(beyond.ok());
-  std::printf("V = %u: %s\n", max_layers + 1, beyond.error().message.c_str());
-  EXPECT_NE(beyond.error().message.find("maxImageArrayLayers"), std::string::npos);
+  std::printf("V = %u: %s\n", views + 1, beyond.error().message.c_str());
+  EXPECT_NE(beyond.error().message.find("at most " + std::to_string(views)), std::string::npos);
 
-  // Rendering at the maximum: V depth passes into 2048 x 256^2 x 4 B = 512 MiB
-  // on lavapipe (measured 2.9 s and 0.66 GB resident); capped at 2048 so that
-  // a device allowing more does not turn this into a memory test.
-  if (!at_max.ok()) return;  // refused, with a message that names the limit: nothing more to render
-  const uint32_t views = std::min(max_layers, 2048u);
   ASSERT_TRUE(loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, views, 256)).ok());
   const auto start = std::chrono::steady_clock::now();
   const std::vector<float> many = render(*loop);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(loop->packet().area.views.size(), views);
-  const metrics::RegionStats m = compare(many, matched(*make_reference(*loop), *loop));  // this frame's 2048 samples
+  const metrics::RegionStats m = compare(many, matched(*make_reference(*loop), *loop));  // this frame's samples
   std::printf("V = %u, R = 256: %.2f s, rmse %.4f against matched, %zu non-finite\n", views, seconds, m.rmse,
               count_non_finite(many));
   EXPECT_EQ(count_non_finite(many), 0u);
-  // Measured 0.0108 (0.0109 at V = 256: the map's 256^2 texels limit it, not V).
+  // Measured 0.0109 at V = 256 (and 0.0108 at 2048 when the resolve read its
+  // views from a storage buffer): the map's 256^2 texels limit it, not V.
   EXPECT_LT(m.rmse, 0.03);
 }
 

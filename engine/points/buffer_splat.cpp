@@ -40,7 +40,7 @@ Result<std::unique_ptr<BufferSplat>> BufferSplat::create(Device& device, uint32_
   // 0 views, 1 counters, 2 points, 3.. one binding per chunk of the maps (vir_splat_buffer.comp says why not an array).
   std::vector<DescriptorBinding> bindings;
   for (uint32_t b = 0; b < 3 + PENUMBRA_SPLAT_BUFFER_CHUNKS; ++b)
-    bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages, 1});
+    bindings.push_back({b, b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages, 1});
   splat->descriptors_ = create_descriptor_layout(device, bindings);
   const VkPushConstantRange push{kStages, 0, sizeof(shader::SplatPush)};
   splat->layout_ = create_pipeline_layout(device, std::span(&splat->descriptors_.layout, 1), std::span(&push, 1));
@@ -131,7 +131,7 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
           writes[3 + c] = buffer_descriptor(device_, 3 + c, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maps, offset,
                                             std::min(chunk_bytes, maps.size - offset));
         }
-        writes[0] = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
+        writes[0] = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer);
         for (uint32_t first = 0; first < maps_desc.layers; first += group) {
           const uint32_t count = std::min(group, maps_desc.layers - first);
           for (const SplatSource& s : d.sources) {

@@ -247,7 +247,7 @@ Status VirPoints::create_pipelines() {
   const VkPushConstantRange point_push{compute, 0, sizeof(shader::VirDrawPush)};
   point_layout_ = create_pipeline_layout(device_, std::span(&point_descriptors_.layout, 1), std::span(&point_push, 1));
   const std::array<DescriptorBinding, 4> splat_bindings = {{
-      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, compute, 1},  // the views (vir_splat_main.glsl)
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
       {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
@@ -866,7 +866,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
           const auto level = static_cast<uint32_t>(base.source.x);
           for (const SetRead& r : d.sets) {
             const std::array<DescriptorWrite, 4> writes = {
-                buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
+                buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer),
                 buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
                 level_descriptor(2, *r.set, level),
                 image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, target, VK_IMAGE_LAYOUT_GENERAL)};
@@ -953,7 +953,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
         const auto level = static_cast<uint32_t>(base.source.x);
         for (const SetRead& r : d.sets) {
           const std::array<DescriptorWrite, 4> writes = {
-              buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
+              buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer),
               buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
               level_descriptor(2, *r.set, level),
               image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.counts).handle).view,

@@ -258,9 +258,9 @@ Status AreaShadows::check_settings(const ShadowSettings& settings) const {
   }
   // The resolves read the views from a uniform buffer (resolve_common.glsl).
   const uint64_t view_bytes = uint64_t{views} * sizeof(shader::ShadowView);
-  if (views > PENUMBRA_MAX_RESOLVE_VIEWS || view_bytes > device_.limits.maxUniformBufferRange)
+  if (views > PENUMBRA_MAX_LIGHT_VIEWS || view_bytes > device_.limits.maxUniformBufferRange)
     return Error{"shadow settings: " + std::to_string(views) + " light-sample views, but the resolve reads at most " +
-                 std::to_string(std::min<uint64_t>(PENUMBRA_MAX_RESOLVE_VIEWS, device_.limits.maxUniformBufferRange /
+                 std::to_string(std::min<uint64_t>(PENUMBRA_MAX_LIGHT_VIEWS, device_.limits.maxUniformBufferRange /
                                                                                   sizeof(shader::ShadowView))) +
                  " on this device (its uniform buffer holds " + std::to_string(device_.limits.maxUniformBufferRange) +
                  " bytes, " + std::to_string(sizeof(shader::ShadowView)) + " a view)"};

@@ -11,7 +11,8 @@
 layout(points) in;
 layout(points, max_vertices = 32) out;
 
-layout(set = 0, binding = 0, std430) readonly buffer Views { ShadowView views[]; };
+// A uniform buffer: lavapipe reads it with scalar loads (resolve_common.glsl).
+layout(set = 0, binding = 0, std140) uniform Views { ShadowView views[PENUMBRA_MAX_LIGHT_VIEWS]; };
 layout(push_constant, std430) uniform Push { SplatPush push; };
 
 #include "splat_common.glsl"

@@ -5,7 +5,8 @@
 #include "shared/shadow_types.h"
 
 layout(local_size_x = PENUMBRA_SPLAT_GROUP_SIZE) in;
-layout(set = 0, binding = 0, std430) readonly buffer Views { ShadowView views[]; };
+// A uniform buffer: lavapipe reads it with scalar loads (resolve_common.glsl).
+layout(set = 0, binding = 0, std140) uniform Views { ShadowView views[PENUMBRA_MAX_LIGHT_VIEWS]; };
 layout(set = 0, binding = 1, std430) readonly buffer Counters { uint counters[]; };
 layout(set = 0, binding = 2, std430) readonly buffer Points { uvec4 points[]; };
 

@@ -19,7 +19,7 @@ layout(set = 0, binding = 1) uniform sampler2DArrayShadow shadow_maps;  // compa
 // faster, MVR's resolve 1.6x). ShadowView is all vec4 and mat4, so std140 is
 // the storage buffer's layout. Nothing read here steers a branch on its own,
 // so lavapipe's uniform inlining (below) never recompiles for new views.
-layout(set = 0, binding = 2, std140) uniform Views { ShadowView views[PENUMBRA_MAX_RESOLVE_VIEWS]; };
+layout(set = 0, binding = 2, std140) uniform Views { ShadowView views[PENUMBRA_MAX_LIGHT_VIEWS]; };
 // A storage buffer, not a uniform buffer: lavapipe (Mesa 22.3) inlines
 // uniform-buffer values that steer control flow and recompiles the shader when
 // they change, which here meant a JIT compile every frame (RSS growing by

@@ -9,8 +9,8 @@
 namespace penumbra::shader {
 #endif
 
-// One light-sample view (one per view): a storage buffer for the passes that
-// draw and splat, a uniform buffer for the resolves (resolve_common.glsl).
+// One light-sample view (one per view): a uniform buffer for the resolves and
+// the splats (resolve_common.glsl says why), a storage buffer for the raster passes.
 PENUMBRA_STRUCT(ShadowView) {
   mat4 view_proj;
   vec4 eye;    // xyz: the sample position; w: world size of one texel per unit of view depth
@@ -47,8 +47,9 @@ static_assert(sizeof(ResolveUniforms) == 64 + 5 * 16 + 64 * 16, "ResolveUniforms
 #endif
 
 #define PENUMBRA_RESOLVE_GROUP_SIZE 8
-// The most views a resolve reads (its uniform-buffer array; AreaShadows::check_settings).
-#define PENUMBRA_MAX_RESOLVE_VIEWS 256
+// The most light-sample views a frame has: the resolves and the splats read
+// them from a uniform-buffer array of this size (AreaShadows::check_settings).
+#define PENUMBRA_MAX_LIGHT_VIEWS 256
 #define PENUMBRA_MAX_POISSON_SAMPLES 64
 
 #endif

@@ -225,10 +225,10 @@ TEST_F(AreaShadowTest, SettingsBeyondTheDeviceAreRefused) {
   ASSERT_FALSE(refused.ok());
   std::printf("refused: %s\n", refused.error().message.c_str());
   EXPECT_TRUE(loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, 64, 512)).ok());
-  // The resolves read the views from a uniform buffer of PENUMBRA_MAX_RESOLVE_VIEWS.
+  // The resolves read the views from a uniform buffer of PENUMBRA_MAX_LIGHT_VIEWS.
   for (ShadowTechnique t : {ShadowTechnique::Mvr, ShadowTechnique::Vir}) {
-    EXPECT_TRUE(loop->set_shadow_settings(settings_for(t, PENUMBRA_MAX_RESOLVE_VIEWS, 64)).ok());
-    const Status beyond = loop->set_shadow_settings(settings_for(t, PENUMBRA_MAX_RESOLVE_VIEWS + 1, 64));
+    EXPECT_TRUE(loop->set_shadow_settings(settings_for(t, PENUMBRA_MAX_LIGHT_VIEWS, 64)).ok());
+    const Status beyond = loop->set_shadow_settings(settings_for(t, PENUMBRA_MAX_LIGHT_VIEWS + 1, 64));
     ASSERT_FALSE(beyond.ok());
     EXPECT_NE(beyond.error().message.find("257 light-sample views, but the resolve reads at most 256"), std::string::npos)
         << beyond.error().message;

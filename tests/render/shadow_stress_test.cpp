@@ -613,7 +613,7 @@ TEST_F(ShadowStress, TranslatedAndScaledScenesKeepTheirError) {
 }
 
 // 10. V at both ends: one view is a hard shadow; the most views a resolve
-// reads (PENUMBRA_MAX_RESOLVE_VIEWS, its uniform buffer, or fewer where the
+// reads (PENUMBRA_MAX_LIGHT_VIEWS, its uniform buffer, or fewer where the
 // device's image layers or uniform range end first) are accepted and render,
 // and one more is refused with a message that names the limit.
 TEST_F(ShadowStress, ViewCountAtTheDeviceLimits) {
@@ -627,7 +627,7 @@ TEST_F(ShadowStress, ViewCountAtTheDeviceLimits) {
   EXPECT_LE(s.bad_rate, 0.01);
 
   const auto& limits = device().properties.limits;
-  const uint32_t views = std::min({uint32_t{PENUMBRA_MAX_RESOLVE_VIEWS}, limits.maxImageArrayLayers,
+  const uint32_t views = std::min({uint32_t{PENUMBRA_MAX_LIGHT_VIEWS}, limits.maxImageArrayLayers,
                                    static_cast<uint32_t>(limits.maxUniformBufferRange / sizeof(shader::ShadowView))});
   const Status at_max = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, views, 256));
   ASSERT_TRUE(at_max.ok()) << at_max.error().message;

@@ -17,12 +17,10 @@ gtest_discover_tests(bench_driver_tests PROPERTIES LABELS unit)
 # The benchmark itself at CI size on lavapipe, under validation: every
 # configuration runs, is compared with the ray-traced reference and lands in
 # the CSV. Times are recorded, never asserted.
-add_test(NAME bench_quick
-  COMMAND penumbra-bench --quick --validate --techniques mvr,mvr_layered,mvr_multiview,pcss,vir --views 1,4
-          --splat parallel,gs --native-splat --out ${CMAKE_BINARY_DIR}/bench-quick)
-set_tests_properties(bench_quick PROPERTIES LABELS gpu
-  PASS_REGULAR_EXPRESSION "bench: configs=11 ok=11 failed=0"
-  FAIL_REGULAR_EXPRESSION "VUID-|validation errors")
+penumbra_add_output_test(bench_quick "bench: configs=11 ok=11 failed=0"
+  $<TARGET_FILE:penumbra-bench> --quick --validate --techniques mvr,mvr_layered,mvr_multiview,pcss,vir --views 1,4
+  --splat parallel,gs --native-splat --out ${CMAKE_BINARY_DIR}/bench-quick)
+set_tests_properties(bench_quick PROPERTIES LABELS gpu FAIL_REGULAR_EXPRESSION "VUID-|validation errors")
 
 # The ratio check (issue #13) on the quick scene: VIR (the hybrid) against MVR
 # in one run, RMSE within 1.05x and no holes (tools/bench/scripts/vir_ratio_check.py).
@@ -31,7 +29,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME bench_vir_ratio_run
   COMMAND penumbra-bench --quick --validate --techniques mvr,vir --vir-set hybrid=1 --views 1,8
           --out ${CMAKE_BINARY_DIR}/bench-vir-ratio --fit-costs ${CMAKE_BINARY_DIR}/bench-vir-ratio/costs.json)
-# Its exit code decides (no PASS_REGULAR_EXPRESSION, which would hide it);
+# Its exit code decides (as in penumbra_add_output_test, tests/CMakeLists.txt);
 # a configuration that fails leaves a row the check then rejects.
 set_tests_properties(bench_vir_ratio_run PROPERTIES LABELS gpu FIXTURES_SETUP vir_ratio
   FAIL_REGULAR_EXPRESSION "VUID-|validation errors|failed=[1-9]")

@@ -21,8 +21,7 @@ gtest_discover_tests(gpu_tests TEST_FILTER "Window*"
 # runs them instead of skipping: window, surface, swapchain, resize, recreate.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-  add_test(NAME gpu_window_tests_xvfb
-    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gpu_tests> --gtest_filter=Window*)
-  set_tests_properties(gpu_window_tests_xvfb PROPERTIES LABELS window
-    PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] [1-9][0-9]* test" FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
+  penumbra_add_output_test(gpu_window_tests_xvfb "\\[  PASSED  \\] [1-9][0-9]* test"
+    ${XVFB_RUN} -a $<TARGET_FILE:gpu_tests> --gtest_filter=Window*)
+  set_tests_properties(gpu_window_tests_xvfb PROPERTIES LABELS window FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
 endif()

@@ -42,25 +42,25 @@ add_test(NAME vir_determinism_compare
 set_tests_properties(vir_determinism_compare PROPERTIES LABELS gpu FIXTURES_REQUIRED vir_determinism)
 
 # The demo executable itself: headless run under validation with every output.
-add_test(NAME demo_headless
-  COMMAND penumbra --headless --frames 5 --validate --width 320 --height 180
-          --capture ${CMAKE_CURRENT_BINARY_DIR}/demo.png --trace ${CMAKE_CURRENT_BINARY_DIR}/demo_trace.json
-          --dump-graph ${CMAKE_CURRENT_BINARY_DIR}/demo_plan.txt)
-set_tests_properties(demo_headless PROPERTIES LABELS gpu
-  PASS_REGULAR_EXPRESSION "summary: frames=5 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0")
-add_test(NAME demo_headless_no_shadow
-  COMMAND penumbra --headless --frames 3 --validate --no-shadow --width 320 --height 180)
-set_tests_properties(demo_headless_no_shadow PROPERTIES LABELS gpu
-  PASS_REGULAR_EXPRESSION "culled: mvr_shadow_maps \\(3 frames\\)(.|\n)*culled: shadow_resolve \\(3 frames\\)")
-add_test(NAME demo_headless_builtin_no_shadow
-  COMMAND penumbra --headless --frames 3 --validate --scene builtin --no-shadow --width 320 --height 180)
-set_tests_properties(demo_headless_builtin_no_shadow PROPERTIES LABELS gpu
-  PASS_REGULAR_EXPRESSION "culled: shadow_map \\(3 frames\\)")
+penumbra_add_output_test(demo_headless
+  "summary: frames=5 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0"
+  $<TARGET_FILE:penumbra> --headless --frames 5 --validate --width 320 --height 180
+  --capture ${CMAKE_CURRENT_BINARY_DIR}/demo.png --trace ${CMAKE_CURRENT_BINARY_DIR}/demo_trace.json
+  --dump-graph ${CMAKE_CURRENT_BINARY_DIR}/demo_plan.txt)
+set_tests_properties(demo_headless PROPERTIES LABELS gpu)
+penumbra_add_output_test(demo_headless_no_shadow
+  "culled: mvr_shadow_maps \\(3 frames\\).*culled: shadow_resolve \\(3 frames\\)"
+  $<TARGET_FILE:penumbra> --headless --frames 3 --validate --no-shadow --width 320 --height 180)
+set_tests_properties(demo_headless_no_shadow PROPERTIES LABELS gpu)
+penumbra_add_output_test(demo_headless_builtin_no_shadow "culled: shadow_map \\(3 frames\\)"
+  $<TARGET_FILE:penumbra> --headless --frames 3 --validate --scene builtin --no-shadow --width 320 --height 180)
+set_tests_properties(demo_headless_builtin_no_shadow PROPERTIES LABELS gpu)
 # Windowed under Xvfb: window, surface, swapchain, present; 0 validation errors.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-  add_test(NAME demo_windowed_xvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:penumbra> --frames 20 --validate)
-  set_tests_properties(demo_windowed_xvfb PROPERTIES LABELS window
-    PASS_REGULAR_EXPRESSION "windowed swapchain(.|\n)*summary: frames=20 [^\n]*validation_errors=0")
+  penumbra_add_output_test(demo_windowed_xvfb
+    "windowed swapchain.*summary: frames=20 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0"
+    ${XVFB_RUN} -a $<TARGET_FILE:penumbra> --frames 20 --validate)
+  set_tests_properties(demo_windowed_xvfb PROPERTIES LABELS window)
 endif()
 target_sources(render_tests PRIVATE receiver_bounds_test.cpp)

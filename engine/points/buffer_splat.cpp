@@ -44,18 +44,16 @@ Result<std::unique_ptr<BufferSplat>> BufferSplat::create(Device& device, uint32_
   splat->descriptors_ = create_descriptor_layout(device, bindings);
   const VkPushConstantRange push{kStages, 0, sizeof(shader::SplatPush)};
   splat->layout_ = create_pipeline_layout(device, std::span(&splat->descriptors_.layout, 1), std::span(&push, 1));
-  auto shader = load_shader(device, "vir_splat_buffer.comp");
-  if (!shader) return shader.error();
-  splat->pipeline_ = create_compute_pipeline(device, splat->layout_, shader.value());
-  name_object(device, splat->pipeline_, "vir_splat_buffer.comp");
-  vkDestroyShaderModule(device.device, shader.value(), nullptr);
+  auto pipelines = create_splat_pipelines(device, splat->layout_, "vir_splat_buffer.comp");
+  if (!pipelines) return pipelines.error();
+  splat->pipelines_ = pipelines.value();
   return splat;
 }
 
 BufferSplat::~BufferSplat() {
   for (Buffer& b : buffers_)
     if (b.buffer) destroy_buffer(device_, b);
-  vkDestroyPipeline(device_.device, pipeline_, nullptr);
+  destroy_splat_pipelines(device_, pipelines_);
   vkDestroyPipelineLayout(device_.device, layout_, nullptr);
   destroy_descriptor_layout(device_, descriptors_);
 }
@@ -85,7 +83,8 @@ bool BufferSplat::fits(uint32_t views, uint32_t resolution) const {
 fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
                                         std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc,
                                         uint32_t group, const shader::SplatPush& base, const Buffer& views,
-                                        DescriptorArena* arena) {
+                                        DescriptorArena* arena, bool read_first) {
+  const VkPipeline pipeline = pipelines_.pick(read_first);
   const uint64_t layer_bytes = uint64_t{maps_desc.width} * maps_desc.height * sizeof(uint32_t);
   const uint32_t per_chunk = layers_per_chunk(maps_desc.width);
   const Buffer& owned = buffer_for(slot, layer_bytes * maps_desc.layers, layer_bytes * per_chunk);
@@ -117,11 +116,11 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         for (const SplatSource& s : sources) d.sources.push_back(read_point_set(b, s, Stage::Compute));
         d.maps = b.write(fill.to, Use::StorageWrite, Stage::Compute);
       },
-      [this, view_buffer = &views, arena, base, group, per_chunk, maps_desc, layer_bytes](const Splat& d,
-                                                                                        PassContext& ctx) {
+      [this, pipeline, view_buffer = &views, arena, base, group, per_chunk, maps_desc, layer_bytes](
+          const Splat& d, PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const Buffer& maps = buffer_of(ctx.buffer(d.maps).handle);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         const auto level = static_cast<uint32_t>(base.source.x);
         // Bindings 3..: every chunk bound (the unused ones alias the last layer), so none is left undefined.
         std::array<DescriptorWrite, 3 + PENUMBRA_SPLAT_BUFFER_CHUNKS> writes{};

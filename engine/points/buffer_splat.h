@@ -27,6 +27,7 @@
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
+#include "points/splat_pipelines.h"
 #include "shared/point_types.h"
 
 namespace penumbra::points {
@@ -52,10 +53,12 @@ class BufferSplat {
 
   // The passes above; `start` holds the maps the splat starts from (the kept
   // static maps), else they start empty. `group` views per traversal of the
-  // points (the serial and partial methods), `base` the frame's push constants.
+  // points (the serial and partial methods), `base` the frame's push constants,
+  // `read_first` the splat's form (points/splat_pipelines.h).
   fg::ImageHandle add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
                              std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc, uint32_t group,
-                             const shader::SplatPush& base, const Buffer& views, DescriptorArena* arena);
+                             const shader::SplatPush& base, const Buffer& views, DescriptorArena* arena,
+                             bool read_first);
 
  private:
   explicit BufferSplat(Device& device) : device_(device) {}
@@ -66,7 +69,7 @@ class BufferSplat {
   std::vector<Buffer> buffers_;  // one per frame slot
   DescriptorLayout descriptors_;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  SplatPipelines pipelines_;
 };
 
 }  // namespace penumbra::points

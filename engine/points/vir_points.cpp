@@ -227,8 +227,9 @@ VirPoints::~VirPoints() {
   static_maps_.reset();
   buffer_splat_.reset();
   for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
-  for (VkPipeline p : {generate_, generate_full_, split_, split_args_, tiles_, cull_, args_, splat_, count_})
+  for (VkPipeline p : {generate_, generate_full_, split_, split_args_, tiles_, cull_, args_, count_})
     vkDestroyPipeline(device_.device, p, nullptr);
+  destroy_splat_pipelines(device_, splat_);
   vkDestroyPipelineLayout(device_.device, point_layout_, nullptr);
   vkDestroyPipelineLayout(device_.device, splat_layout_, nullptr);
   destroy_descriptor_layout(device_, point_descriptors_);
@@ -261,13 +262,16 @@ Status VirPoints::create_pipelines() {
                          Named{"vir_generate_full.comp", &generate_full_, point_layout_}, Named{"vir_split.comp", &split_, point_layout_},
                          Named{"vir_split_args.comp", &split_args_, point_layout_}, Named{"vir_tiles.comp", &tiles_, point_layout_},
                          Named{"vir_cull.comp", &cull_, point_layout_}, Named{"vir_args.comp", &args_, point_layout_},
-                         Named{"vir_splat.comp", &splat_, splat_layout_}, Named{"vir_count.comp", &count_, splat_layout_}}) {
+                         Named{"vir_count.comp", &count_, splat_layout_}}) {
     auto shader = load_shader(device_, n.file);
     if (!shader) return shader.error();
     *n.pipeline = create_compute_pipeline(device_, n.layout, shader.value());
     name_object(device_, *n.pipeline, n.file);
     vkDestroyShaderModule(device_.device, shader.value(), nullptr);
   }
+  auto splat = create_splat_pipelines(device_, splat_layout_, "vir_splat.comp");
+  if (!splat) return splat.error();
+  splat_ = splat.value();
   return Ok{};
 }
 
@@ -821,6 +825,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
   const uint32_t group = views_per_traversal(vir, view_count);
   const bool gs = vir.splat == SplatMethod::GeometryShader;
   const bool accumulate = vir.accumulate && !gs && group < view_count;
+  const VkPipeline pipeline = splat_.pick(reads_before_min(vir.splat_read, device_));
   const Buffer* view_buffer = &views;
   struct Splat {
     std::vector<SetRead> sets;
@@ -836,11 +841,12 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
         d.maps = b.write(into, Use::StorageWrite, gs ? Stage::Fragment : Stage::Compute);
         if (keep) b.side_effect();  // the kept maps serve later frames, which the graph cannot see
       },
-      [this, view_buffer, arena, base, group, view_count, scratch, scratch_fresh, gs](const Splat& d, PassContext& ctx) {
+      [this, pipeline, view_buffer, arena, base, group, view_count, scratch, scratch_fresh, gs](const Splat& d,
+                                                                                              PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
         const Image& maps = image_of(ctx.image(d.maps).handle);
         const VkPipelineBindPoint bind_point = gs ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
-        if (!gs) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
+        if (!gs) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         if (scratch_fresh) {
           const VkImageMemoryBarrier2 to_general =
               image_barrier(*scratch, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
@@ -919,7 +925,8 @@ std::optional<fg::ImageHandle> VirPoints::add_buffer_splat(fg::FrameGraph& graph
   for (const SetRead& r : reads)
     sources.push_back({r.counters, r.points, &r.set->counters, level_descriptor(2, *r.set, level), r.offset});
   const uint32_t group = views_per_traversal(frame.vir, maps_desc.layers);
-  return buffer_splat_->add_passes(graph, slot, sources, start, maps_desc, group, base, views, arena);
+  return buffer_splat_->add_passes(graph, slot, sources, start, maps_desc, group, base, views, arena,
+                                   reads_before_min(frame.vir.splat_read, device_));
 }
 
 fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,

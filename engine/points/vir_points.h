@@ -37,6 +37,7 @@
 #include "gpu/image.h"
 #include "lights/area_light.h"
 #include "points/buffer_splat.h"
+#include "points/splat_pipelines.h"
 #include "points/vir_settings.h"
 #include "shared/shadow_types.h"
 #include "shared/point_types.h"
@@ -186,7 +187,7 @@ class VirPoints {
   VkPipeline generate_ = VK_NULL_HANDLE, generate_full_ = VK_NULL_HANDLE;  // the fast pass and the general path
   VkPipeline split_ = VK_NULL_HANDLE, split_args_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE,
              args_ = VK_NULL_HANDLE;
-  VkPipeline splat_ = VK_NULL_HANDLE;
+  SplatPipelines splat_;  // vir_splat.comp, with and without the read before the atomic min
   VkPipeline count_ = VK_NULL_HANDLE;  // vir_count.comp, the sampling-rate view
   // The graphics-pipeline generator and splat; null where the device lacks their features.
   std::unique_ptr<VirGraphics> graphics_;

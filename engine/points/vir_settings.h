@@ -19,6 +19,12 @@ enum class SplatMethod : uint8_t {
   Partial,         // K views per traversal
   GeometryShader,  // method 10: a geometry shader copies each point to up to 32 views, fragments write
 };
+// Whether the compute splats read a texel before its atomic min (points/splat_pipelines.h).
+enum class SplatRead : uint8_t {
+  Auto,        // read first, except on CPU devices (lavapipe: the large splat a tenth faster without)
+  ReadFirst,   // the read spares the atomics of points behind the texel's depth
+  AtomicOnly,  // every texel a point passes goes straight to the atomic min
+};
 
 struct VirSettings {
   PointGenerator generator = PointGenerator::Compute;
@@ -34,6 +40,7 @@ struct VirSettings {
   // (docs/BENCHMARKS.md, "The shape-dense 2 M scene ... and the splat layout").
   // Where V layers exceed its bindings it falls back to the image, saying so.
   bool splat_buffer = false;
+  SplatRead splat_read = SplatRead::Auto;
   // LoD levels made in one traversal, from `lod` on (lod, lod + 1, ...: R/2^lod,
   // R/2^(lod+1) ...). 1, the default, makes only the level the views splat:
   // 3 levels cost 1.6-2.9 s of generation at 2 M triangles against 0.8 s for

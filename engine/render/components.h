@@ -71,6 +71,7 @@ enum class ShadowTechnique : uint8_t {
 // VIR's own settings live with it (engine/points).
 using points::PointGenerator;
 using points::SplatMethod;
+using points::SplatRead;
 using points::VirSettings;
 
 // A rectangular light: lights::AreaLightShape (emits along its local -Z).

@@ -3,8 +3,8 @@
 // when one traversal covers all V views; serial and partially parallel runs
 // cover one or K views per dispatch). One invocation per point, a loop over
 // the traversal's views: nearest texel, depth as float bits (non-negative
-// floats order like their bits), a read first to skip hopeless updates, then
-// an atomic min. Where the perspective footprint (the point's spacing seen by
+// floats order like their bits), a read first to skip hopeless updates (not
+// on CPU devices: points/splat_pipelines.h), then an atomic min. Where the perspective footprint (the point's spacing seen by
 // the view, from its normal) exceeds one texel, a k x k block is written, so
 // points generated for the light's centre still close every texel.
 #extension GL_GOOGLE_include_directive : require

@@ -5,6 +5,10 @@
 #include "shared/shadow_types.h"
 
 layout(local_size_x = PENUMBRA_SPLAT_GROUP_SIZE) in;
+// Read a texel before its atomic min, which then runs only where the point is
+// nearer; false: every texel a point passes goes to the atomic min. The same
+// maps either way (engine/points/splat_pipelines.h says which is faster where).
+layout(constant_id = 0) const bool kReadFirst = true;
 // A uniform buffer: lavapipe reads it with scalar loads (resolve_common.glsl).
 layout(set = 0, binding = 0, std140) uniform Views { ShadowView views[PENUMBRA_MAX_LIGHT_VIEWS]; };
 layout(set = 0, binding = 1, std430) readonly buffer Counters { uint counters[]; };
@@ -38,7 +42,7 @@ void main() {
         if (!near_texel_centre(xy)) continue;
         uint bits = floatBitsToUint(depth);
         ivec3 texel = ivec3(ivec2(xy), first_layer + int(v - first_view));
-        if (MAP_LOAD(texel) <= bits) continue;
+        if (kReadFirst && MAP_LOAD(texel) <= bits) continue;
         MAP_MIN(texel, bits);
       }
       continue;
@@ -52,7 +56,7 @@ void main() {
         for (int x = 0; x < target.size; ++x) {
           ivec3 texel = ivec3(target.corner + ivec2(x, y), layer);
           if (any(greaterThanEqual(texel.xy, ivec2(target.resolution))) || any(lessThan(texel.xy, ivec2(0)))) continue;
-          if (MAP_LOAD(texel) <= target.depth_bits) continue;
+          if (kReadFirst && MAP_LOAD(texel) <= target.depth_bits) continue;
           MAP_MIN(texel, target.depth_bits);
         }
     }

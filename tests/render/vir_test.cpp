@@ -16,6 +16,7 @@
 
 #include "gpu/testing/gpu_test_fixture.h"
 #include "points/buffer_splat.h"
+#include "points/splat_pipelines.h"
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
 #include "scene/asset.h"
@@ -100,8 +101,9 @@ TEST_F(VirTest, MapsAreWatertightAndCloseToMvrsDepth) {
 }
 
 // Serial, partially parallel (with and without the accumulation buffer), fully
-// parallel, the geometry-shader splat, and both point generators: the same maps,
-// bit for bit (the raster generator against the compute one's own grids).
+// parallel, the geometry-shader splat, both point generators, and the compute
+// splats with and without the read before the atomic min: the same maps, bit
+// for bit (the raster generator against the compute one's own grids).
 TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
   auto reference_loop = make_loop(vir_settings(40, 128));
   ASSERT_TRUE(reference_loop);
@@ -113,6 +115,7 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
     bool accumulate;
     PointGenerator generator;
     bool buffer = false;  // VirSettings::splat_buffer
+    SplatRead read = SplatRead::Auto;
   };
   const Variant variants[] = {
       {"serial", SplatMethod::Serial, 1, false, PointGenerator::Compute},
@@ -123,6 +126,12 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
       {"raster generator", SplatMethod::Parallel, 0, false, PointGenerator::Raster},
       {"parallel+buf", SplatMethod::Parallel, 0, false, PointGenerator::Compute, true},
       {"partial:7+buf", SplatMethod::Partial, 7, false, PointGenerator::Compute, true},
+      {"parallel, read first", SplatMethod::Parallel, 0, false, PointGenerator::Compute, false, SplatRead::ReadFirst},
+      {"parallel, atomic only", SplatMethod::Parallel, 0, false, PointGenerator::Compute, false, SplatRead::AtomicOnly},
+      {"serial, read first", SplatMethod::Serial, 1, false, PointGenerator::Compute, false, SplatRead::ReadFirst},
+      {"parallel+buf, read first", SplatMethod::Parallel, 0, false, PointGenerator::Compute, true, SplatRead::ReadFirst},
+      {"parallel+buf, atomic only", SplatMethod::Parallel, 0, false, PointGenerator::Compute, true,
+       SplatRead::AtomicOnly},
   };
   // The raster generator lays the triangles' own grids only (no light-plane
   // lattice): its reference is the compute generator's with the lattice off.
@@ -138,6 +147,7 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
     s.vir.accumulate = v.accumulate;
     s.vir.generator = v.generator;
     s.vir.splat_buffer = v.buffer;
+    s.vir.splat_read = v.read;
     auto loop = make_loop(s);
     ASSERT_TRUE(loop) << v.name;
     const std::vector<float> maps = maps_of(*loop);
@@ -400,6 +410,21 @@ TEST_F(VirTest, BadSettingsAreRefused) {
   s = vir_settings();
   s.vir.levels = 9;
   EXPECT_FALSE(loop->set_shadow_settings(s).ok());
+}
+
+
+// SplatRead::Auto drops the read before the atomic min on CPU devices only
+// (lavapipe, where both are a loop over the SIMD lanes); the explicit forms hold everywhere.
+TEST(SplatReadTest, AutoReadsFirstExceptOnCpuDevices) {
+  Device device;  // no handles: only the properties are read
+  device.properties.deviceType = VK_PHYSICAL_DEVICE_TYPE_CPU;
+  EXPECT_FALSE(points::reads_before_min(SplatRead::Auto, device));
+  EXPECT_TRUE(points::reads_before_min(SplatRead::ReadFirst, device));
+  for (const VkPhysicalDeviceType gpu : {VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU}) {
+    device.properties.deviceType = gpu;
+    EXPECT_TRUE(points::reads_before_min(SplatRead::Auto, device));
+    EXPECT_FALSE(points::reads_before_min(SplatRead::AtomicOnly, device));
+  }
 }
 
 }  // namespace

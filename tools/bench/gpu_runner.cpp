@@ -88,6 +88,7 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else if (name == "slope_bias") vir.slope_bias_texels = static_cast<float>(value);
     else if (name == "normal_offset") vir.normal_offset_texels = static_cast<float>(value);
     else if (name == "depth_bias") vir.depth_bias = static_cast<float>(value);
+    else if (name == "read_first") vir.splat_read = value != 0.0 ? render::SplatRead::ReadFirst : render::SplatRead::AtomicOnly;
     else return Error{"penumbra-bench: --vir-set: unknown setting " + name};
   }
   return settings;

@@ -149,11 +149,13 @@ void VulkanBackend::begin_frame(uint64_t frame_index) {
 // pass and times it on the host; end_frame() compares that with the pass's
 // ordinary-frame timestamps. (An isolated pass's own timestamps may look
 // right even where ordinary ones do not, so they are never the evidence.)
+//
+// Only passes that produced timestamps since the last calibration count: a
+// pass that ran once and was then skipped (the kept static maps' splat) would
+// otherwise make every later frame a calibration frame, every pass of it
+// submitted alone (4 ms of the demo's 41 on lavapipe).
 bool VulkanBackend::wants_calibration() const {
-  if (options_.timing != TimingMode::Auto) return false;
-  for (const auto& [name, ms] : latest_gpu_ms_)
-    if (!calibration_.clocks.contains(name)) return true;
-  return false;
+  return options_.timing == TimingMode::Auto && !uncalibrated_.empty();
 }
 
 bool VulkanBackend::calibrating() const { return calibrating_; }
@@ -243,6 +245,8 @@ void VulkanBackend::end_frame() {
         PENUMBRA_INFO("timestamps of pass '%s' are implausible on this driver: its GPU time now comes from the "
                       "host clock (cpu-fallback)", name.c_str());
     calibrating_ = false;
+    ++calibration_frames_;
+    uncalibrated_.clear();  // those that did not run wait for their next timestamps
   }
   if (options_.frames_in_flight == 1) {
     wait_timeline(device_, timeline_, slot.done_value);
@@ -257,7 +261,11 @@ void VulkanBackend::resolve_slot(FrameSlot& slot) {
   for (uint32_t i = 0; i < options_.max_passes && i < slot.pass_names.size(); ++i) {
     if (slot.pass_names[i].empty()) continue;
     // Isolated passes were timed on the host; their timestamps are no evidence.
-    if (times[i].available && slot.host_ms[i] < 0.0) set_latest(latest_gpu_ms_, slot.pass_names[i], times[i].ms);
+    if (!times[i].available || slot.host_ms[i] >= 0.0) continue;
+    const std::string& name = slot.pass_names[i];
+    set_latest(latest_gpu_ms_, name, times[i].ms);
+    const bool listed = std::find(uncalibrated_.begin(), uncalibrated_.end(), name) != uncalibrated_.end();
+    if (!calibration_.clocks.contains(name) && !listed) uncalibrated_.push_back(name);
   }
 }
 

@@ -73,6 +73,9 @@ class VulkanBackend final : public fg::Backend {
   TimingMode timing_mode() const { return options_.timing; }
   // Passes whose GPU times come from the host clock after calibration.
   std::vector<std::string> host_timed_passes() const;
+  // Calibration frames run so far (TimingMode::Auto): one per pass that
+  // brings timestamps without a verdict, not one per frame.
+  uint64_t calibration_frames() const { return calibration_frames_; }
 
   // fg::Backend
   uint64_t create_image(const fg::ImageDesc& desc, fg::UseMask usage, std::string_view debug_name) override;
@@ -125,6 +128,8 @@ class VulkanBackend final : public fg::Backend {
   std::vector<PendingDestroy> pending_destroys_;
   TimingCalibration calibration_;
   bool calibrating_ = false;
+  uint64_t calibration_frames_ = 0;
+  std::vector<std::string> uncalibrated_;  // passes with ordinary timestamps since the last calibration, no verdict
   uint64_t frames_begun_ = 0;
   double pass_host_start_ = 0.0;
   // The latest resolved GPU times by pass name (frames in flight > 1 read

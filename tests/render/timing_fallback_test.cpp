@@ -72,5 +72,43 @@ TEST_F(TimingFallbackTest, ComputePassAfterDrawingGetsAPlausibleClock) {
   test::destroy_fill_pipeline(device(), fill);
 }
 
+// A pass that runs once and is then skipped (as the kept static maps' splat
+// is) gets no verdict, and must not make every later frame a calibration
+// frame, which submits each pass alone: one calibration, for the pass that
+// keeps running. (Before the fix: a calibration every frame after the first.)
+TEST_F(TimingFallbackTest, APassThatStopsRunningIsNotCalibratedForever) {
+  test::FillPipeline fill = test::create_fill_pipeline(device());
+  ASSERT_NE(fill.pipeline, VK_NULL_HANDLE);
+  fg_vulkan::VulkanBackend backend(device(), {.frames_in_flight = 1, .timing = fg_vulkan::TimingMode::Auto});
+  fg::FrameGraph graph;
+  constexpr int kFrames = 8;
+  for (int frame = 0; frame < kFrames; ++frame) {
+    graph.reset();
+    struct Fill { fg::BufferHandle values; };
+    auto add_fill = [&](const char* name, uint32_t count) {
+      graph.add_pass<Fill>(
+          name,
+          [&](fg::PassBuilder& b, Fill& d) {
+            d.values = b.write(b.create_buffer(name, {count * 4}), fg::Use::StorageWrite, fg::Stage::Compute);
+            b.side_effect();
+          },
+          [this, &fill, count](const Fill& d, fg::PassContext& ctx) {
+            record_fill(device(), ctx.backend<fg_vulkan::VulkanBackend>().command_buffer(), fill,
+                        fg_vulkan::buffer_of(ctx.buffer(d.values).handle), {count, 7, 64}, nullptr);
+          });
+    };
+    if (frame == 0) add_fill("once", 1024);
+    add_fill("every_frame", 1024);
+    ASSERT_TRUE(graph.compile().ok());
+    graph.execute(backend);
+    backend.wait_all();
+  }
+  graph.release_transients(backend);
+  std::printf("%llu calibration frames in %d\n", static_cast<unsigned long long>(backend.calibration_frames()),
+              kFrames);
+  EXPECT_EQ(backend.calibration_frames(), 1u);
+  test::destroy_fill_pipeline(device(), fill);
+}
+
 }  // namespace
 }  // namespace penumbra::render

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "points/hybrid_costs.h"
+#include "shared/shadow_types.h"
 
 namespace penumbra::game {
 
@@ -21,8 +22,10 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
                  "limit) or pcss (default: the scene file's)")
       ->check(CLI::IsMember({"off", "vir", "mvr", "mvr_layered", "mvr_multiview", "pcss"}));
   app.add_option("--views", options.views,
-                 "Light samples V of VIR and MVR (the default is tuned for lavapipe: docs/BENCHMARKS.md)")
-      ->check(CLI::Range(1u, 2048u))
+                 "Light samples V of VIR and MVR (the default is tuned for lavapipe: docs/BENCHMARKS.md; the "
+                 "resolves read at most " + std::to_string(PENUMBRA_MAX_LIGHT_VIEWS) +
+                     ", fewer where a device's uniform buffers are small)")
+      ->check(CLI::Range(1u, uint32_t{PENUMBRA_MAX_LIGHT_VIEWS}))
       ->capture_default_str();
   app.add_option("--res", options.resolution, "Shadow-map resolution R (tuned for lavapipe like V)")
       ->check(CLI::Range(16u, 16384u))

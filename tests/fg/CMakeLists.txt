@@ -1,6 +1,6 @@
 # Frame-graph unit tests against the null backend; no Vulkan. Golden plan
 # dumps live in golden/; PENUMBRA_UPDATE_GOLDEN=1 ./fg_tests rewrites them
-# (review the diff before committing).
+# and fails (review the diff, then run again without it).
 add_executable(fg_tests
   fg_test_util.cpp
   barriers_test.cpp

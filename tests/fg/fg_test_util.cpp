@@ -1,25 +1,11 @@
 #include "fg_test_util.h"
 
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include "support/golden.h"
 
 namespace penumbra::fg::testing {
 
 void expect_golden(const std::string& name, const std::string& actual) {
-  const std::string path = std::string(PENUMBRA_FG_GOLDEN_DIR) + "/" + name;
-  const char* update = std::getenv("PENUMBRA_UPDATE_GOLDEN");
-  if (update != nullptr && std::string(update) == "1") {
-    std::ofstream(path, std::ios::binary) << actual;
-    std::printf("rewrote golden %s\n", path.c_str());
-    return;
-  }
-  std::ifstream file(path, std::ios::binary);
-  ASSERT_TRUE(file.good()) << path << " is missing; run with PENUMBRA_UPDATE_GOLDEN=1 to create it";
-  std::stringstream expected;
-  expected << file.rdbuf();
-  EXPECT_EQ(expected.str(), actual) << "differs from " << path
-                                    << " (PENUMBRA_UPDATE_GOLDEN=1 rewrites it; review the diff)";
+  test_support::expect_matches_golden(std::string(PENUMBRA_FG_GOLDEN_DIR) + "/" + name, actual);
 }
 
 void build_first_frame(FrameGraph& graph, bool shadows) {

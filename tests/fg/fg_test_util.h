@@ -32,8 +32,8 @@ void expect_assert(Body&& body, std::initializer_list<std::string> needles) {
   ADD_FAILURE() << "expected an assertion";
 }
 
-// Compares `actual` with tests/fg/golden/<name>. PENUMBRA_UPDATE_GOLDEN=1
-// rewrites the file instead; review the diff before committing it.
+// Compares `actual` with tests/fg/golden/<name> (support/golden.h:
+// PENUMBRA_UPDATE_GOLDEN=1 rewrites the file and fails the test).
 void expect_golden(const std::string& name, const std::string& actual);
 
 // Pass that does nothing when executed.

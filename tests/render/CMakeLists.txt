@@ -55,6 +55,19 @@ set_tests_properties(demo_headless_no_shadow PROPERTIES LABELS gpu)
 penumbra_add_output_test(demo_headless_builtin_no_shadow "culled: shadow_map \\(3 frames\\)"
   $<TARGET_FILE:penumbra> --headless --frames 3 --validate --scene builtin --no-shadow --width 320 --height 180)
 set_tests_properties(demo_headless_builtin_no_shadow PROPERTIES LABELS gpu)
+# The plan of the demo's own frame (the third: the kept static maps' passes
+# skipped), overlay included, against golden/demo_plan_<case>.txt, for VIR,
+# MVR, PCSS and no shadow. PENUMBRA_UPDATE_GOLDEN=1 rewrites them and fails.
+foreach(case vir mvr pcss no_shadow)
+  set(args --technique ${case})
+  if(case STREQUAL "no_shadow")
+    set(args --no-shadow)
+  endif()
+  set(plan ${CMAKE_CURRENT_BINARY_DIR}/demo_plan_${case}.txt)
+  penumbra_add_golden_output_test(demo_plan_${case} ${plan} ${CMAKE_CURRENT_SOURCE_DIR}/golden/demo_plan_${case}.txt
+    $<TARGET_FILE:penumbra> --headless --frames 3 --validate --width 320 --height 180 ${args} --dump-graph ${plan})
+  set_tests_properties(demo_plan_${case} PROPERTIES LABELS gpu)
+endforeach()
 # Windowed under Xvfb: window, surface, swapchain, present; 0 validation errors.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)

@@ -122,8 +122,11 @@ TEST_F(FirstFrameTest, MatchesReferenceImageAndBrokenVariantDoesNot) {
   auto loop = make_loop();
   ASSERT_TRUE(loop);
   const testing::RgbaImage image = render_frames(*loop, 2);
+  // Updating is a step of its own that never passes: write, fail, look at the image, run again.
   if (const char* update = std::getenv("PENUMBRA_UPDATE_REFERENCE"); update && std::string(update) == "1") {
     ASSERT_TRUE(write_png(reference_path, image.width, image.height, image.pixels).ok());
+    FAIL() << "rewrote " << reference_path << " (PENUMBRA_UPDATE_REFERENCE=1): check it by eye and run again "
+           << "without the variable";
   }
   auto reference = testing::load_png(reference_path);
   ASSERT_TRUE(reference.ok()) << reference.error().message;

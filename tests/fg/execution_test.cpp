@@ -1,4 +1,7 @@
 // execute() on the null backend: call order, callbacks, timings.
+#include <chrono>
+#include <thread>
+
 #include "fg/null_backend.h"
 #include "fg_test_util.h"
 
@@ -98,6 +101,26 @@ TEST_F(Execution, TimingsForEveryExecutedPass) {
   g.execute(backend);
   EXPECT_EQ(g.last_timings().frame_index, 1u);
   g.release_transients(backend);
+}
+
+// A pass's CPU time is the time its body took: a body that sleeps 20 ms
+// reads at least 20 ms, and the next pass starts after it ends.
+TEST_F(Execution, CpuTimeCoversThePassBody) {
+  static constexpr double kSleepMs = 20.0;
+  FrameGraph g;
+  NullBackend backend;
+  g.add_pass<Data>("sleeps", [](PassBuilder& b, Data&) { b.side_effect(); },
+                   [](const Data&, PassContext&) {
+                     std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(kSleepMs));
+                   });
+  g.add_pass<Data>("after", [](PassBuilder& b, Data&) { b.side_effect(); }, kNoExecute);
+  ASSERT_TRUE(g.compile().ok());
+  g.execute(backend);
+  const FrameTimings& t = g.last_timings();
+  ASSERT_EQ(t.passes.size(), 2u);
+  EXPECT_GE(t.passes[0].cpu_ms, kSleepMs);
+  EXPECT_GE(t.passes[1].cpu_start_ms, t.passes[0].cpu_start_ms + kSleepMs);
+  EXPECT_LT(t.passes[1].cpu_ms, t.passes[0].cpu_ms) << "the empty pass is not charged the sleep";
 }
 
 TEST_F(Execution, WithoutGpuTimesTheClockSaysNone) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "gpu/barrier.h"
@@ -35,15 +36,21 @@ TEST_F(TimerTest, TimestampsAreFiniteAndOrdered) {
   timer.begin(cmd, 2);
   test::record_fill(device(), cmd, fill, buffer, {kCount, 2, 1}, nullptr);
   timer.end(cmd, 2);
+  const auto submitted = std::chrono::steady_clock::now();
   submit_and_wait(device(), cmd);
+  const double host_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
 
   const std::vector<PassTime>& times = timer.resolve(device());
   for (uint32_t pass : {0u, 2u}) {
     EXPECT_TRUE(times[pass].available) << "pass " << pass;
-    EXPECT_TRUE(std::isfinite(times[pass].ms));
-    EXPECT_GE(times[pass].ms, 0.0);
-    EXPECT_LT(times[pass].ms, 60'000.0);
     EXPECT_GE(times[pass].end_ticks, times[pass].begin_ticks);
+    // The conversion: ticks times the device's period, in milliseconds.
+    const double expected_ms = static_cast<double>(times[pass].end_ticks - times[pass].begin_ticks) *
+                               static_cast<double>(device().properties.limits.timestampPeriod) * 1e-6;
+    EXPECT_NEAR(times[pass].ms, expected_ms, 1e-9 + 1e-9 * expected_ms) << "pass " << pass;
+    // Both passes ran inside the submission the host waited for: neither can
+    // have taken longer (a wrong period or mask reads far off).
+    EXPECT_LE(times[pass].ms, host_ms) << "pass " << pass;
   }
   EXPECT_GE(times[2].begin_ticks, times[0].end_ticks);
   EXPECT_FALSE(times[1].available) << "pass 1 was never timed";

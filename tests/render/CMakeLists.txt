@@ -3,6 +3,7 @@ add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_sk
 target_sources(render_tests PRIVATE vir_frame_cost_test.cpp vir_lattice_test.cpp vir_hybrid_test.cpp vir_fast_pass_test.cpp
   hybrid_costs_test.cpp outline_levels_test.cpp)
 target_link_libraries(render_tests PRIVATE penumbra::render penumbra::scene penumbra::anim penumbra::gpu_testing
+  penumbra::splat_native
   penumbra::groundtruth penumbra::metrics
   GTest::gtest_main PkgConfig::STB)
 target_compile_definitions(render_tests PRIVATE PENUMBRA_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -35,14 +35,20 @@ const std::string kScene = std::string(PENUMBRA_CONTENT_DIR) + "/scene_10k.gltf"
 // half leaks, half over-shadowing) on thin and curved occluders where a 512^2
 // map over a 40 m ground has 8 cm texels; at 2048^2 it is 0.049.
 constexpr double kMvrRmse = 0.075;
-// A hard shadow from one sample misses every penumbra (measured 0.11): it must
-// fail the MVR bound.
-// PCSS (16 + 16 samples): measured 0.076.
-constexpr double kPcssRmse = 0.10;
-// VIR, 32 views at 512^2 (density 1.5, slope bias 0.5): measured 0.070
-// (0.073 with slope bias 1); splatted maps cover a little more than
-// rasterized ones at silhouettes (over-shadowing), so VIR sits above MVR.
-constexpr double kVirRmse = 0.085;
+// The others as ratios of MVR's RMSE in the same run, against the same reference:
+// A hard shadow from one sample misses every penumbra (measured 1.80x): the
+// check must catch it.
+constexpr double kHardShadowRatio = 1.5;
+// PCSS (16 + 16 samples): measured 1.23x.
+constexpr double kPcssRatio = 1.35;
+// VIR, every mesh as points (density 1.5, slope bias 0.5): measured 1.15x;
+// splatted maps cover a little more than rasterized ones at silhouettes
+// (over-shadowing). docs/BENCHMARKS.md, "Soft shadows (issue #4)".
+constexpr double kVirPointsRatio = 1.20;
+// The VIR hybrid as the bench runs it: measured 0.98x. The docs claim at most
+// 1.05x MVR's on both ladders (docs/BENCHMARKS.md, "Raster or points"); the
+// bench's ratio check asserts it on the quick scene, this on the demo's.
+constexpr double kVirHybridRatio = 1.05;
 
 ShadowSettings settings_for(ShadowTechnique technique, uint32_t views = 32, uint32_t resolution = 512) {
   ShadowSettings s;
@@ -147,20 +153,33 @@ TEST_F(AreaShadowTest, MvrMatchesTheRayTracedReferenceAndAHardShadowDoesNot) {
   const metrics::VisibilityImage hard_image = render_visibility(*point);
   const double hard_rmse = rmse_against(hard_image, converged.image);
   std::printf("hard shadow: rmse %.4f against converged\n", hard_rmse);
-  EXPECT_GT(hard_rmse, kMvrRmse) << "the accuracy check must catch a hard shadow";
+  EXPECT_GT(hard_rmse, kHardShadowRatio * converged_rmse) << "the accuracy check must catch a hard shadow";
 
   auto pcss = make_loop(settings_for(ShadowTechnique::Pcss));
   ASSERT_TRUE(pcss);
   const double pcss_rmse = rmse_against(render_visibility(*pcss), converged.image);
-  std::printf("PCSS 16+16: rmse %.4f against converged\n", pcss_rmse);
-  EXPECT_LT(pcss_rmse, kPcssRmse);
+  std::printf("PCSS 16+16: rmse %.4f against converged (%.3fx MVR's)\n", pcss_rmse, pcss_rmse / converged_rmse);
+  EXPECT_LT(pcss_rmse, kPcssRatio * converged_rmse);
 
-  // VIR from the same 32 samples: its maps are splatted from points.
+  // VIR from the same 32 samples, every mesh as points (the static ones kept
+  // between frames, as the demo plays), and the hybrid as the bench runs it
+  // (points made every frame: the cost model then rasterizes the static meshes).
   auto vir = make_loop(settings_for(ShadowTechnique::Vir));
   ASSERT_TRUE(vir);
   const double vir_rmse = rmse_against(render_visibility(*vir), converged.image);
-  std::printf("VIR 32 x 512^2: rmse %.4f against converged (MVR %.4f)\n", vir_rmse, converged_rmse);
-  EXPECT_LT(vir_rmse, kVirRmse);
+  std::printf("VIR 32 x 512^2, all points: rmse %.4f against converged (%.3fx MVR's)\n", vir_rmse,
+              vir_rmse / converged_rmse);
+  EXPECT_LT(vir_rmse, kVirPointsRatio * converged_rmse);
+  ShadowSettings hybrid_settings = settings_for(ShadowTechnique::Vir);
+  hybrid_settings.vir.hybrid = true;
+  hybrid_settings.vir.cache_points = false;
+  auto hybrid = make_loop(hybrid_settings);
+  ASSERT_TRUE(hybrid);
+  const double hybrid_rmse = rmse_against(render_visibility(*hybrid), converged.image);
+  std::printf("VIR hybrid 32 x 512^2: rmse %.4f against converged (%.3fx MVR's)\n", hybrid_rmse,
+              hybrid_rmse / converged_rmse);
+  EXPECT_NE(hybrid->plan_text().find("] vir_raster_meshes (declared"), std::string::npos) << "the model rasterizes";
+  EXPECT_LT(hybrid_rmse, kVirHybridRatio * converged_rmse);
 }
 
 TEST_F(AreaShadowTest, MultiviewMvrGivesTheSerialImageExactly) {

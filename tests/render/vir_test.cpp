@@ -6,6 +6,8 @@
 // vir_determinism_lp1/lp2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <cstdio>
@@ -17,6 +19,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "points/buffer_splat.h"
 #include "points/splat_pipelines.h"
+#include "splat_native/native_splat.h"
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
 #include "scene/asset.h"
@@ -34,6 +37,48 @@ ShadowSettings vir_settings(uint32_t views = 8, uint32_t resolution = 256) {
   s.views = views;
   s.resolution = resolution;
   return s;
+}
+
+// The native C++ splat (tools/splat_native) of the frame's own points into the
+// frame's own views, with the GPU splat's one-texel rule at `density` (0: none):
+// a reference for the GPU splats that shares none of their code.
+std::vector<float> native_maps(FrameLoop& loop, uint32_t resolution, float density) {
+  (void)loop.point_stats();  // waits for the frame and reads its counters: how many points there are
+  points::VirPoints& vir = loop.renderer().area_shadows().vir();
+  const glm::dvec3 camera(loop.packet().world.camera_position);
+  std::vector<glm::vec4> splatted;
+  for (bool dynamic : {false, true}) {
+    const glm::vec3 offset(vir.origin(dynamic) - camera);
+    for (const glm::uvec4& p : vir.read_points(dynamic, 0))
+      splatted.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
+  }
+  const std::vector<shader::ShadowView>& views = loop.packet().area.views;
+  std::vector<tools::FactoredView> factored;
+  for (const shader::ShadowView& v : views) factored.push_back({v.frame_eye, v.tangent_map, v.frame_right.w});
+  tools::FactoredSplatInput input{splatted, glm::vec3(views.at(0).frame_right), glm::vec3(views[0].frame_up),
+                                  glm::vec3(views[0].axis), factored, resolution, density};
+  std::vector<uint32_t> depth(views.size() * size_t{resolution} * resolution);
+  tools::clear_depths(depth);
+  tools::native_splat(input, depth, 2);
+  std::vector<float> maps(depth.size());
+  for (size_t i = 0; i < depth.size(); ++i) maps[i] = std::bit_cast<float>(depth[i]);
+  return maps;
+}
+
+// Texels covered by one map and not the other, and the largest depth
+// difference where both are.
+struct MapDifference {
+  size_t coverage = 0;
+  float depth = 0.0f;
+};
+
+MapDifference difference(const std::vector<float>& a, const std::vector<float>& b) {
+  MapDifference d;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    if (std::isinf(a[i]) != std::isinf(b[i])) ++d.coverage;
+    else if (!std::isinf(a[i])) d.depth = std::max(d.depth, std::abs(a[i] - b[i]));
+  }
+  return d;
 }
 
 class VirTest : public GpuTest {
@@ -108,6 +153,21 @@ TEST_F(VirTest, EverySplatMethodAndGeneratorGivesTheSameMaps) {
   auto reference_loop = make_loop(vir_settings(40, 128));
   ASSERT_TRUE(reference_loop);
   const std::vector<float> reference = maps_of(*reference_loop);
+  // The reference against the native C++ splat of the same points, so that a
+  // bug every GPU method shares fails too. The two round differently (the
+  // GPU's compiler may fuse multiply-adds), so a point within a rounding of a
+  // texel edge or of the one-texel radius may land on one side in one of them.
+  const MapDifference native = difference(reference, native_maps(*reference_loop, 128, vir_settings().vir.density));
+  std::printf("against the native splat: coverage differs in %zu of %zu texels, depth by at most %.3g\n",
+              native.coverage, reference.size(), native.depth);
+  // Measured on lavapipe: 0 texels, depths equal to the bit.
+  const size_t tolerance = reference.size() / 20000;
+  EXPECT_LE(native.coverage, tolerance);
+  EXPECT_LT(native.depth, 1e-6f);
+  // The comparison sees a wrong rule: the native splat without the GPU's one-texel radius.
+  const MapDifference unfiltered = difference(reference, native_maps(*reference_loop, 128, 0.0f));
+  std::printf("without the one-texel radius: %zu texels differ\n", unfiltered.coverage);
+  EXPECT_GT(unfiltered.coverage, 10 * tolerance);  // measured: 739
   struct Variant {
     const char* name;
     SplatMethod splat;

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace {
@@ -274,6 +276,35 @@ TEST(NativeSplat, FactoredAgreesWithTheMatrixSplat) {
   }
   EXPECT_LT(coverage_differs, matrix.size() / 1000) << coverage_differs << " of " << matrix.size() << " texels";
   EXPECT_LT(largest_difference, 1e-3f);
+}
+
+// near_centre_density keeps a point in a view's texel only within
+// sqrt(1/2) / density texels of its centre (vir_splat.comp's one-texel path):
+// a subset of the points per texel, so fewer texels and none nearer; a tiny
+// density (a radius of 70 texels) keeps every one.
+TEST(NativeSplat, NearCentreDensityKeepsThePointsNearTexelCentres) {
+  const LightScene scene = light_scene(2000, 6);  // under a point a texel: the filter shows
+  constexpr uint32_t r = 64;
+  std::vector<uint32_t> all(6 * r * r), near(all.size()), loose(all.size());
+  clear_depths(all);
+  clear_depths(near);
+  clear_depths(loose);
+  auto input = factored_input(scene, r);
+  native_splat(input, all, 2);
+  input.near_centre_density = 1.5f;
+  native_splat(input, near, 2);
+  input.near_centre_density = 0.01f;
+  native_splat(input, loose, 2);
+  EXPECT_EQ(loose, all);
+  const size_t written_all = written_texels(all), written_near = written_texels(near);
+  std::printf("%zu texels of all points, %zu of those near a centre\n", written_all, written_near);
+  EXPECT_LT(written_near, written_all * 9 / 10);
+  EXPECT_GT(written_near, written_all / 4);
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (near[i] != kNativeSplatClearDepth) {
+      ASSERT_GE(near[i], all[i]) << "texel " << i;
+    }
+  }
 }
 
 TEST(NativeSplat, FactoredWrongDepthSizeThrows) {

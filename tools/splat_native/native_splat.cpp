@@ -59,9 +59,12 @@ void splat_range(const FactoredSplatInput& input, std::span<uint32_t> depth, siz
       const float y = (e.y * inverse_depth * map.z + map.w) * rf;
       const float z = view.eye.w - view.depth_offset * inverse_depth;
       if (!(x >= 0.0f && x < rf && y >= 0.0f && y < rf && z >= 0.0f && z <= 1.0f)) continue;
-      const size_t tx = static_cast<size_t>(std::floor(x));
-      const size_t ty = static_cast<size_t>(std::floor(y));
-      write_min(depth, v * layer + ty * r + tx, std::bit_cast<uint32_t>(z));
+      const float fx = std::floor(x), fy = std::floor(y);
+      if (const float d = input.near_centre_density; d > 0.0f) {
+        const float dx = x - fx - 0.5f, dy = y - fy - 0.5f;
+        if ((dx * dx + dy * dy) * d * d > 0.5f) continue;
+      }
+      write_min(depth, v * layer + static_cast<size_t>(fy) * r + static_cast<size_t>(fx), std::bit_cast<uint32_t>(z));
     }
   }
 }

@@ -46,6 +46,11 @@ struct FactoredSplatInput {
   glm::vec3 right{1.0f, 0.0f, 0.0f}, up{0.0f, 1.0f, 0.0f}, axis{0.0f, 0.0f, 1.0f};  // the frame
   std::span<const FactoredView> views;
   uint32_t resolution = 0;
+  // > 0: also leave out a view's texel when the point is farther than
+  // sqrt(1/2) / near_centre_density texels from its centre, as vir_splat.comp's
+  // one-texel path does (splat_common.glsl, near_texel_centre; the density of
+  // the points). 0: every texel a point lands in (the bound as timed).
+  float near_centre_density = 0.0f;
 };
 
 void native_splat(const FactoredSplatInput& input, std::span<uint32_t> depth, uint32_t threads);

@@ -44,7 +44,7 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
       ->check(CLI::PositiveNumber);
   app.add_option("--width", options.width, "Window or offscreen width")->check(CLI::Range(16u, 16384u));
   app.add_option("--height", options.height, "Window or offscreen height")->check(CLI::Range(16u, 16384u));
-  app.add_option("--capture", options.capture_path, "Write the last frame to this PNG file");
+  app.add_option("--capture", options.capture_path, "Write the last frame to this PNG file (windowed: drawn once more offscreen at the end, without the overlay)");
   app.add_option("--sampling-view", options.sampling_view_path,
                  "VIR: write view 0's sampling-rate view to this PNG (black ideal, red under-, cyan oversampled)");
   app.add_option("--sampling-mode", options.sampling_view_mode, "1: basic colours, 2: oversampling as a ramp")

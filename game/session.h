@@ -44,6 +44,12 @@ class DemoSession {
   // The last shadow-settings change the device refused.
   const std::string& settings_error() const { return settings_error_; }
   uint32_t screenshots_written() const { return screenshots_; }
+  // Writes the current frame's state to `path` as a PNG (a windowed run's
+  // --capture at its end: drawn once more offscreen, without the overlay).
+  Status capture(const std::string& path) {
+    controls_.screenshot_path = path;
+    return write_screenshot();
+  }
   uint32_t reloads() const { return reloads_; }  // successful ones
   // Loads the scene file again now (the authoring loop calls it on a change).
   Status reload_scene();

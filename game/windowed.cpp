@@ -159,6 +159,9 @@ int run_windowed(const DemoOptions& options) {
       ++frames;
     }
     vkDeviceWaitIdle(dev.device);
+    // --capture: the last frame's state, as the headless run writes it.
+    if (status && session_result && !options.capture_path.empty())
+      status = session_result.value()->capture(options.capture_path);
     if (status && session_result) status = recorder.finish(session_result.value()->loop());
     window_input.session = nullptr;
     session_result = Error{"shut down"};  // the session's loop goes before the swapchain and device

@@ -11,6 +11,7 @@
 #include "render/area_shadows.h"
 #include "render/readback_pass.h"
 #include "render/renderer.h"
+#include "render/sky.h"
 
 namespace penumbra::render {
 
@@ -248,7 +249,7 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
         color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        color.clearValue.color = {{0.55f, 0.68f, 0.85f, 1.0f}};  // sky
+        color.clearValue.color = {{kSkyColor[0], kSkyColor[1], kSkyColor[2], kSkyColor[3]}};
         const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.depth).handle), false);
         begin_rendering(cmd, width, height, &color, &depth);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,

@@ -73,8 +73,8 @@ endforeach()
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   penumbra_add_output_test(demo_windowed_xvfb
-    "windowed swapchain.*summary: frames=20 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0"
-    ${XVFB_RUN} -a $<TARGET_FILE:penumbra> --frames 20 --validate)
+    "windowed swapchain.*wrote screenshot ${CMAKE_CURRENT_BINARY_DIR}/demo_windowed.png.*summary: frames=20 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0"
+    ${XVFB_RUN} -a $<TARGET_FILE:penumbra> --frames 20 --validate --capture ${CMAKE_CURRENT_BINARY_DIR}/demo_windowed.png)
   set_tests_properties(demo_windowed_xvfb PROPERTIES LABELS window)
 endif()
 target_sources(render_tests PRIVATE receiver_bounds_test.cpp)

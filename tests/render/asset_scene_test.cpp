@@ -15,6 +15,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "render/frame_loop.h"
 #include "render/shadow_probe.h"
+#include "render/sky.h"
 
 namespace penumbra::render {
 namespace {
@@ -157,10 +158,7 @@ TEST_F(AssetSceneTest, EverySharedSampleRenders) {
     const std::vector<uint8_t> pixels = loop->read_pixels();
     size_t covered = 0;
     for (size_t i = 0; i < pixels.size(); i += 4) {
-      // The clear colour is (0.55, 0.68, 0.85): anything else is geometry.
-      const bool sky = std::abs(pixels[i] - 140) <= 1 && std::abs(pixels[i + 1] - 173) <= 1 &&
-                       std::abs(pixels[i + 2] - 217) <= 1;
-      covered += !sky;
+      covered += !is_sky_rgba8(&pixels[i], 1);  // anything but the clear colour is geometry
     }
     const double fraction = static_cast<double>(covered) / static_cast<double>(kWidth * kHeight);
     std::printf("%s: %zu draws, %.1f%% of the image covered\n", entry.path().filename().c_str(),

@@ -16,14 +16,11 @@
 #include "gpu/device.h"
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
+#include "render/sky.h"
 #include "splat_native/native_splat.h"
 
 namespace penumbra::bench {
 namespace {
-
-// The clear colour of the shade pass, (0.55, 0.68, 0.85) in RGBA8: pixels that
-// still hold it are sky, not receivers.
-bool is_sky(const uint8_t* rgba) { return rgba[0] == 140 && rgba[1] == 173 && rgba[2] == 217; }
 
 Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
   // mvr_outline: MVR drawing each mesh's raster outline, as VIR's hybrid
@@ -183,7 +180,7 @@ class GpuRunner : public Runner {
     result.visibility.visibility = visibility;
     result.visibility.receiver_mask.resize(visibility.size());
     for (size_t i = 0; i < visibility.size(); ++i) {
-      result.visibility.receiver_mask[i] = is_sky(&pixels[i * 4]) ? 0 : 1;
+      result.visibility.receiver_mask[i] = render::is_sky_rgba8(&pixels[i * 4]) ? 0 : 1;  // sky: not a receiver
       if (!result.visibility.receiver_mask[i]) result.visibility.visibility[i] = 0.0f;
     }
 

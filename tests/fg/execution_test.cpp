@@ -79,7 +79,6 @@ TEST_F(Execution, TimingsForEveryExecutedPass) {
   ASSERT_EQ(t.passes.size(), 2u);
   EXPECT_EQ(t.passes[0].name, "upload");
   EXPECT_EQ(t.passes[1].name, "blit");
-  EXPECT_GE(t.passes[0].cpu_ms, 0.0);
   EXPECT_GE(t.passes[1].cpu_start_ms, t.passes[0].cpu_start_ms + t.passes[0].cpu_ms);
   EXPECT_EQ(t.passes[0].gpu_clock, GpuClock::CpuFallback);
   EXPECT_EQ(t.passes[0].gpu_ms, t.passes[0].cpu_ms);

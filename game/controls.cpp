@@ -161,6 +161,16 @@ Status apply_controls(DemoControls& controls, const std::optional<DemoControls>&
   camera.target = controls.camera.position + fly_forward(controls.camera);
 
   auto* light = registry.try_get<render::AreaLight>(loop.scene().light);
+  // A value typed into the overlay may be anything: the light keeps its place and size.
+  const glm::vec3& c = controls.light.center;
+  const glm::vec2& size = controls.light.size;
+  const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(size.x) &&
+                      std::isfinite(size.y);
+  if (light && !finite) {
+    controls.light.center = light->shape.center;
+    controls.light.size = {light->shape.width, light->shape.height};
+    return Error{"area light: position and size must be finite numbers; the light stays where it was"};
+  }
   if (light) {
     // Only what changed: the scene's own orientation (its roll about the
     // normal) stays until the player turns the light.

@@ -171,15 +171,16 @@ void shadow_controls(DemoControls& controls) {
 void light_controls(LightControls& light) {
   if (!section("area light")) return;
   ImGui::DragFloat3("position", &light.center.x, 0.05f);
-  ImGui::SliderFloat("yaw", &light.yaw_degrees, -180.0f, 180.0f, "%.0f deg");
-  ImGui::SliderFloat("pitch", &light.pitch_degrees, -90.0f, 90.0f, "%.0f deg");
-  ImGui::DragFloat2("size", &light.size.x, 0.02f, 0.05f, 50.0f, "%.2f");
+  // Clamped even when a value is typed in (Ctrl+click).
+  ImGui::SliderFloat("yaw", &light.yaw_degrees, -180.0f, 180.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+  ImGui::SliderFloat("pitch", &light.pitch_degrees, -90.0f, 90.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+  ImGui::DragFloat2("size", &light.size.x, 0.02f, 0.05f, 50.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
 }
 
 void animation_controls(DemoControls& controls) {
   if (!section("animation")) return;
   ImGui::Checkbox("paused", &controls.animation_paused);
-  ImGui::SliderFloat("speed", &controls.animation_speed, 0.0f, 4.0f, "%.2fx");
+  ImGui::SliderFloat("speed", &controls.animation_speed, 0.0f, 4.0f, "%.2fx", ImGuiSliderFlags_AlwaysClamp);
 }
 
 void debug_view_controls(DemoControls& controls) {

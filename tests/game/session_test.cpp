@@ -7,11 +7,13 @@
 #include <set>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "anim/animation_systems.h"
 #include "gpu/testing/gpu_test_fixture.h"
+#include "shared/shadow_types.h"
 
 namespace penumbra::game {
 namespace {
@@ -69,6 +71,31 @@ TEST_F(DemoSessionTest, ControlsReachTheFrame) {
   s.controls().light.center += glm::vec3(0.5f, 0.0f, 0.0f);
   ASSERT_TRUE(frame(s));
   EXPECT_NEAR(s.loop().packet().area.shape.center.x, light_before.x + 0.5f, 1e-5f);
+}
+
+// Requests past the device or the light's limits from the controls (the
+// overlay and scripts write the same DemoControls) get one message naming the
+// limit, and the previous state stays: more views than the resolves read, and
+// a light position typed in as NaN.
+TEST_F(DemoSessionTest, RequestsPastTheLimitsAreRefusedAndThePreviousStateStays) {
+  auto session = DemoSession::create(device(), small_options(PENUMBRA_CONTENT_DIR "/scene_10k.gltf"), 1, true);
+  ASSERT_TRUE(session) << session.error().message;
+  DemoSession& s = *session.value();
+  ASSERT_TRUE(frame(s));
+  s.controls().views = PENUMBRA_MAX_LIGHT_VIEWS + 1;
+  ASSERT_TRUE(frame(s));
+  EXPECT_NE(s.settings_error().find("at most " + std::to_string(PENUMBRA_MAX_LIGHT_VIEWS)), std::string::npos)
+      << s.settings_error();
+  EXPECT_EQ(s.controls().views, 4u) << "the controls show what is rendered";
+  EXPECT_EQ(s.loop().packet().area.views.size(), 4u);
+
+  const glm::vec3 centre = s.loop().packet().area.shape.center;
+  s.controls().light.center.y = std::numeric_limits<float>::quiet_NaN();
+  ASSERT_TRUE(frame(s));
+  EXPECT_NE(s.settings_error().find("must be finite"), std::string::npos) << s.settings_error();
+  EXPECT_EQ(s.loop().packet().area.shape.center, centre);
+  EXPECT_EQ(s.controls().light.center, centre);
+  ASSERT_TRUE(frame(s));  // and the next frame plays on
 }
 
 TEST_F(DemoSessionTest, ABadReloadKeepsThePreviousSceneAndAGoodOneReplacesIt) {

@@ -70,6 +70,8 @@ struct OverlayModel {
   bool vir = false;                      // the point counts below are from VIR
   uint32_t point_lod = 0;                // the level the views splat
   uint64_t static_points = 0, dynamic_points = 0, culled_points = 0;
+  uint64_t overflow_points = 0;    // dropped for want of room (the next generation grows, unless...)
+  bool overflow_at_limit = false;  // ... the buffers are as large as one binding holds
   uint32_t raster_meshes = 0, point_meshes = 0;  // VIR's hybrid split (render/hybrid_raster.h)
   uint64_t raster_triangles = 0, point_triangles = 0;
   double transient_mb = 0.0;             // the frame graph's pooled transients (10^6 bytes)

@@ -75,10 +75,14 @@ OverlayModel make_overlay_model(const OverlaySources& sources) {
     if (points->static_set.exists) {
       model.static_points = points->static_set.points(lod);
       model.culled_points += points->static_set.culled.at(lod);
+      model.overflow_points += points->static_set.overflow();
+      model.overflow_at_limit |= points->static_set.overflow_at_limit;
     }
     if (points->dynamic_set.exists) {
       model.dynamic_points = points->dynamic_set.points(lod);
       model.culled_points += points->dynamic_set.culled.at(lod);
+      model.overflow_points += points->dynamic_set.overflow();
+      model.overflow_at_limit |= points->dynamic_set.overflow_at_limit;
     }
   }
   if (const render::HybridPlan* plan = sources.hybrid) {

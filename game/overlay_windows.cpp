@@ -98,6 +98,9 @@ void points_memory_and_errors(const OverlayModel& model) {
     ImGui::Text("  static %llu  dynamic %llu  culled %llu", static_cast<unsigned long long>(model.static_points),
                 static_cast<unsigned long long>(model.dynamic_points),
                 static_cast<unsigned long long>(model.culled_points));
+    if (model.overflow_at_limit)
+      ImGui::TextColored(kErrorRed, "  %llu points dropped: past one storage binding",
+                         static_cast<unsigned long long>(model.overflow_points));
   }
   ImGui::Text("transient memory: %.1f MB", model.transient_mb);
   if (model.validation_errors > 0) {

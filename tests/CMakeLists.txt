@@ -42,7 +42,8 @@ set_tests_properties(golden_test_passes golden_test_fails_on_difference golden_t
                                 ENVIRONMENT PENUMBRA_UPDATE_GOLDEN=0)  # an update run must not rewrite this one
 set_tests_properties(golden_test_fails_on_difference golden_test_fails_on_exit_status PROPERTIES WILL_FAIL TRUE)
 # Test labels: unit (no Vulkan), gpu (lavapipe under validation), window (Xvfb),
-# content (generated glTF through the Khronos validator; needs node).
+# content (generated glTF through the Khronos validator; needs node), scale
+# (generated 8 M- and 16 M-triangle scenes; the normal build only).
 add_subdirectory(core)
 add_subdirectory(ecs)
 add_subdirectory(scene)

@@ -19,6 +19,7 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
+#include "points/draw_windows.h"
 #include "points/set_reads.h"
 #include "points/static_maps.h"
 #include "points/vir_graphics.h"
@@ -138,7 +139,8 @@ std::string describe(const PointStats& stats) {
     out += std::string(" ") + name + " " + std::to_string(s.points(0)) + " from " + std::to_string(s.triangles) +
            " triangles (sub/peri/supra-pixel " + std::to_string(s.sub_pixel) + "/" + std::to_string(s.peri_pixel) + "/" +
            std::to_string(s.supra_pixel) + ", " + std::to_string(s.deferred) + " to the full pass, culled " +
-           std::to_string(s.culled.at(0)) + ", overflow " + std::to_string(s.overflow()) + ", split " + std::to_string(s.split_levels) + " levels, made " +
+           std::to_string(s.culled.at(0)) + ", overflow " + std::to_string(s.overflow()) +
+           (s.overflow_at_limit ? " at the binding limit" : "") + ", split " + std::to_string(s.split_levels) + " levels, made " +
            std::to_string(s.generations) + "x);";
   };
   set("static", stats.static_set);
@@ -167,6 +169,7 @@ struct VirPoints::PointSet {
   // Raised after an overflow, each for what was asked of it.
   uint64_t wanted_points = 0, wanted_candidates = 0, wanted_records = 0, wanted_tiles = 0, wanted_pieces = 0;
   uint64_t wanted_deferred = 0;
+  bool warned_at_limit = false;  // an overflow no growth can fix has been logged
   Buffer counters, points, candidates, records, tiles, hash, pieces, deferred;
   std::vector<Buffer> params;    // per slot, host visible
   std::vector<Buffer> readback;  // per slot: the counters after generation
@@ -356,7 +359,28 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
   grow(s.deferred, set.deferred_capacity, set.wanted_deferred);
   // Parts that found their queue full were sampled whole: nothing is lost,
   // but the set is denser than it need be until the queues have grown.
-  if (s.overflow() > 0 || s.pieces > s.piece_capacity) set.valid = false;
+  // Made again only where that helps: a buffer already as large as one
+  // binding holds cannot grow, and remaking the set every frame would lose
+  // the same points at the cost of a generation (said once, and in the stats).
+  const uint64_t range = device_.limits.maxStorageBufferRange;
+  auto can_grow = [&](uint64_t asked, uint64_t capacity, uint64_t item_bytes) {
+    return asked > capacity && capacity < range / item_bytes;
+  };
+  const uint64_t record_bytes = PENUMBRA_RECORD_VEC4S * sizeof(glm::vec4);
+  const bool growable = can_grow(most, set.capacity, sizeof(glm::uvec4)) ||
+                        can_grow(s.candidates, set.candidate_capacity, sizeof(glm::uvec4)) ||
+                        can_grow(s.records, set.record_capacity, record_bytes) ||
+                        can_grow(s.tiles, set.tile_capacity, sizeof(glm::uvec2)) ||
+                        can_grow(s.deferred, set.deferred_capacity, 3 * sizeof(glm::vec4));
+  s.overflow_at_limit = s.overflow() > 0 && !growable;
+  if (s.overflow_at_limit && !set.warned_at_limit) {
+    set.warned_at_limit = true;
+    PENUMBRA_WARN("vir: the %s set needs more room than one storage binding holds (%llu bytes): %llu points or "
+                  "candidates are dropped each generation (a lower R, fewer views or the hybrid need fewer)",
+                  set.dynamic ? "dynamic" : "static", static_cast<unsigned long long>(range),
+                  static_cast<unsigned long long>(s.overflow()));
+  }
+  if ((s.overflow() > 0 && growable) || s.pieces > s.piece_capacity) set.valid = false;
 }
 
 void VirPoints::collect_stats() {
@@ -530,8 +554,11 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
             buffer_descriptor(device_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->records),
             buffer_descriptor(device_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->tiles),
             buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->hash),
-            buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices),
-            buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices),
+            // 7, 8: a draw's windows (below); until then the first binding's worth.
+            buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices, 0,
+                              std::min<VkDeviceSize>(vertices.size, device_.limits.maxStorageBufferRange)),
+            buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices, 0,
+                              std::min<VkDeviceSize>(indices.size, device_.limits.maxStorageBufferRange)),
             level_descriptor(9, *s, 1),
             level_descriptor(10, *s, 2),
             level_descriptor(11, *s, 3),
@@ -539,45 +566,59 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
             buffer_descriptor(device_, 13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->deferred)};
         const VkPipelineBindPoint bind_point = raster ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
         if (!raster) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
-        VkBuffer bound = VK_NULL_HANDLE;
         bool first_draw = true;
+        // Each draw in pieces that fit one dispatch and one binding, its
+        // vertices and indices bound as windows (points/draw_windows.h).
+        const BindingLimits limits{device_.limits.maxStorageBufferRange, device_.limits.minStorageBufferOffsetAlignment,
+                                   PENUMBRA_MAX_DISPATCH_GROUPS, PENUMBRA_VIR_GROUP_SIZE};
         for (const TriangleDraw& draw : draws) {
-          const uint32_t triangles = draw.index_count / 3;
-          if (triangles == 0) continue;
           const Buffer& source =
               draw.skinned_vertices >= 0 ? *skinned.at(static_cast<size_t>(draw.skinned_vertices)) : vertices;
-          if (source.buffer != bound) {
-            bound = source.buffer;
-            writes[7] = buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, source);
-            bind_descriptors(device_, cmd, bind_point, point_layout_, 0, point_descriptors_, writes, arena);
-          }
+          const uint64_t vertex_count = draw.vertex_count ? draw.vertex_count : source.size / PENUMBRA_VERTEX_STRIDE;
           shader::VirDrawPush push{};
           push.model = glm::mat4(to_origin * glm::dmat4(draw.model));
-          push.range = glm::vec4(as_float(draw.first_index), as_float(draw.index_count),
-                                 as_float(static_cast<uint32_t>(draw.vertex_offset)), 0.0f);
           push.flags.x = fast_pass ? 0.0f : 1.0f;  // 1: the fast pass defers every triangle
-          vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
-          if (raster) {
-            // The dissertation's form: geometry shader, rasterizer, fragments
-            // append. One rendering scope per draw with a barrier between:
-            // draws append to the same buffers (atomics, but the validation
-            // layer cannot tell), and no barrier may sit inside a scope.
-            if (!first_draw)
-              compute_barrier(cmd, VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                              VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-            raster->begin_generation(cmd);
-            raster->draw_generation(cmd, draw.index_count);
-            raster->end_generation(cmd);
-          } else {
-            vkCmdDispatch(cmd, (triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
+          for (const DrawPiece& piece : draw_pieces(draw.index_count / 3, limits)) {
+            const std::optional<DrawWindow> window =
+                draw_window(draw.first_index, draw.vertex_offset, vertex_count, piece, source.size, indices.size,
+                            PENUMBRA_VERTEX_STRIDE, limits);
+            if (!window) {  // its vertices fit no binding: the mesh makes no points (said once)
+              if (unbindable_meshes_.insert(draw.mesh).second)
+                PENUMBRA_WARN("vir: mesh %u: its %llu vertices exceed one storage binding (%llu bytes): it makes no "
+                              "points and casts no VIR shadow",
+                              draw.mesh, static_cast<unsigned long long>(vertex_count),
+                              static_cast<unsigned long long>(limits.max_range));
+              break;
+            }
+            writes[7] = buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, source,
+                                          window->vertex_offset_bytes, window->vertex_range);
+            writes[8] = buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices,
+                                          window->index_offset_bytes, window->index_range);
+            bind_descriptors(device_, cmd, bind_point, point_layout_, 0, point_descriptors_, writes, arena);
+            push.range = glm::vec4(as_float(window->first_index), as_float(piece.triangles * 3),
+                                   as_float(static_cast<uint32_t>(window->vertex_offset)), 0.0f);
+            vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
+            if (raster) {
+              // The dissertation's form: geometry shader, rasterizer, fragments
+              // append. One rendering scope per draw with a barrier between:
+              // draws append to the same buffers (atomics, but the validation
+              // layer cannot tell), and no barrier may sit inside a scope.
+              if (!first_draw)
+                compute_barrier(cmd, VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+              raster->begin_generation(cmd);
+              raster->draw_generation(cmd, piece.triangles * 3);
+              raster->end_generation(cmd);
+            } else {
+              vkCmdDispatch(cmd, (piece.triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
+            }
+            first_draw = false;
           }
-          first_draw = false;
         }
-        if (bound == VK_NULL_HANDLE || raster)
-          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
-                           arena);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
+                         arena);
         auto args = [&] {
           after_compute(cmd);
           vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, args_);

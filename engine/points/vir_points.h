@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <utility>
 #include <span>
 #include <string>
@@ -54,6 +55,7 @@ struct TriangleDraw {
   uint32_t first_index = 0;
   uint32_t index_count = 0;
   int32_t vertex_offset = 0;
+  uint32_t vertex_count = 0;      // from vertex_offset on; 0: to the end of the buffer (skinned meshes)
   int32_t skinned_vertices = -1;  // GpuSkinning mesh; -1: the static vertex buffer
   glm::mat4 model{1.0f};          // world
   uint32_t mesh = 0;              // for the cache key
@@ -84,6 +86,7 @@ struct PointSetStats {
   uint64_t points(uint32_t level) const { return std::min<uint64_t>(appended.at(level), capacity); }
   // Points, candidates, records or tiles that did not fit (reported, never written).
   uint64_t overflow() const;
+  bool overflow_at_limit = false;  // the overflow is of buffers as large as one binding holds: growth cannot fix it
 };
 
 struct PointStats {
@@ -187,6 +190,7 @@ class VirPoints {
   VkPipeline generate_ = VK_NULL_HANDLE, generate_full_ = VK_NULL_HANDLE;  // the fast pass and the general path
   VkPipeline split_ = VK_NULL_HANDLE, split_args_ = VK_NULL_HANDLE, tiles_ = VK_NULL_HANDLE, cull_ = VK_NULL_HANDLE,
              args_ = VK_NULL_HANDLE;
+  std::set<uint32_t> unbindable_meshes_;  // meshes whose vertices fit no storage binding, warned about once
   SplatPipelines splat_;  // vir_splat.comp, with and without the read before the atomic min
   VkPipeline count_ = VK_NULL_HANDLE;  // vir_count.comp, the sampling-rate view
   // The graphics-pipeline generator and splat; null where the device lacks their features.

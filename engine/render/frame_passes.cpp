@@ -190,8 +190,8 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         const DrawItem& item = packet.draws[i];
         if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
         const MeshRange& mesh = meshes_.at(item.mesh);
-        points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, item.skinned_vertices,
-                               item.model, item.mesh};
+        points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, mesh.vertex_count,
+                               item.skinned_vertices, item.model, item.mesh};
         t.draw_item = static_cast<uint32_t>(i);
         t.outlines = mesh.outlines;
         t.axis_areas = mesh.axis_areas;

@@ -146,7 +146,7 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
     // Index-only meshes are drawn from their own skinned-vertex buffer, from vertex 0.
     const int32_t vertex_offset = mesh.vertices.empty() ? 0 : static_cast<int32_t>(vertices.size());
     const auto first = static_cast<uint32_t>(indices.size()), count = static_cast<uint32_t>(mesh.indices.size());
-    MeshRange range{first, count, vertex_offset};
+    MeshRange range{first, count, vertex_offset, static_cast<uint32_t>(mesh.vertices.size())};
     range.outlines.triangles[0] = count / 3;
     range.outline_first[0] = first;
     range.axis_areas = axis_projected_areas(mesh);
@@ -176,15 +176,17 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   const VkDeviceSize index_bytes = std::max<VkDeviceSize>(indices.size() * sizeof(uint32_t), sizeof(uint32_t));
   vertices.resize(vertex_bytes / sizeof(Vertex));
   indices.resize(index_bytes / sizeof(uint32_t));
-  // Storage too: VIR's point generation reads the triangles in a compute shader.
+  // Storage too: VIR's point generation reads the triangles in a compute
+  // shader, through windows of at most maxStorageBufferRange (points/draw_windows.h).
+  const VkDeviceSize window = device_.limits.maxStorageBufferRange;
   vertices_ = create_buffer(device_, vertex_bytes,
                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            false);
+                            false, window);
   indices_ = create_buffer(device_, index_bytes,
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                           false);
+                           false, window);
   upload_buffer(device_, vertices_, vertices.data(), vertex_bytes);
   upload_buffer(device_, indices_, indices.data(), index_bytes);
   name_object(device_, vertices_.buffer, "mesh_vertices");

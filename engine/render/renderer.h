@@ -101,6 +101,7 @@ class Renderer {
     uint32_t first_index = 0;
     uint32_t index_count = 0;
     int32_t vertex_offset = 0;
+    uint32_t vertex_count = 0;  // 0: skinned (its own vertices)
     // The raster outlines (render/mesh_outline.h), finest first, later in the
     // same index buffer; one level, the mesh's own range, where it has none
     // (skinned meshes).

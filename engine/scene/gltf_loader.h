@@ -14,10 +14,11 @@
 namespace penumbra::scene {
 
 // Caps checked before anything of that size is allocated: a hostile file
-// can cost at most about these amounts.
+// can cost at most about these amounts. The file and buffer caps leave room
+// for a 16 M-triangle scene (contentgen's is a 337 MB .glb).
 struct LoadOptions {
-  uint64_t max_file_bytes = 256ull << 20;          // the .gltf/.glb itself, and each external file
-  uint64_t max_buffer_bytes_total = 512ull << 20;  // sum of buffers[].byteLength
+  uint64_t max_file_bytes = 1ull << 30;            // the .gltf/.glb itself, and each external file
+  uint64_t max_buffer_bytes_total = 1ull << 30;    // sum of buffers[].byteLength
   uint64_t max_image_pixels = 8192ull * 8192ull;   // per image, width * height
   uint32_t max_json_depth = 64;                    // nesting of [ and {
   uint64_t max_accessor_count = 1ull << 24;        // accessors[].count and sparse.count

@@ -1,6 +1,6 @@
 add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp asset_scene_test.cpp area_shadow_test.cpp shadow_stress_test.cpp vir_test.cpp image_compare.cpp
   ${PROJECT_SOURCE_DIR}/tests/gpu/test_pipelines.cpp)
-target_sources(render_tests PRIVATE vir_culling_test.cpp vir_frame_cost_test.cpp vir_lattice_test.cpp vir_hybrid_test.cpp vir_fast_pass_test.cpp
+target_sources(render_tests PRIVATE draw_windows_test.cpp vir_culling_test.cpp vir_frame_cost_test.cpp vir_lattice_test.cpp vir_hybrid_test.cpp vir_fast_pass_test.cpp
   hybrid_costs_test.cpp outline_levels_test.cpp)
 target_link_libraries(render_tests PRIVATE penumbra::render penumbra::scene penumbra::anim penumbra::gpu_testing
   penumbra::splat_native
@@ -68,6 +68,25 @@ foreach(case vir mvr pcss no_shadow)
   penumbra_add_golden_output_test(demo_plan_${case} ${plan} ${CMAKE_CURRENT_SOURCE_DIR}/golden/demo_plan_${case}.txt
     $<TARGET_FILE:penumbra> --headless --frames 3 --validate --width 320 --height 180 ${args} --dump-graph ${plan})
   set_tests_properties(demo_plan_${case} PROPERTIES LABELS gpu)
+endforeach()
+# Scenes past VIR's limits (label scale: generated here, not committed; the
+# normal build only, about a minute): 8 M and 16 M triangles render under
+# validation. The 16 M scene's index buffer (192 MB) exceeds one storage
+# binding and its ground (4.64 M triangles) one dispatch: the point generation
+# reads them through windows and pieces; its static set needs more candidates
+# than one binding holds, which is said once and drops points, never crashes.
+foreach(size 8m 16m)
+  set(big ${CMAKE_CURRENT_BINARY_DIR}/scale/scene_${size}.glb)
+  add_test(NAME scale_scene_${size}_generate
+           COMMAND $<TARGET_FILE:penumbra-contentgen> --out ${big} --complexity ${size})
+  set_tests_properties(scale_scene_${size}_generate PROPERTIES LABELS scale FIXTURES_SETUP scale_${size})
+  set(expect "summary: frames=3 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0")
+  if(size STREQUAL "16m")
+    set(expect "needs more room than one storage binding holds.*overflow [0-9]+ at the binding limit.*${expect}")
+  endif()
+  penumbra_add_output_test(scale_scene_${size} "${expect}"
+    $<TARGET_FILE:penumbra> --headless --frames 3 --validate --scene ${big} --width 320 --height 180)
+  set_tests_properties(scale_scene_${size} PROPERTIES LABELS scale FIXTURES_REQUIRED scale_${size} RESOURCE_LOCK scale)
 endforeach()
 # Windowed under Xvfb: window, surface, swapchain, present; 0 validation errors.
 find_program(XVFB_RUN xvfb-run)

@@ -52,6 +52,10 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
   app.add_option("--script", options.script_path,
                  "Replay timed input events from this file (camera path, key presses, technique switches, "
                  "screenshots; format: game/script.h); the run ends with the script unless --frames is given");
+  app.add_option("--random-input", options.random_input_seed,
+                 "Play random input from this seed instead of a script (camera, light and key events, technique, V "
+                 "and R switches; the same for the same seed): soak runs, tools/soak.sh")
+      ->excludes("--script");
   app.add_option("--trace", options.trace_path, "Write per-pass CPU/GPU timings as Chrome Trace Event JSON");
   app.add_option("--dump-graph", options.dump_graph_path,
                  "Write the last frame's frame-graph plan (text; a .dot name gives Graphviz)");

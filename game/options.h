@@ -17,6 +17,7 @@ struct DemoOptions {
   std::string capture_path;    // PNG of the last frame
   std::string trace_path;      // Chrome Trace Event JSON
   std::string script_path;     // timed input events to replay (game/script.h)
+  std::optional<uint64_t> random_input_seed;  // or random play (game/script.h random_script), for soak runs
   std::string dump_graph_path; // .dot: Graphviz, anything else: text plan
   bool validate = false;
   bool sync_validation = false;

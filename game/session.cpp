@@ -32,6 +32,11 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(Device& device, const D
     if (!script) return script.error();
     session->script_.emplace(std::move(script).value());
     session->quit_at_end_ = !options.frames;
+  } else if (options.random_input_seed) {
+    // An hour of play unless --frames says how long (the run ends there).
+    const double seconds = options.frames ? static_cast<double>(*options.frames) * kClockStep_s : 3600.0;
+    session->script_.emplace(random_script(*options.random_input_seed, seconds));
+    session->quit_at_end_ = !options.frames;
   }
   session->scene_time_ = session->scene_time();
   return session;

@@ -6,6 +6,7 @@
 #include "core/log.h"
 #include "game/demo.h"
 #include "game/demo_common.h"
+#include "game/resident_memory.h"
 #include "game/session.h"
 #include "gpu/swapchain.h"
 
@@ -121,6 +122,8 @@ int run_windowed(const DemoOptions& options) {
     }
     auto last = std::chrono::steady_clock::now();
     uint64_t frames = 0;
+    // Growth over the second half of a run of known length, as headless (soak runs).
+    MemoryWatch memory(options.frames ? *options.frames / 2 : 200);
     while (status && !glfwWindowShouldClose(window)) {
       DemoSession& session = *session_result.value();
       window_input.session = &session;
@@ -156,13 +159,14 @@ int run_windowed(const DemoOptions& options) {
       if (status) status = present_swapchain_image(dev, swapchain, index);
       recorder.frame_finished(loop.graph());
       if (status) status = session.end_frame(loop.graph().last_timings());
-      ++frames;
+      memory.frame_finished(++frames);
     }
     vkDeviceWaitIdle(dev.device);
     // --capture: the last frame's state, as the headless run writes it.
     if (status && session_result && !options.capture_path.empty())
       status = session_result.value()->capture(options.capture_path);
     if (status && session_result) status = recorder.finish(session_result.value()->loop());
+    std::printf("%s\n", memory.line().c_str());
     window_input.session = nullptr;
     session_result = Error{"shut down"};  // the session's loop goes before the swapchain and device
     for (VkSemaphore s : image_available) vkDestroySemaphore(dev.device, s, nullptr);

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Builds the glTF import fuzzer with clang 14 (ASan + UBSan + libFuzzer),
 # replays a seed corpus made of every shared glTF/GLB file, then fuzzs for
-# FUZZ_SECONDS (default 60). Exit status non-zero on any crash.
+# FUZZ_SECONDS (default 60), growing the corpus in FUZZ_CORPUS (default
+# build-fuzz/corpus). Exit status non-zero on any crash.
 #   tests/fuzz/run_fuzz.sh            (from the repository root or anywhere)
 set -eu
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -13,7 +14,7 @@ cmake -S "$ROOT/tests/fuzz" -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14
 cmake --build "$BUILD"
 
 SEEDS="$BUILD/seeds"
-CORPUS="$BUILD/corpus"
+CORPUS=${FUZZ_CORPUS:-$BUILD/corpus}  # tools/fuzz/long.sh keeps its own under build/
 mkdir -p "$SEEDS" "$CORPUS"
 find "$SHARED/gltf-conformance" "$SHARED/gltf-samples" -type f \( -name '*.gltf' -o -name '*.glb' \) |
   while read -r f; do cp "$f" "$SEEDS/$(echo "$f" | sed "s|$SHARED/||; s|/|_|g")"; done

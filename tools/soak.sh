@@ -4,7 +4,7 @@
 # V and R switches) on the default scene, headless under validation, while the
 # scene file is swapped every SWAP seconds between a broken copy (the reload
 # fails, the previous scene stays) and the good one (it reloads). Then the
-# same play windowed under Xvfb when xvfb-run is installed. It fails unless
+# same play windowed under Xvfb when xvfb-run is installed (SOAK_WINDOWED=0: not). It fails unless
 # every frame ran, the layer counted 0 errors and resident memory grew less
 # than 2 % over the second half (the demo's "memory:" line).
 #   tools/soak.sh [FRAMES] [SEED]     (from anywhere; builds build/ first)
@@ -55,7 +55,7 @@ run() {  # NAME COMMAND...: the demo under the file swapper
 }
 
 run headless "$ROOT/build/bin/penumbra" --headless
-if command -v xvfb-run >/dev/null; then
+if [ "${SOAK_WINDOWED:-1}" = 1 ] && command -v xvfb-run >/dev/null; then
   run windowed xvfb-run -a -s '-screen 0 1024x768x24' "$ROOT/build/bin/penumbra"
 fi
 echo "soak passed"

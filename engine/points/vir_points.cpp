@@ -399,6 +399,9 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   auto sized = [&](uint64_t wanted, uint64_t initial, uint64_t item_bytes) {
     return std::min(std::max(initial, grow ? wanted : 0), range / item_bytes);
   };
+  // VirSettings::initial_capacities (tests): a first size in place of the engine's own.
+  auto initially = [](uint64_t forced, uint64_t own) { return forced ? forced : own; };
+  const InitialCapacities& forced = vir.initial_capacities;
   const uint64_t first = grow && vir.first_frame_room ? expected_points : 0;
   uint64_t capacity = sized(set.wanted_points, std::max<uint64_t>(vir.point_capacity, first), sizeof(glm::uvec4));
   if (const uint64_t most = device_.limits.maxBufferSize; most)
@@ -407,23 +410,29 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   // edge samples; records and tiles: big triangles. First sized from the
   // triangle count and the point capacity, then by what the counters asked.
   const uint64_t candidate_capacity =
-      sized(set.wanted_candidates, std::max<uint64_t>(triangles * (vir.levels * 2 + (uses_lattice(vir) ? 2 : 0)), capacity / 4),
+      sized(set.wanted_candidates,
+            initially(forced.candidates,
+                      std::max<uint64_t>(triangles * (vir.levels * 2 + (uses_lattice(vir) ? 2 : 0)), capacity / 4)),
             sizeof(glm::uvec4));
   const uint64_t record_bytes = PENUMBRA_RECORD_VEC4S * sizeof(glm::vec4);
   // Every triangle of a small set may be big (a room of walls): room for all of them up to
   // 65,536, and at least 1,024 (a few walls split into parts take hundreds).
   const uint64_t record_capacity = sized(
-      set.wanted_records, std::max<uint64_t>({triangles / 4, std::min<uint64_t>(triangles, 65536), 1024}), record_bytes);
-  const uint64_t tile_capacity = sized(set.wanted_tiles, std::max<uint64_t>(capacity / 32, 4096), sizeof(glm::uvec2));
+      set.wanted_records,
+      initially(forced.records, std::max<uint64_t>({triangles / 4, std::min<uint64_t>(triangles, 65536), 1024})),
+      record_bytes);
+  const uint64_t tile_capacity =
+      sized(set.wanted_tiles, initially(forced.tiles, std::max<uint64_t>(capacity / 32, 4096)), sizeof(glm::uvec2));
   const uint64_t hash_size = std::min(next_power_of_two(candidate_capacity * 2), std::bit_floor(range / 8));
   // Split parts: two queues of three vec4 (vertices) a part.
   const uint64_t piece_bytes = 2 * 3 * sizeof(glm::vec4);
-  const uint64_t piece_capacity = sized(set.wanted_pieces, 4096, piece_bytes);
+  const uint64_t piece_capacity = sized(set.wanted_pieces, initially(forced.pieces, 4096), piece_bytes);
   // Deferred triangles (three vec4 each): room for every triangle of the set
   // (the raster generator has no fast pass and defers none).
   const uint64_t deferred_bytes = 3 * sizeof(glm::vec4);
   const uint64_t deferrable = vir.generator == PointGenerator::Raster ? 0 : triangles;
-  const uint64_t deferred_capacity = sized(set.wanted_deferred, std::max<uint64_t>(deferrable, 1024), deferred_bytes);
+  const uint64_t deferred_capacity =
+      sized(set.wanted_deferred, initially(forced.deferred, std::max<uint64_t>(deferrable, 1024)), deferred_bytes);
   if (set.points.buffer && set.capacity == capacity && set.levels == vir.levels &&
       set.candidate_capacity == candidate_capacity && set.record_capacity == record_capacity &&
       set.tile_capacity == tile_capacity && set.piece_capacity == piece_capacity &&

@@ -26,6 +26,14 @@ enum class SplatRead : uint8_t {
   AtomicOnly,  // every texel a point passes goes straight to the atomic min
 };
 
+// The first size of each working buffer of a point set, in items (0: the
+// engine's own, from the triangle count and the point capacity). For tests,
+// which force every growth path with them; growth (grow_capacity) then gives
+// each the room its counters asked for.
+struct InitialCapacities {
+  uint64_t candidates = 0, records = 0, tiles = 0, pieces = 0, deferred = 0;
+};
+
 struct VirSettings {
   PointGenerator generator = PointGenerator::Compute;
   SplatMethod splat = SplatMethod::Parallel;
@@ -94,6 +102,7 @@ struct VirSettings {
   float cull_cell = 1.0f;   // culling cell size in point spacings (rounded down to a power of two)
   uint32_t point_capacity = 1u << 20;  // points per level; grows (next frame) when a frame overflows
   bool grow_capacity = true;
+  InitialCapacities initial_capacities;  // tests only
   // With grow_capacity, a set's first generation has room for R^2 views'
   // worth of points (vir_points.cpp, first_frame_points): a frame that
   // overflows is nondeterministic. Off: point_capacity (the growth test).

@@ -75,10 +75,14 @@ class VirFastPassTest : public GpuTest {
   struct Frame {
     std::vector<float> maps;
     std::vector<glm::uvec4> points;
-    points::PointSetStats stats;
+    points::PointSetStats stats;  // of the last frame
+    points::PointSetStats first;  // of the first
   };
-  Frame render(bool fast_pass, uint32_t resolution) { return render(asset_, fast_pass, resolution); }
-  Frame render(const std::shared_ptr<const scene::Asset>& asset, bool fast_pass, uint32_t resolution) {
+  Frame render(bool fast_pass, uint32_t resolution, const points::InitialCapacities& initial = {}, int frames = 3) {
+    return render(asset_, fast_pass, resolution, initial, frames);
+  }
+  Frame render(const std::shared_ptr<const scene::Asset>& asset, bool fast_pass, uint32_t resolution,
+               const points::InitialCapacities& initial = {}, int frames = 3) {
     FrameLoopOptions options;
     options.width = 160;
     options.height = 90;
@@ -88,18 +92,21 @@ class VirFastPassTest : public GpuTest {
     s.views = 8;
     s.resolution = resolution;
     s.vir.fast_pass = fast_pass;
+    s.vir.initial_capacities = initial;
     options.shadow_settings = s;
     options.readback_shadow_maps = true;
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
     // Three frames: a first frame may overflow (reported) and the set is made again with room.
-    for (int frame = 0; frame < 3; ++frame) {
+    points::PointSetStats first;
+    for (int frame = 0; frame < frames; ++frame) {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
+      if (frame == 0) first = loop.value()->point_stats().static_set;
     }
     Frame f{loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().vir().read_points(false, 0),
-            loop.value()->point_stats().static_set};
+            loop.value()->point_stats().static_set, first};
     EXPECT_EQ(f.stats.overflow(), 0u);
     // The buffer's order is the order of the appends' atomics: sort to compare sets.
     std::sort(f.points.begin(), f.points.end(), [](const glm::uvec4& a, const glm::uvec4& b) {
@@ -167,6 +174,44 @@ TEST_F(VirFastPassTest, FastPassSamplesLatticeTrianglesOverASample) {
     EXPECT_TRUE(fast.points == general.points) << resolution << ": " << fast.points.size() << " against "
                                                << general.points.size() << " points";
     EXPECT_TRUE(fast.maps == general.maps);
+  }
+}
+
+// Every working buffer's growth path, forced (VirSettings::initial_capacities):
+// started at a few items, the first frame asks for more than there is room
+// for and says so; the set is made again with what was asked, and the third
+// frame makes the very points and maps of a run that never overflowed.
+// (Split parts that find their queue full are sampled whole: more points in
+// the first frame, the same ones after.)
+TEST_F(VirFastPassTest, EveryWorkingBufferGrowsFromAForcedSmallStart) {
+  using Stats = points::PointSetStats;
+  const Frame reference = render(true, 256);
+  struct Case {
+    const char* name;
+    points::InitialCapacities initial;
+    uint64_t Stats::*asked;
+    uint64_t Stats::*capacity;
+  };
+  const Case cases[] = {
+      {"candidates", {.candidates = 16}, &Stats::candidates, &Stats::candidate_capacity},
+      {"records", {.records = 2}, &Stats::records, &Stats::record_capacity},
+      {"tiles", {.tiles = 2}, &Stats::tiles, &Stats::tile_capacity},
+      {"split parts", {.pieces = 1}, &Stats::pieces, &Stats::piece_capacity},
+      {"deferred triangles", {.deferred = 4}, &Stats::deferred, &Stats::deferred_capacity},
+  };
+  for (const Case& c : cases) {
+    const Frame grown = render(true, 256, c.initial, 8);
+    std::printf("%s: first frame asked %llu of %llu; then %llu of %llu\n", c.name,
+                static_cast<unsigned long long>(grown.first.*c.asked),
+                static_cast<unsigned long long>(grown.first.*c.capacity),
+                static_cast<unsigned long long>(grown.stats.*c.asked),
+                static_cast<unsigned long long>(grown.stats.*c.capacity));
+    EXPECT_GT(grown.first.*c.asked, grown.first.*c.capacity) << c.name << ": the forced start must overflow";
+    EXPECT_LE(grown.stats.*c.asked, grown.stats.*c.capacity) << c.name;
+    EXPECT_GT(grown.stats.generations, 1u) << c.name << ": made again after the overflow";
+    EXPECT_TRUE(grown.points == reference.points) << c.name << ": " << grown.points.size() << " against "
+                                                  << reference.points.size() << " points";
+    EXPECT_TRUE(grown.maps == reference.maps) << c.name;
   }
 }
 

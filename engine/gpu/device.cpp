@@ -1,5 +1,7 @@
 #include "gpu/device.h"
 
+#include <algorithm>
+
 #include <GLFW/glfw3.h>
 
 #include "core/log.h"
@@ -104,6 +106,14 @@ Result<std::unique_ptr<Device>> create_device(const DeviceOptions& options) {
                                  d.extensions.conservative_rasterization);
   log_summary(d);
   return device;
+}
+
+uint64_t largest_device_local_heap(const Device& device) {
+  uint64_t largest = 0;
+  const VkPhysicalDeviceMemoryProperties& memory = device.memory_properties;
+  for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
+    if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) largest = std::max<uint64_t>(largest, memory.memoryHeaps[h].size);
+  return largest;
 }
 
 void destroy_device(Device& d) {

@@ -265,6 +265,13 @@ Status AreaShadows::check_settings(const ShadowSettings& settings) const {
                  " on this device (its uniform buffer holds " + std::to_string(device_.limits.maxUniformBufferRange) +
                  " bytes, " + std::to_string(sizeof(shader::ShadowView)) + " a view)"};
   const bool vir = settings.technique == ShadowTechnique::Vir;
+  // The frame's V maps and, for VIR, the kept static maps and the hybrid's
+  // raster depth maps beside them: refused before an allocation fails.
+  const uint64_t map_bytes = uint64_t{views} * settings.resolution * settings.resolution * 4 * (vir ? 3 : 1);
+  if (const uint64_t heap = largest_device_local_heap(device_); heap && map_bytes > heap)
+    return Error{"shadow settings: " + std::to_string(views) + " maps of " + std::to_string(settings.resolution) +
+                 "^2 need about " + std::to_string(map_bytes >> 20) + " MiB, more than the device's largest memory heap (" +
+                 std::to_string(heap >> 20) + " MiB)"};
   if (vir)
     if (Status fits = vir_->check_settings(settings.vir); !fits) return fits;
   if (vir && settings.vir.hybrid)

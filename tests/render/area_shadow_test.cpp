@@ -252,6 +252,18 @@ TEST_F(AreaShadowTest, SettingsBeyondTheDeviceAreRefused) {
     EXPECT_NE(beyond.error().message.find("257 light-sample views, but the resolve reads at most 256"), std::string::npos)
         << beyond.error().message;
   }
+  // Maps past the device's memory (V x R^2, three sets for VIR): refused with the sizes, not a failed allocation.
+  const uint64_t heap_mib = largest_device_local_heap(device()) >> 20;
+  ASSERT_GT(heap_mib, 0u);
+  uint32_t resolution = 512;  // the first power of two whose 256 VIR maps, three sets, pass the heap
+  while (uint64_t{256} * resolution * resolution * 4 * 3 <= (heap_mib << 20) && resolution < 16384) resolution *= 2;
+  const Status big = loop->set_shadow_settings(settings_for(ShadowTechnique::Vir, 256, resolution));
+  ASSERT_FALSE(big.ok()) << resolution;
+  EXPECT_NE(big.error().message.find("more than the device's largest memory heap (" + std::to_string(heap_mib) + " MiB)"),
+            std::string::npos)
+      << big.error().message;
+  EXPECT_TRUE(loop->set_shadow_settings(settings_for(ShadowTechnique::Vir, 8, 256)).ok()) << "and it renders on";
+  EXPECT_TRUE(loop->render_offscreen().ok());
 }
 
 }  // namespace

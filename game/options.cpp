@@ -54,7 +54,8 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
                  "screenshots; format: game/script.h); the run ends with the script unless --frames is given");
   app.add_option("--random-input", options.random_input_seed,
                  "Play random input from this seed instead of a script (camera, light and key events, technique, V "
-                 "and R switches; the same for the same seed): soak runs, tools/soak.sh")
+                 "and R switches; the same for the same seed), in two passes of the same play from the same state: "
+                 "soak runs, tools/soak.sh")
       ->excludes("--script");
   app.add_option("--trace", options.trace_path, "Write per-pass CPU/GPU timings as Chrome Trace Event JSON");
   app.add_option("--dump-graph", options.dump_graph_path,

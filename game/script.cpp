@@ -166,6 +166,36 @@ Script random_script(uint64_t seed, double seconds) {
   return script;
 }
 
+Script soak_script(uint64_t seed, double seconds, const DemoControls& start) {
+  const Script play = random_script(seed, seconds / 2.0 - 0.1);
+  // The events that put the controls back where `start` has them.
+  std::vector<ScriptEvent> reset(5);
+  reset[0].type = Type::Camera;
+  const FlyCamera& camera = start.camera;
+  const float pose[5] = {camera.position.x, camera.position.y, camera.position.z, glm::degrees(camera.yaw_radians),
+                         glm::degrees(camera.pitch_radians)};
+  std::copy(std::begin(pose), std::end(pose), reset[0].values);
+  reset[1].type = Type::Light;
+  for (int i = 0; i < 3; ++i) reset[1].values[i] = start.light.center[i];
+  reset[2].type = Type::Views;
+  reset[2].number = start.views;
+  reset[3].type = Type::Resolution;
+  reset[3].number = start.resolution;
+  reset[4].type = Type::Technique;
+  reset[4].technique = start.technique;
+  Script soak;
+  soak.source = "soak:" + std::to_string(seed);
+  for (int pass = 0; pass < 2; ++pass) {
+    const double offset = pass * seconds / 2.0;
+    for (const std::vector<ScriptEvent>* events : {static_cast<const std::vector<ScriptEvent>*>(&reset), &play.events})
+      for (ScriptEvent e : *events) {
+        e.time_s += offset;
+        soak.events.push_back(e);
+      }
+  }
+  return soak;
+}
+
 std::string script_text(const Script& script) {
   std::string out = "# " + script.source + "\n";
   char line[256];

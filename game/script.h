@@ -47,6 +47,11 @@ Result<Script> load_script(const std::string& path);
 // Random play for soak runs: `seconds` of events (camera moves, holds, key
 // presses, technique, V and R switches), the same for the same seed.
 Script random_script(uint64_t seed, double seconds);
+// Soak play: `seconds` of two passes of the same random play, each starting
+// from `start`'s camera, light, technique, V and R, so the first pass reaches
+// every size the pools and caches will have and resident memory must hold
+// still over the second.
+Script soak_script(uint64_t seed, double seconds, const DemoControls& start);
 std::string script_text(const Script& script);
 
 // Replays a script into controls and input, frame by frame.

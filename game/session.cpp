@@ -33,9 +33,10 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(Device& device, const D
     session->script_.emplace(std::move(script).value());
     session->quit_at_end_ = !options.frames;
   } else if (options.random_input_seed) {
-    // An hour of play unless --frames says how long (the run ends there).
+    // An hour of play unless --frames says how long (the run ends there), in
+    // two passes of the same play from the state the demo started in.
     const double seconds = options.frames ? static_cast<double>(*options.frames) * kClockStep_s : 3600.0;
-    session->script_.emplace(random_script(*options.random_input_seed, seconds));
+    session->script_.emplace(soak_script(*options.random_input_seed, seconds, session->controls_));
     session->quit_at_end_ = !options.frames;
   }
   session->scene_time_ = session->scene_time();

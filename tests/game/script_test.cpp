@@ -86,6 +86,36 @@ TEST(Script, PlayerHoldsKeysForTheirDurationAndAppliesPresses) {
   EXPECT_TRUE(player.finished());
 }
 
+// The soak's play: two passes of the same events, each starting from the
+// given controls, the second half a second run of the first.
+TEST(Script, SoakScriptPlaysTheSameRandomPassTwiceFromTheStart) {
+  DemoControls start;
+  start.camera.position = {1.0f, 2.0f, 3.0f};
+  start.views = 12;
+  start.resolution = 384;
+  start.technique = render::ShadowTechnique::Pcss;
+  const Script soak = soak_script(3, 20.0, start);
+  ASSERT_GT(soak.events.size(), 40u);
+  ASSERT_EQ(soak.events.size() % 2, 0u);
+  const size_t half = soak.events.size() / 2;
+  for (size_t i = 0; i < half; ++i) {
+    const ScriptEvent &a = soak.events[i], &b = soak.events[half + i];
+    EXPECT_NEAR(b.time_s, a.time_s + 10.0, 1e-9) << i;
+    EXPECT_EQ(a.type, b.type) << i;
+    EXPECT_EQ(a.key, b.key) << i;
+    EXPECT_LT(a.time_s, 10.0) << i;
+  }
+  // Each pass begins by putting the controls back.
+  DemoControls controls;
+  InputState input;
+  ScriptPlayer player(soak);
+  player.advance(10.0, controls, input);
+  EXPECT_EQ(controls.camera.position, start.camera.position);
+  EXPECT_EQ(controls.views, 12u);
+  EXPECT_EQ(controls.resolution, 384u);
+  EXPECT_EQ(controls.technique, render::ShadowTechnique::Pcss);
+}
+
 TEST(Script, RandomScriptIsDeterministicAndRoundTrips) {
   const Script a = random_script(7, 30.0);
   const Script b = random_script(7, 30.0);

@@ -2,6 +2,8 @@
 // because tinygltf would allocate from it, open a file for it, or not check
 // it at all. The depth of nesting is already bounded (json_depth), so
 // nlohmann's recursive parser is safe here.
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "scene/import_passes.h"
@@ -102,6 +104,60 @@ void check_image_views(std::string_view file, const json& root, const JsonFacts&
   }
 }
 
+// Integer fields the schema bounds below by 0 (offsets) that tinygltf reads
+// into unsigned types without a word: -4 would wrap or fall back to 0. The
+// Khronos validator's VALUE_NOT_IN_RANGE, an error.
+void check_offsets(std::string_view file, const json& root, const char* array, const char* field) {
+  const auto it = root.find(array);
+  if (it == root.end() || !it->is_array()) return;
+  for (size_t i = 0; i < it->size(); ++i) {
+    const json& item = (*it)[i];
+    if (!item.is_object() || !item.contains(field)) continue;
+    checked_size(file, item[field], std::string(array) + "[" + std::to_string(i) + "]." + field, UINT64_MAX);
+  }
+}
+
+// Fields tinygltf refuses with a message that names no object: said here
+// with the JSON path instead.
+void check_named_fields(std::string_view file, const json& root) {
+  const auto array = [&](const char* name) -> const json* {
+    const auto it = root.find(name);
+    return it != root.end() && it->is_array() ? &*it : nullptr;
+  };
+  if (const json* views = array("bufferViews"))
+    for (size_t i = 0; i < views->size(); ++i) {
+      const json& v = (*views)[i];
+      if (!v.is_object() || !v.contains("byteStride")) continue;
+      const std::string where = "bufferViews[" + std::to_string(i) + "].byteStride";
+      const uint64_t stride = checked_size(file, v["byteStride"], where, UINT64_MAX);
+      if (stride < 4 || stride > 252 || stride % 4 != 0)
+        fail_file(file, where, std::to_string(stride) + " is not a multiple of 4 from 4 to 252");
+    }
+  const json* accessors = array("accessors");
+  constexpr std::string_view kTypes[] = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
+  if (accessors)
+    for (size_t i = 0; i < accessors->size(); ++i) {
+      const json& a = (*accessors)[i];
+      if (!a.is_object() || !a.contains("type")) continue;
+      const std::string type = a["type"].is_string() ? a["type"].get<std::string>() : a["type"].dump();
+      if (std::find(std::begin(kTypes), std::end(kTypes), type) == std::end(kTypes))
+        fail_file(file, "accessors[" + std::to_string(i) + "].type", "'" + type + "' is not SCALAR, VEC2-4 or MAT2-4");
+    }
+  const size_t accessor_count = accessors ? accessors->size() : 0;
+  if (const json* meshes = array("meshes"))
+    for (size_t m = 0; m < meshes->size(); ++m) {
+      const json& mesh = (*meshes)[m];
+      if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+      for (size_t p = 0; p < mesh["primitives"].size(); ++p) {
+        const json& primitive = mesh["primitives"][p];
+        if (!primitive.is_object() || !primitive.contains("indices")) continue;
+        const std::string where = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "].indices";
+        const uint64_t index = checked_size(file, primitive["indices"], where, UINT64_MAX);
+        if (index >= accessor_count) fail_file(file, where, "accessor " + std::to_string(index) + " does not exist");
+      }
+    }
+}
+
 }  // namespace
 
 JsonFacts precheck_json(std::string_view file, std::span<const uint8_t> bytes, bool is_glb, const LoadOptions& options,
@@ -157,6 +213,9 @@ JsonFacts precheck_json(std::string_view file, std::span<const uint8_t> bytes, b
       if (a.contains("sparse") && a["sparse"].is_object() && a["sparse"].contains("count"))
         checked_size(file, a["sparse"]["count"], where + ".sparse.count", options.max_accessor_count);
     }
+  check_offsets(file, root, "accessors", "byteOffset");
+  check_offsets(file, root, "bufferViews", "byteOffset");
+  check_named_fields(file, root);
   check_image_views(file, root, facts);
   return facts;
 }

@@ -15,7 +15,10 @@ Interpolation interpolation_of(const ImportContext& ctx, const std::string& name
   if (name.empty() || name == "LINEAR") return Interpolation::Linear;
   if (name == "STEP") return Interpolation::Step;
   if (name == "CUBICSPLINE") return Interpolation::CubicSpline;
-  ctx.fail(where, "'" + name + "' is not LINEAR, STEP or CUBICSPLINE");
+  // The schema lists these three but lets extensions add others: the Khronos
+  // validator warns (VALUE_NOT_IN_LIST), and LINEAR is the default.
+  ctx.warn(where, "'" + name + "' is not LINEAR, STEP or CUBICSPLINE; played as LINEAR");
+  return Interpolation::Linear;
 }
 
 bool path_of(const std::string& name, AnimationPath* path) {

@@ -1,7 +1,7 @@
 # glTF importer tests. The corpora are read in place from shared/ beside the
 # repository (CI keeps a copy of shared/ next to its clone).
 set(PENUMBRA_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
-add_executable(scene_tests corpus_test.cpp samples_test.cpp crafted_test.cpp crafted_gltf.cpp)
+add_executable(scene_tests corpus_test.cpp samples_test.cpp crafted_test.cpp crafted_gltf.cpp schema_rules_test.cpp)
 target_link_libraries(scene_tests PRIVATE penumbra::scene nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE PENUMBRA_SHARED_DIR="${PENUMBRA_SHARED_DIR}")
 penumbra_warnings(scene_tests)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <map>
 
 #include <tiny_gltf.h>
@@ -270,8 +271,15 @@ std::string write_scene(const SceneContent& scene, const std::string& path) {
   b.model.scenes.push_back(gscene);
   b.model.defaultScene = 0;
 
+  // The output's folder is made if missing. tinygltf 2.7 reports success when
+  // its stream could not be opened, so the file is looked for afterwards.
+  const std::filesystem::path out(path);
+  std::error_code error;
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), error);
+  std::filesystem::remove(out, error);
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&b.model, path, false, binary, !binary, binary))
+  if (!writer.WriteGltfSceneToFile(&b.model, path, false, binary, !binary, binary) ||
+      !std::filesystem::is_regular_file(out, error) || std::filesystem::file_size(out, error) == 0)
     return "could not write " + path;
   return {};
 }

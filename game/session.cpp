@@ -37,6 +37,8 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(Device& device, const D
     // two passes of the same play from the state the demo started in.
     const double seconds = options.frames ? static_cast<double>(*options.frames) * kClockStep_s : 3600.0;
     session->script_.emplace(soak_script(*options.random_input_seed, seconds, session->controls_));
+    session->start_controls_ = session->controls_;
+    if (options.frames) session->soak_restart_frame_ = *options.frames / 2;
     session->quit_at_end_ = !options.frames;
   }
   session->scene_time_ = session->scene_time();
@@ -80,6 +82,9 @@ void DemoSession::begin_frame(const InputState* window_input, float dt_s) {
   const auto now = std::chrono::steady_clock::now();
   if (last_frame_start_) frame_history_.add(std::chrono::duration<double, std::milli>(now - *last_frame_start_).count());
   last_frame_start_ = now;
+  // The soak's second pass starts from every control as the run began (the
+  // script's own reset covers camera, light, technique, V and R only).
+  if (soak_restart_frame_ && frames_ == *soak_restart_frame_) controls_ = start_controls_;
   if (script_) {
     script_->advance(clock_s(), controls_, input_);
     dt_s = static_cast<float>(kClockStep_s);

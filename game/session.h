@@ -81,6 +81,10 @@ class DemoSession {
   std::optional<DemoControls> applied_;
   std::optional<ScriptPlayer> script_;
   bool quit_at_end_ = false;
+  // --random-input: at this frame every control goes back to how the run
+  // began, for the second pass of the same play (soak_script).
+  std::optional<uint64_t> soak_restart_frame_;
+  DemoControls start_controls_;
   InputState input_;
   std::string reload_error_;
   std::string settings_error_;

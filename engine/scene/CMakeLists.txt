@@ -14,6 +14,7 @@ penumbra_module(scene
     glb_check.cpp
     json_depth.cpp
     json_precheck.cpp
+    json_schema.cpp
     accessor_decode.cpp
     validate_graph.cpp
     validate_animation.cpp

@@ -3,6 +3,7 @@
 // a read leave its bufferView, or a bufferView leave its buffer.
 #include "scene/accessor_decode.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -101,6 +102,36 @@ std::vector<T> gather(const ImportContext& ctx, int index, Convert convert) {
     }
   }
   return out;
+}
+
+// min and max, where given, are exactly the per-component extremes of the
+// stored values (glTF 2.0, 5.1.7; the validator's ACCESSOR_MIN/MAX_MISMATCH,
+// errors), compared at the component's own precision: a float's bound as a float.
+void check_bounds(const ImportContext& ctx, int index, const tinygltf::Accessor& a) {
+  const std::string where = accessor_name(index);
+  const uint32_t comps = component_count(a.type);
+  for (const auto* bound : {&a.minValues, &a.maxValues})
+    if (!bound->empty() && bound->size() != comps)
+      ctx.fail(where + (bound == &a.minValues ? ".min" : ".max"),
+               "has " + std::to_string(bound->size()) + " numbers for a " + type_name(a.type) + " accessor");
+  // Without a bufferView the values are zeros, which the validator does not hold the bounds to.
+  if ((a.minValues.empty() && a.maxValues.empty()) || a.bufferView < 0) return;
+  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const auto precise = [&](double v) { return is_float ? double(static_cast<float>(v)) : v; };
+  const std::vector<double> values = gather<double>(ctx, index, [](double raw) { return raw; });
+  std::vector<double> lo(comps, INFINITY), hi(comps, -INFINITY);
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) return;  // read_floats names the element
+    lo[i % comps] = std::min(lo[i % comps], values[i]);
+    hi[i % comps] = std::max(hi[i % comps], values[i]);
+  }
+  for (uint32_t c = 0; c < comps; ++c) {
+    const std::string at = "[" + std::to_string(c) + "]";
+    if (!a.minValues.empty() && precise(a.minValues[c]) != lo[c])
+      ctx.fail(where + ".min" + at, std::to_string(a.minValues[c]) + " is not the least value, " + std::to_string(lo[c]));
+    if (!a.maxValues.empty() && precise(a.maxValues[c]) != hi[c])
+      ctx.fail(where + ".max" + at, std::to_string(a.maxValues[c]) + " is not the greatest value, " + std::to_string(hi[c]));
+  }
 }
 
 void validate_sparse(const ImportContext& ctx, int index, const tinygltf::Accessor& a, uint64_t elem) {
@@ -219,6 +250,7 @@ void validate_all_accessors(const ImportContext& ctx) {
       ctx.fail(where + ".bufferView", "bufferView " + std::to_string(a.bufferView) + " does not exist");
     }
     if (a.sparse.isSparse) validate_sparse(ctx, index, a, elem);
+    check_bounds(ctx, index, a);
   }
 }
 

@@ -27,6 +27,9 @@ std::string one_line(std::string_view text);
 // What the JSON pre-scan learned that tinygltf does not keep.
 struct JsonFacts {
   std::vector<uint64_t> buffer_byte_lengths;  // declared buffers[].byteLength
+  std::vector<std::string> image_mime_types;  // declared images[].mimeType ("" if none; tinygltf overwrites it from a data: URI)
+  std::vector<int> ignored_cameras;           // of a type not in the list (a warning): no node uses them
+  std::string rewritten_json;                 // non-empty: the JSON tinygltf parses instead, with those cameras made valid
 };
 
 // Encoded image bytes handed to our tinygltf image callback (uri and data:

@@ -1,5 +1,6 @@
 // Materials, cameras, KHR_lights_punctual lights, and Penumbra's area lights
 // from node extras (schema in asset.h).
+#include <algorithm>
 #include <cmath>
 
 #include "scene/import_passes.h"
@@ -56,6 +57,13 @@ void read_area_light(const ImportContext& ctx, const tinygltf::Value& extras, Ar
   }
 }
 
+// A camera or light of a type the importer does not know stays in its array
+// (indices keep their meaning) but no node uses it.
+void detach(Asset& asset, int Node::*reference, int index) {
+  for (Node& node : asset.nodes)
+    if (node.*reference == index) node.*reference = kNone;
+}
+
 }  // namespace
 
 // Every texture and material texture reference resolves, used or not.
@@ -105,7 +113,7 @@ void import_materials(const ImportContext& ctx, Asset& asset) {
     if (src.alphaMode.empty() || src.alphaMode == "OPAQUE") m.alpha_mode = AlphaMode::Opaque;
     else if (src.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
     else if (src.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
-    else ctx.fail(where + ".alphaMode", "'" + src.alphaMode + "' is not OPAQUE, MASK or BLEND");
+    else m.alpha_mode = AlphaMode::Opaque;  // the schema check warned: "drawn OPAQUE"
     m.alpha_cutoff = finite(ctx, src.alphaCutoff, where + ".alphaCutoff");
     if (m.alpha_cutoff < 0.0f) ctx.fail(where + ".alphaCutoff", "is negative");
     m.double_sided = src.doubleSided;
@@ -119,7 +127,10 @@ void import_cameras_and_lights(const ImportContext& ctx, Asset& asset) {
     const std::string where = "cameras[" + std::to_string(i) + "]";
     Camera c;
     c.name = src.name;
-    if (src.type == "perspective") {
+    const auto& ignored = ctx.facts.ignored_cameras;
+    if (std::find(ignored.begin(), ignored.end(), int(i)) != ignored.end()) {
+      detach(asset, &Node::camera, int(i));  // the schema check warned: "the camera is ignored"
+    } else if (src.type == "perspective") {
       const auto& p = src.perspective;
       c.yfov = finite(ctx, p.yfov, where + ".perspective.yfov");
       c.aspect = finite(ctx, p.aspectRatio, where + ".perspective.aspectRatio");
@@ -136,8 +147,6 @@ void import_cameras_and_lights(const ImportContext& ctx, Asset& asset) {
       c.zfar = finite(ctx, o.zfar, where + ".orthographic.zfar");
       if (c.xmag == 0.0f || c.ymag == 0.0f || c.znear < 0.0f || c.zfar <= c.znear)
         ctx.fail(where + ".orthographic", "needs non-zero xmag/ymag, znear >= 0 and zfar > znear");
-    } else {
-      ctx.fail(where + ".type", "'" + src.type + "' is not perspective or orthographic");
     }
     asset.cameras.push_back(std::move(c));
   }
@@ -149,7 +158,7 @@ void import_cameras_and_lights(const ImportContext& ctx, Asset& asset) {
     if (src.type == "directional") l.type = PunctualLight::Type::Directional;
     else if (src.type == "point") l.type = PunctualLight::Type::Point;
     else if (src.type == "spot") l.type = PunctualLight::Type::Spot;
-    else ctx.fail(where + ".type", "'" + src.type + "' is not directional, point or spot");
+    else detach(asset, &Node::light, int(i));  // the schema check warned: "the light is ignored"
     l.color = colour(ctx, src.color, where + ".color");
     l.intensity = finite(ctx, src.intensity, where + ".intensity");
     l.range = finite(ctx, src.range, where + ".range");

@@ -73,14 +73,19 @@ void import_images(const ImportContext& ctx, Asset& asset) {
     const std::string where = "images[" + std::to_string(i) + "]";
     Image image;
     image.name = src.name;
+    std::span<const uint8_t> bytes;
     if (src.bufferView >= 0) {
-      decode(ctx, buffer_view_bytes(ctx, src.bufferView, where + ".bufferView"), image, where);
-    } else {
-      const auto it = ctx.images.encoded.find(int(i));
-      std::span<const uint8_t> bytes;
-      if (it != ctx.images.encoded.end()) bytes = it->second;
-      decode(ctx, bytes, image, where);
+      bytes = buffer_view_bytes(ctx, src.bufferView, where + ".bufferView");
+    } else if (const auto it = ctx.images.encoded.find(int(i)); it != ctx.images.encoded.end()) {
+      bytes = it->second;
     }
+    // A declared type the bytes contradict (the validator's IMAGE_MIME_TYPE_INVALID, an error).
+    const Format format = sniff(bytes);
+    const std::string& declared = ctx.facts.image_mime_types[i];
+    if ((declared == "image/png" && format == Format::Jpeg) || (declared == "image/jpeg" && format == Format::Png) ||
+        (!declared.empty() && declared != "image/png" && declared != "image/jpeg" && format != Format::Unknown))
+      ctx.fail(where + ".mimeType", "'" + declared + "' but the bytes are a " + (format == Format::Png ? "PNG" : "JPEG"));
+    decode(ctx, bytes, image, where);
     asset.images.push_back(std::move(image));
   }
 }

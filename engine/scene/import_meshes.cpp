@@ -141,6 +141,23 @@ void read_targets(const ImportContext& ctx, const tinygltf::Primitive& src, Prim
   }
 }
 
+// Every texture of the primitive's material reads a TEXCOORD_n the primitive
+// has (the validator's MESH_PRIMITIVE_TOO_FEW_TEXCOORDS, an error).
+void check_texcoord_sets(const ImportContext& ctx, const tinygltf::Primitive& src, const std::string& where) {
+  if (src.material < 0) return;
+  const auto& m = ctx.model.materials[size_t(src.material)];
+  const std::pair<const char*, int> sets[] = {
+      {"pbrMetallicRoughness.baseColorTexture", m.pbrMetallicRoughness.baseColorTexture.index < 0 ? -1 : m.pbrMetallicRoughness.baseColorTexture.texCoord},
+      {"pbrMetallicRoughness.metallicRoughnessTexture", m.pbrMetallicRoughness.metallicRoughnessTexture.index < 0 ? -1 : m.pbrMetallicRoughness.metallicRoughnessTexture.texCoord},
+      {"normalTexture", m.normalTexture.index < 0 ? -1 : m.normalTexture.texCoord},
+      {"occlusionTexture", m.occlusionTexture.index < 0 ? -1 : m.occlusionTexture.texCoord},
+      {"emissiveTexture", m.emissiveTexture.index < 0 ? -1 : m.emissiveTexture.texCoord}};
+  for (const auto& [texture, set] : sets)
+    if (set >= 0 && !src.attributes.count("TEXCOORD_" + std::to_string(set)))
+      ctx.fail(where + ".material", "materials[" + std::to_string(src.material) + "]." + texture + " reads TEXCOORD_" +
+                                        std::to_string(set) + ", which the primitive does not have");
+}
+
 Primitive read_primitive(const ImportContext& ctx, const tinygltf::Primitive& src, const std::string& where) {
   Primitive p;
   p.topology = topology_of(ctx, src.mode, where);
@@ -152,7 +169,10 @@ Primitive read_primitive(const ImportContext& ctx, const tinygltf::Primitive& sr
   size_t count = 0;
   if (pos != attrs.end()) {
     expect_accessor(ctx, pos->second, where + ".attributes.POSITION", TINYGLTF_TYPE_VEC3, {kFloat});
-    count = ctx.model.accessors[size_t(pos->second)].count;
+    const auto& a = ctx.model.accessors[size_t(pos->second)];
+    if (a.minValues.empty() || a.maxValues.empty())  // glTF 2.0, 3.7.2.1: POSITION MUST have min and max
+      ctx.fail(where + ".attributes.POSITION", "accessor " + std::to_string(pos->second) + " has no min and max (POSITION needs both)");
+    count = a.count;
   } else {
     ctx.warn(where + ".attributes", "no POSITION; the primitive is empty");
   }
@@ -161,6 +181,7 @@ Primitive read_primitive(const ImportContext& ctx, const tinygltf::Primitive& sr
     if (pos != attrs.end() && a.count != count)
       ctx.fail(where + ".attributes." + name, "accessor " + std::to_string(index) + " count " + std::to_string(a.count) + " differs from POSITION's " + std::to_string(count));
   }
+  check_texcoord_sets(ctx, src, where);
   if (pos == attrs.end()) return p;
   p.positions = to_vectors<glm::vec3>(read_floats(ctx, pos->second, where + ".attributes.POSITION"));
   p.source_vertex_count = static_cast<uint32_t>(p.positions.size());

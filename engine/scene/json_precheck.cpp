@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/import_passes.h"
+#include "scene/json_schema.h"
 
 namespace penumbra::scene::detail {
 namespace {
@@ -158,6 +159,23 @@ void check_named_fields(std::string_view file, const json& root) {
     }
 }
 
+// tinygltf refuses a camera type outside the schema's list, which the
+// validator only warns about: such a camera is made a valid one in the JSON
+// tinygltf parses, and no node uses it (import_cameras_and_lights).
+void ignore_unknown_cameras(const json& root, JsonFacts& facts) {
+  const auto cameras = root.find("cameras");
+  if (cameras == root.end()) return;
+  json rewritten;
+  for (size_t i = 0; i < cameras->size(); ++i) {
+    const json& type = (*cameras)[i]["type"];  // a string: the schema check said so
+    if (type == "perspective" || type == "orthographic") continue;
+    if (rewritten.is_null()) rewritten = root;
+    rewritten["cameras"][i] = {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 1.0}}}};
+    facts.ignored_cameras.push_back(int(i));
+  }
+  if (!rewritten.is_null()) facts.rewritten_json = rewritten.dump();
+}
+
 }  // namespace
 
 JsonFacts precheck_json(std::string_view file, std::span<const uint8_t> bytes, bool is_glb, const LoadOptions& options,
@@ -217,6 +235,10 @@ JsonFacts precheck_json(std::string_view file, std::span<const uint8_t> bytes, b
   check_offsets(file, root, "bufferViews", "byteOffset");
   check_named_fields(file, root);
   check_image_views(file, root, facts);
+  check_json_schema(file, root, warnings);
+  if (const auto images = root.find("images"); images != root.end())
+    for (const json& image : *images) facts.image_mime_types.push_back(image.value("mimeType", std::string()));
+  ignore_unknown_cameras(root, facts);
   return facts;
 }
 

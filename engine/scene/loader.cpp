@@ -59,6 +59,26 @@ void add_tinygltf_warnings(const std::string& file, const std::string& text, std
   }
 }
 
+// The file with its JSON replaced by `text`: the text itself, or for a GLB
+// the container rebuilt around it (the JSON chunk padded with spaces, the
+// chunks after it as they were).
+std::vector<uint8_t> with_json(std::span<const uint8_t> bytes, std::span<const uint8_t> json, bool is_glb, const std::string& text) {
+  if (!is_glb) return std::vector<uint8_t>(text.begin(), text.end());
+  std::string padded = text;
+  while (padded.size() % 4) padded += ' ';
+  const size_t rest = size_t(bytes.data() + bytes.size() - (json.data() + json.size()));
+  std::vector<uint8_t> out(12 + 8 + padded.size());
+  const auto put = [&](size_t at, uint32_t v) { std::memcpy(out.data() + at, &v, 4); };  // little-endian, as GLB is
+  std::memcpy(out.data(), "glTF", 4);
+  put(4, 2);
+  put(8, uint32_t(out.size() + rest));
+  put(12, uint32_t(padded.size()));
+  std::memcpy(out.data() + 16, "JSON", 4);
+  std::memcpy(out.data() + 20, padded.data(), padded.size());
+  out.insert(out.end(), json.data() + json.size(), bytes.data() + bytes.size());
+  return out;
+}
+
 Asset import(std::span<const uint8_t> bytes, const std::string& file, const std::string& base_dir, const LoadOptions& options) {
   std::vector<std::string> warnings;
   if (bytes.empty()) fail_file(file, "file", "is empty");
@@ -79,6 +99,12 @@ Asset import(std::span<const uint8_t> bytes, const std::string& file, const std:
   fs_context.max_bytes = options.max_file_bytes;
   JsonFacts facts = precheck_json(file, json, is_glb, options, fs_context, warnings);
 
+  // What tinygltf parses: the file, or it with the pre-scan's rewritten JSON.
+  std::vector<uint8_t> rewritten;
+  if (!facts.rewritten_json.empty()) {
+    rewritten = with_json(bytes, json, is_glb, facts.rewritten_json);
+    bytes = rewritten;
+  }
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(make_fs_callbacks(&fs_context));
   loader.SetImageLoader(&store_encoded_image, &image_bytes);

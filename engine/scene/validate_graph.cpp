@@ -61,8 +61,11 @@ void read_transform(const ImportContext& ctx, const tinygltf::Node& src, Node& n
     const auto r = finite_array<4>(ctx, src.rotation, where + ".rotation");
     glm::quat q(r[3], r[0], r[1], r[2]);  // glTF stores x, y, z, w
     const float len = glm::length(q);
-    if (len < 1e-6f) ctx.fail(where + ".rotation", "is a zero quaternion");
-    if (std::fabs(len - 1.0f) > 1e-3f) ctx.warn(where + ".rotation", "not a unit quaternion; normalized");
+    // The Khronos validator's tolerance for a unit quaternion (its
+    // ROTATION_NON_UNIT, an error); within it, normalized without a word.
+    constexpr float kUnitTolerance = 0.00769f;
+    if (std::fabs(len - 1.0f) > kUnitTolerance)
+      ctx.fail(where + ".rotation", "is not a unit quaternion (length " + std::to_string(len) + ")");
     node.rotation = q / len;
   }
   if (!src.scale.empty()) {

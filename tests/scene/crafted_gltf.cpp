@@ -1,5 +1,6 @@
 #include "crafted_gltf.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace penumbra::scene::test {
@@ -34,18 +35,39 @@ int CraftedGltf::add_accessor(int view, int component_type, size_t count, const 
   return int(json["accessors"].size() - 1);
 }
 
+// Components of an accessor type: SCALAR 1, VECn n, MATn n * n.
+static size_t components(const char* type) {
+  const std::string t(type);
+  if (t == "SCALAR") return 1;
+  const size_t n = size_t(t[3] - '0');
+  return t.rfind("MAT", 0) == 0 ? n * n : n;
+}
+
 int CraftedGltf::add_floats(const std::vector<float>& values, const char* type) {
-  const size_t comps = std::string(type) == "SCALAR" ? 1 : size_t(type[3] - '0');
+  const size_t comps = components(type);
   return add_accessor(add_view(values.data(), values.size() * 4), 5126, values.size() / comps, type);
 }
 
 int CraftedGltf::add_u16(const std::vector<uint16_t>& values, const char* type) {
-  const size_t comps = std::string(type) == "SCALAR" ? 1 : size_t(type[3] - '0');
+  const size_t comps = components(type);
   return add_accessor(add_view(values.data(), values.size() * 2), 5123, values.size() / comps, type);
 }
 
 void CraftedGltf::add_triangle_mesh(const std::vector<float>& positions, const std::vector<uint16_t>& indices) {
-  nlohmann::json primitive = {{"attributes", {{"POSITION", add_floats(positions, "VEC3")}}}};
+  const int position = add_floats(positions, "VEC3");
+  // glTF requires POSITION's min and max.
+  if (!positions.empty()) {
+    nlohmann::json lo = nlohmann::json::array(), hi = nlohmann::json::array();
+    for (size_t c = 0; c < 3; ++c) {
+      float l = positions[c], h = positions[c];
+      for (size_t i = c; i < positions.size(); i += 3) l = std::min(l, positions[i]), h = std::max(h, positions[i]);
+      lo.push_back(l);
+      hi.push_back(h);
+    }
+    json["accessors"][size_t(position)]["min"] = lo;
+    json["accessors"][size_t(position)]["max"] = hi;
+  }
+  nlohmann::json primitive = {{"attributes", {{"POSITION", position}}}};
   if (!indices.empty()) primitive["indices"] = add_u16(indices, "SCALAR");
   json["meshes"].push_back({{"primitives", {primitive}}});
   if (!json.contains("nodes")) json["nodes"].push_back({{"mesh", 0}});

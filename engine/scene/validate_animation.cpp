@@ -152,6 +152,9 @@ void import_animations(const ImportContext& ctx, Asset& asset) {
       if (ch.target_node < 0 || size_t(ch.target_node) >= asset.nodes.size()) ctx.fail(cw + ".target.node", "node " + std::to_string(ch.target_node) + " does not exist");
       AnimationSampler& sampler = anim.samplers[size_t(ch.sampler)];
       const Node& node = asset.nodes[size_t(ch.target_node)];
+      // glTF 2.0, 3.11: a node an animation moves MUST NOT have a matrix.
+      if (out.path != AnimationPath::Weights && node.matrix)
+        ctx.fail(cw + ".target.node", "node " + std::to_string(ch.target_node) + " has a matrix, which an animated node must not have");
       uint32_t want = out.path == AnimationPath::Rotation ? 4u : 3u;
       if (out.path == AnimationPath::Weights) {
         if (node.mesh == kNone) ctx.fail(cw + ".target.node", "node " + std::to_string(ch.target_node) + " has no mesh to morph");

@@ -100,7 +100,9 @@ const Rule kRules[] = {
     {"/nodes/0/rotation", json::array({0, 0, 0, 1}), json::array({0, 0, 1}), "rotation"},
     {"/nodes/0/scale", json::array({1, 1, 1}), json::array({1, 1}), "scale"},
     {"/nodes/0/translation", json::array({0, 0, 0}), json::array({0, 0, 0, 0}), "translation"},
-    {"/nodes/0/matrix", json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}), json::array({1, 0, 0}), "matrix"},
+    {"/nodes/2/matrix", json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}), json::array({1, 0, 0}), "matrix"},
+    {"/nodes/0/matrix", nullptr, json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}), "an animated node must not have",
+     Outcome::Reject, "animations[0].channels[0].target.node"},
     {"/meshes/0/primitives/0/mode", 4, 9, "mode"},
     {"/meshes/0/primitives/0/indices", 1, 12, "indices"},
     {"/meshes/0/primitives/0/attributes/POSITION", 0, 12, "POSITION"},
@@ -212,11 +214,13 @@ TEST(GltfSchemaRules, EachRuleLoadsItsValidValueAndRejectsItsInvalidOne) {
     const auto valid = load_text(with(file, rule.field, rule.valid));
     EXPECT_TRUE(valid.ok()) << rule.field << " = " << rule.valid.dump() << ": " << valid.error().message;
     const std::string invalid_text = with(file, rule.field, rule.invalid);
-    // PENUMBRA_DUMP_RULE_FILES=DIR: each invalid file, to check its severity with the Khronos validator.
+    // PENUMBRA_DUMP_RULE_FILES=DIR: each file, to check with the Khronos validator that
+    // the valid one is clean and the invalid one has the severity the rule says.
     if (const char* dir = std::getenv("PENUMBRA_DUMP_RULE_FILES")) {
       std::string name = std::to_string(&rule - kRules) + rule.field;
       std::replace(name.begin(), name.end(), '/', '_');
       std::ofstream(std::string(dir) + "/" + name + ".gltf") << invalid_text;
+      std::ofstream(std::string(dir) + "/valid" + name + ".gltf") << with(file, rule.field, rule.valid);
     }
     const auto invalid = load_text(invalid_text);
     if (rule.outcome == Outcome::Warn) {

@@ -58,6 +58,7 @@ Status RunRecorder::finish(render::FrameLoop& loop) {
 
 int finish_run(const FrameStats& stats, Device& device, const Status& status) {
   if (!status) PENUMBRA_ERROR("%s", status.error().message.c_str());
+  std::printf("%s\n", memory_report_line(device).c_str());  // the peak: what the run needed at most
   destroy_device(device);  // the layer reports leaks at destruction: count them too
   const uint32_t errors = device.validation_error_count();
   std::printf("%s\n", stats.summary_line(errors).c_str());

@@ -37,7 +37,7 @@ int run_headless(const DemoOptions& options) {
       loop.backend().wait_all();
       recorder.frame_finished(loop.graph());
       if (status) status = session.end_frame(loop.graph().last_timings());
-      memory.frame_finished(i + 1);
+      memory.frame_finished(i + 1, device_local_heap_report(*device.value()).used);
     }
     render::FrameLoop& loop = session.loop();
     if (status && !options.capture_path.empty()) {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -14,9 +15,11 @@ uint64_t resident_bytes() {
   return resident_pages * static_cast<uint64_t>(sysconf(_SC_PAGESIZE));
 }
 
-void MemoryWatch::frame_finished(uint64_t frames_done) {
+void MemoryWatch::frame_finished(uint64_t frames_done, uint64_t device_bytes) {
   if (frames_done == warmup_frames_ || warm_bytes_ == 0) warm_bytes_ = resident_bytes();
   end_bytes_ = resident_bytes();
+  const uint64_t every = std::max<uint64_t>(1, warmup_frames_ / 5);
+  if (frames_done % every == 0) trace_.push_back({frames_done, end_bytes_, device_bytes});
 }
 
 std::string MemoryWatch::line() const {
@@ -26,7 +29,14 @@ std::string MemoryWatch::line() const {
   char text[160];
   std::snprintf(text, sizeof text, "memory: rss_warm_mb=%.1f rss_end_mb=%.1f growth_percent=%.2f (after %llu warm-up frames)",
                 warm, end, growth, static_cast<unsigned long long>(warmup_frames_));
-  return text;
+  std::string out = text;
+  out += "\nmemory trace (frame:rss_mb/device_mb):";
+  for (const Sample& s : trace_) {
+    std::snprintf(text, sizeof text, " %llu:%.1f/%.1f", static_cast<unsigned long long>(s.frame),
+                  static_cast<double>(s.rss) / (1024.0 * 1024.0), static_cast<double>(s.device) / (1024.0 * 1024.0));
+    out += text;
+  }
+  return out;
 }
 
 }  // namespace penumbra::game

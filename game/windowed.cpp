@@ -159,7 +159,7 @@ int run_windowed(const DemoOptions& options) {
       if (status) status = present_swapchain_image(dev, swapchain, index);
       recorder.frame_finished(loop.graph());
       if (status) status = session.end_frame(loop.graph().last_timings());
-      memory.frame_finished(++frames);
+      memory.frame_finished(++frames, device_local_heap_report(dev).used);
     }
     vkDeviceWaitIdle(dev.device);
     // --capture: the last frame's state, as the headless run writes it.

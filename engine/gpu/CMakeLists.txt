@@ -13,6 +13,7 @@ penumbra_module(gpu
     gpu_timer.cpp
     image.cpp
     instance.cpp
+    memory.cpp
     physical_device.cpp
     pipeline.cpp
     readback.cpp

@@ -50,25 +50,22 @@ Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags
   const VkMemoryPropertyFlags flags = host_visible
                                           ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
                                           : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-  VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  allocate.allocationSize = requirements.size;
-  allocate.memoryTypeIndex = find_memory_type(device, requirements.memoryTypeBits, flags);
   // Buffers whose address shaders take need memory allocated for it.
   VkMemoryAllocateFlagsInfo address{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
-  if (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) {
+  const bool addressed = usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+  if (addressed) {
     PENUMBRA_ASSERT(device.features.vulkan12.bufferDeviceAddress, "create_buffer: bufferDeviceAddress is not enabled");
     address.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
-    allocate.pNext = &address;
   }
-  VK_CHECK(vkAllocateMemory(device.device, &allocate, nullptr, &buffer.memory));
-  VK_CHECK(vkBindBufferMemory(device.device, buffer.buffer, buffer.memory, 0));
-  if (host_visible) VK_CHECK(vkMapMemory(device.device, buffer.memory, 0, size, 0, &buffer.mapped));
+  buffer.memory = allocate_memory(device, requirements, flags, addressed ? &address : nullptr);
+  VK_CHECK(vkBindBufferMemory(device.device, buffer.buffer, buffer.memory.memory, 0));
+  if (host_visible) VK_CHECK(vkMapMemory(device.device, buffer.memory.memory, 0, size, 0, &buffer.mapped));
   return buffer;
 }
 
 void destroy_buffer(const Device& device, Buffer& buffer) {
   if (buffer.buffer) vkDestroyBuffer(device.device, buffer.buffer, nullptr);
-  if (buffer.memory) vkFreeMemory(device.device, buffer.memory, nullptr);  // unmaps implicitly
+  free_memory(device, buffer.memory);
   buffer = {};
 }
 

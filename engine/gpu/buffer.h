@@ -10,12 +10,13 @@
 
 #include "core/result.h"
 #include "gpu/device.h"
+#include "gpu/memory.h"
 
 namespace penumbra {
 
 struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
+  Allocation memory;  // counted in Device::memory_use
   VkDeviceSize size = 0;
   void* mapped = nullptr;  // persistently mapped when host visible (coherent memory), else null
 };

@@ -46,6 +46,10 @@ Status create_logical_device(Device& d, const DeviceOptions& options) {
     extensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
     d.extensions.push_descriptor = true;
   }
+  if (detail::has_device_extension(d.physical_device, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME)) {
+    extensions.push_back(VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
+    d.extensions.memory_budget = true;
+  }
   if (detail::has_device_extension(d.physical_device, VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME)) {
     extensions.push_back(VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME);
     d.extensions.conservative_rasterization = true;

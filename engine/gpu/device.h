@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "gpu/memory.h"
 
 struct GLFWwindow;
 
@@ -74,6 +75,7 @@ struct DeviceExtensions {
   bool swapchain = false;
   bool push_descriptor = false; // present and in use (see DeviceOptions::use_push_descriptors)
   bool conservative_rasterization = false;
+  bool memory_budget = false;   // VK_EXT_memory_budget: gpu/memory.h reports the driver's budget
 };
 
 // Written by the debug messenger, which may run on any thread.
@@ -112,7 +114,8 @@ struct Device {
   DeviceFunctions fn;
   bool validation_enabled = false;
   bool sync_validation_enabled = false;
-  ValidationLog validation;  // the messenger's user data: Device never moves (held by unique_ptr)
+  ValidationLog validation;
+  mutable MemoryAccounting memory_use;  // gpu/memory.h's allocate_memory and free_memory keep it  // the messenger's user data: Device never moves (held by unique_ptr)
 
   uint32_t validation_error_count() const { return validation.errors.load(); }
   uint32_t validation_warning_count() const { return validation.warnings.load(); }

@@ -90,12 +90,8 @@ Image create_image(const Device& device, const ImageCreateInfo& info) {
 
   VkMemoryRequirements requirements;
   vkGetImageMemoryRequirements(device.device, image.image, &requirements);
-  VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  allocate.allocationSize = requirements.size;
-  allocate.memoryTypeIndex =
-      find_memory_type(device, requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkAllocateMemory(device.device, &allocate, nullptr, &image.memory));
-  VK_CHECK(vkBindImageMemory(device.device, image.image, image.memory, 0));
+  image.memory = allocate_memory(device, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  VK_CHECK(vkBindImageMemory(device.device, image.image, image.memory.memory, 0));
   // Views exist only for usages that take one; a transfer-only image has none.
   const VkImageUsageFlags viewed = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
@@ -107,7 +103,7 @@ Image create_image(const Device& device, const ImageCreateInfo& info) {
 void destroy_image(const Device& device, Image& image) {
   if (image.view) vkDestroyImageView(device.device, image.view, nullptr);
   if (image.image) vkDestroyImage(device.device, image.image, nullptr);
-  if (image.memory) vkFreeMemory(device.device, image.memory, nullptr);
+  free_memory(device, image.memory);
   image = {};
 }
 

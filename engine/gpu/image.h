@@ -7,6 +7,7 @@
 
 #include "core/result.h"
 #include "gpu/device.h"
+#include "gpu/memory.h"
 
 namespace penumbra {
 
@@ -25,7 +26,7 @@ struct ImageCreateInfo {
 struct Image {
   VkImage image = VK_NULL_HANDLE;
   VkImageView view = VK_NULL_HANDLE;  // all layers and mips; null for transfer-only usage
-  VkDeviceMemory memory = VK_NULL_HANDLE;
+  Allocation memory;  // counted in Device::memory_use
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{};
   uint32_t layers = 1;

@@ -29,6 +29,24 @@ TEST_F(DeviceTest, HeadlessDeviceUnderValidation) {
   EXPECT_TRUE(device().features.vulkan12.timelineSemaphore);
 }
 
+// Every allocation is counted in its heap, freeing gives it back, and the
+// peak keeps the most held at once: the scale tests' within-budget check.
+TEST_F(DeviceTest, DeviceMemoryIsCountedPerHeapWithItsPeak) {
+  const HeapReport before = device_local_heap_report(device());
+  Buffer a = create_buffer(device(), 1 << 20, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false, 0);
+  Image image = create_image(device(), {.format = VK_FORMAT_R32_UINT, .extent = {256, 256}, .usage = VK_IMAGE_USAGE_STORAGE_BIT});
+  const HeapReport held = device_local_heap_report(device());
+  EXPECT_GE(held.used - before.used, (1u << 20) + 256u * 256u * 4u);
+  EXPECT_GE(held.peak, held.used);
+  destroy_buffer(device(), a);
+  destroy_image(device(), image);
+  const HeapReport after = device_local_heap_report(device());
+  EXPECT_EQ(after.used, before.used);
+  EXPECT_EQ(after.peak, held.peak);
+  EXPECT_GT(after.budget, 0u);
+  EXPECT_NE(memory_report_line(device()).find("within_budget=yes"), std::string::npos) << memory_report_line(device());
+}
+
 TEST_F(DeviceTest, LimitsAreRead) {
   const DeviceLimits& l = device().limits;
   EXPECT_GE(l.maxStorageBufferRange, 1u << 27);  // spec minimum is 128 MiB

@@ -80,7 +80,8 @@ foreach(size 8m 16m)
   add_test(NAME scale_scene_${size}_generate
            COMMAND $<TARGET_FILE:penumbra-contentgen> --out ${big} --complexity ${size})
   set_tests_properties(scale_scene_${size}_generate PROPERTIES LABELS scale FIXTURES_SETUP scale_${size})
-  set(expect "summary: frames=3 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0")
+  # Within the device's memory: VK_EXT_memory_budget's budget, or the heap's size where the device lacks it.
+  set(expect "device memory: peak_mb=[0-9.]+ held_at_end_mb=[0-9.]+ budget_mb=[0-9.]+ [(][^)]+[)] within_budget=yes\nsummary: frames=3 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0")
   if(size STREQUAL "16m")
     set(expect "needs more room than one storage binding holds.*overflow [0-9]+ at the binding limit.*${expect}")
   endif()

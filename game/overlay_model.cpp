@@ -88,6 +88,7 @@ OverlayModel make_overlay_model(const OverlaySources& sources) {
   if (const render::HybridPlan* plan = sources.hybrid) {
     model.raster_meshes = plan->raster_meshes;
     model.point_meshes = plan->point_meshes;
+    model.unbindable_meshes = plan->unbindable_meshes;
     model.raster_triangles = plan->raster_triangles;
     model.point_triangles = plan->point_triangles;
   }

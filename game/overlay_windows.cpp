@@ -98,6 +98,8 @@ void points_memory_and_errors(const OverlayModel& model) {
     ImGui::Text("  static %llu  dynamic %llu  culled %llu", static_cast<unsigned long long>(model.static_points),
                 static_cast<unsigned long long>(model.dynamic_points),
                 static_cast<unsigned long long>(model.culled_points));
+    if (model.unbindable_meshes)
+      ImGui::TextColored(kErrorRed, "  %u meshes rasterized: vertices past one storage binding", model.unbindable_meshes);
     if (model.overflow_at_limit)
       ImGui::TextColored(kErrorRed, "  %llu points dropped: past one storage binding",
                          static_cast<unsigned long long>(model.overflow_points));

@@ -5,6 +5,7 @@
 #include <bit>
 
 #include "fg_vulkan/vulkan_backend.h"
+#include "core/log.h"
 #include "gpu/debug_label.h"
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
@@ -169,6 +170,7 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
       }
     }
   }
+  raster_unbindable_meshes(vir, draws);
   plan_.raster_rect = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f);
   for (const points::TriangleDraw& d : draws) {
     const points::MeshFootprint mesh = footprint(d, outline_views);
@@ -189,6 +191,23 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
   plan_.depth_maps = vir.raster_depth_maps && (plan_.raster_texels >= vir.raster_depth_coverage * map_texels ||
                                                !device_.features.core.fragmentStoresAndAtomics);
   return plan_;
+}
+
+// A static mesh whose vertices exceed one storage binding cannot be read by
+// the point generation (its triangles index anywhere in them): it is drawn
+// by the raster path into the same maps, as MVR draws it, and said once.
+void HybridRaster::raster_unbindable_meshes(const points::VirSettings& vir, std::span<const points::TriangleDraw> draws) {
+  const uint64_t limit = vir.max_vertex_binding_bytes ? vir.max_vertex_binding_bytes : device_.limits.maxStorageBufferRange;
+  plan_.unbindable_meshes = 0;
+  for (const points::TriangleDraw& d : draws) {
+    if (d.skinned_vertices >= 0 || uint64_t(d.vertex_count) * PENUMBRA_VERTEX_STRIDE <= limit) continue;
+    plan_.raster.at(d.draw_item) = 1;
+    ++plan_.unbindable_meshes;
+    if (unbindable_warned_.insert(d.mesh).second)
+      PENUMBRA_WARN("vir: mesh %u: its %u vertices exceed one storage binding (%llu bytes): rasterized into the "
+                    "VIR maps instead of made points",
+                    d.mesh, d.vertex_count, static_cast<unsigned long long>(limit));
+  }
 }
 
 HybridRaster::Maps HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene,

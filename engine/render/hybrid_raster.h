@@ -29,6 +29,7 @@
 // raster pass beats; the hybrid then prices only the skinned meshes.
 #include <cstdint>
 #include <memory>
+#include <set>
 #include <span>
 #include <vector>
 
@@ -57,6 +58,9 @@ struct HybridPlan {
   // raster_depth_coverage, or a device without fragment atomics.
   bool depth_maps = false;
   uint64_t choices_made = 0;                    // how often the model chose (the views changed)
+  // Static meshes rasterized because their vertices fit no storage binding
+  // (VirSettings::max_vertex_binding_bytes), whatever the model or the hybrid setting says.
+  uint32_t unbindable_meshes = 0;
   // Where in the maps (uv: min xy, max zw) some view may see a raster mesh:
   // their world bounds projected into every view, two texels wider; made
   // every frame (skinned meshes move). Empty (min > max) with none.
@@ -125,8 +129,10 @@ class HybridRaster {
   VkPipeline merge_pipeline_ = VK_NULL_HANDLE;  // vir_merge_raster_depth.comp
   VkPipelineLayout merge_layout_ = VK_NULL_HANDLE;
   DescriptorLayout merge_descriptors_;  // owned
+  void raster_unbindable_meshes(const points::VirSettings& vir, std::span<const points::TriangleDraw> draws);
   HybridPlan plan_;
   uint64_t key_ = 0;  // of the views and meshes the choices were made for
+  std::set<uint32_t> unbindable_warned_;  // meshes said once in the log
 };
 
 }  // namespace penumbra::render

@@ -182,7 +182,8 @@ class VirHybridTest : public GpuTest {
     std::vector<float> visibility;
   };
   Frame render(ShadowTechnique technique, bool hybrid, bool outlines = false, bool broken = false,
-               bool cache_points = false, bool raster_depth_maps = true, float depth_coverage = 0.0f) {
+               bool cache_points = false, bool raster_depth_maps = true, float depth_coverage = 0.0f,
+               uint64_t max_vertex_binding_bytes = 0) {
     FrameLoopOptions options;
     options.width = 160;
     options.height = 90;
@@ -203,6 +204,7 @@ class VirHybridTest : public GpuTest {
     s.vir.outline_levels = false;
     s.vir.raster_depth_maps = raster_depth_maps;
     s.vir.raster_depth_coverage = depth_coverage;  // 0: the form asked for, however little the raster meshes cover
+    s.vir.max_vertex_binding_bytes = max_vertex_binding_bytes;
     options.shadow_settings = s;
     options.readback_shadow_maps = true;
     options.readback_visibility = true;
@@ -254,6 +256,37 @@ TEST_F(VirHybridTest, RasterMeshesAndPointsShareOneMap) {
 
   const Frame broken = render(ShadowTechnique::Vir, true, false, true);
   EXPECT_GT(compare_coverage(outline.maps, broken.maps, 1e-3f).holes, c.covered / 4);
+}
+
+// A static mesh whose vertices fit no storage binding is rasterized into the
+// maps whatever the hybrid setting: with the binding lowered to 150,000 bytes
+// the ground (4,225 vertices, 101,400 bytes) stays points and the sphere
+// (50,625 vertices) is drawn as MVR draws it. The maps keep every texel MVR's
+// triangles cover, at MVR's depth but where the ground's points differ by a
+// texel's slope (as many as in the all-points maps). Broken on purpose (the
+// raster meshes drawing nothing), the sphere's texels show the ground below
+// it, far from MVR's depth: the check can fail.
+TEST_F(VirHybridTest, AMeshPastOneBindingIsRasterizedInsteadOfLost) {
+  const uint64_t binding = 150000;
+  const Frame lowered = render(ShadowTechnique::Vir, false, false, false, false, true, 0.0f, binding);
+  EXPECT_EQ(lowered.plan.unbindable_meshes, 1u);
+  EXPECT_EQ(lowered.plan.raster_meshes, 1u);
+  EXPECT_EQ(lowered.plan.point_meshes, 1u);
+  const Frame triangles = render(ShadowTechnique::Mvr, false, false);
+  const Frame points = render(ShadowTechnique::Vir, false);
+  const Coverage c = compare_coverage(triangles.maps, lowered.maps, 1e-3f);
+  const Coverage only_points = compare_coverage(triangles.maps, points.maps, 1e-3f);
+  const Coverage broken = compare_coverage(
+      triangles.maps, render(ShadowTechnique::Vir, false, false, true, false, true, 0.0f, binding).maps, 1e-3f);
+  std::printf("mesh past one binding: %llu of %llu covered texels empty, %llu further than 1e-3 from MVR (all points: "
+              "%llu; broken: %llu)\n",
+              static_cast<unsigned long long>(c.holes), static_cast<unsigned long long>(c.covered),
+              static_cast<unsigned long long>(c.far_off), static_cast<unsigned long long>(only_points.far_off),
+              static_cast<unsigned long long>(broken.far_off));
+  ASSERT_GT(c.covered, 200000u);
+  EXPECT_EQ(c.holes, 0u);
+  EXPECT_LE(static_cast<double>(c.far_off), static_cast<double>(only_points.far_off) + 1e-3 * static_cast<double>(c.both));
+  EXPECT_GT(broken.far_off, c.far_off + c.covered / 20);
 }
 
 // Where only raster meshes are drawn, the hybrid's maps are MVR's (without

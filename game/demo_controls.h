@@ -4,6 +4,7 @@
 // turns the edits into the frame loop's camera, light, animation and shadow
 // settings once per frame. Nothing here touches Vulkan.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -51,6 +52,7 @@ struct DemoControls {
   std::string screenshot_path;  // where the requested screenshot goes; empty: a numbered file
   uint32_t trace_frames_requested = 0;  // capture a trace of the next N frames
   bool quit_requested = false;
+  std::optional<glm::uvec2> resize_request;  // a script's "resize W H": the window, or headless the frame
 };
 
 }  // namespace penumbra::game

@@ -33,6 +33,7 @@ int run_headless(const DemoOptions& options) {
       recorder.frame_started();
       session.begin_frame(nullptr, 0.0f);
       render::FrameLoop& loop = session.loop();
+      if (const auto size = session.take_resize_request()) loop.set_size(size->x, size->y);
       status = loop.render_offscreen();
       loop.backend().wait_all();
       recorder.frame_finished(loop.graph());

@@ -1,5 +1,6 @@
 #include "game/resident_memory.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,7 +20,7 @@ void MemoryWatch::frame_finished(uint64_t frames_done, uint64_t device_bytes) {
   if (frames_done == warmup_frames_ || warm_bytes_ == 0) warm_bytes_ = resident_bytes();
   end_bytes_ = resident_bytes();
   const uint64_t every = std::max<uint64_t>(1, warmup_frames_ / 5);
-  if (frames_done % every == 0) trace_.push_back({frames_done, end_bytes_, device_bytes});
+  if (frames_done % every == 0) trace_.push_back({frames_done, end_bytes_, mallinfo2().uordblks, device_bytes});
 }
 
 std::string MemoryWatch::line() const {
@@ -30,10 +31,11 @@ std::string MemoryWatch::line() const {
   std::snprintf(text, sizeof text, "memory: rss_warm_mb=%.1f rss_end_mb=%.1f growth_percent=%.2f (after %llu warm-up frames)",
                 warm, end, growth, static_cast<unsigned long long>(warmup_frames_));
   std::string out = text;
-  out += "\nmemory trace (frame:rss_mb/device_mb):";
+  out += "\nmemory trace (frame:rss_mb/heap_mb/device_mb):";
+  const auto mb = [](uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); };
   for (const Sample& s : trace_) {
-    std::snprintf(text, sizeof text, " %llu:%.1f/%.1f", static_cast<unsigned long long>(s.frame),
-                  static_cast<double>(s.rss) / (1024.0 * 1024.0), static_cast<double>(s.device) / (1024.0 * 1024.0));
+    std::snprintf(text, sizeof text, " %llu:%.1f/%.1f/%.1f", static_cast<unsigned long long>(s.frame), mb(s.rss), mb(s.heap),
+                  mb(s.device));
     out += text;
   }
   return out;

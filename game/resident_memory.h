@@ -19,12 +19,12 @@ class MemoryWatch {
   // driver's and the allocator's.
   void frame_finished(uint64_t frames_done, uint64_t device_bytes);
   // "memory: rss_warm_mb=A rss_end_mb=B growth_percent=C (after N warm-up frames)"
-  // then "memory trace: frame:rss_mb/device_mb ..." every fifth of the warm-up.
+  // then "memory trace (frame:rss_mb/heap_mb/device_mb): ..." every fifth of the warm-up.
   std::string line() const;
 
  private:
   struct Sample {
-    uint64_t frame, rss, device;
+    uint64_t frame, rss, heap, device;  // heap: bytes malloc has handed out and not had back (mallinfo2)
   };
   uint64_t warmup_frames_;
   uint64_t warm_bytes_ = 0;

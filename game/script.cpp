@@ -20,7 +20,7 @@ struct EventName {
 constexpr EventName kEvents[] = {
     {"camera", Type::Camera},       {"press", Type::Press},  {"hold", Type::Hold},
     {"look", Type::Look},           {"light", Type::Light},  {"technique", Type::Technique},
-    {"views", Type::Views},         {"res", Type::Resolution}, {"lod", Type::Lod},
+    {"views", Type::Views},         {"res", Type::Resolution}, {"lod", Type::Lod}, {"resize", Type::Resize},
     {"screenshot", Type::Screenshot}, {"quit", Type::Quit}};
 
 std::string_view event_name(Type type) {
@@ -114,6 +114,14 @@ Result<Script> parse_script(const std::string& text, const std::string& source) 
         event.number = static_cast<uint32_t>(number);
         break;
       }
+      case Type::Resize: {
+        long long width = 0, height = 0;
+        if (!(in >> width >> height) || width < 16 || height < 16 || width > 8192 || height > 8192)
+          return line_error(source, line, "resize needs a width and a height from 16 to 8192");
+        event.values[0] = static_cast<float>(width);
+        event.values[1] = static_cast<float>(height);
+        break;
+      }
       case Type::Screenshot:
         if (!(in >> event.path)) return line_error(source, line, "screenshot needs a file name");
         break;
@@ -135,7 +143,7 @@ Result<Script> load_script(const std::string& path) {
   return parse_script(text.str(), path);
 }
 
-Script random_script(uint64_t seed, double seconds) {
+Script random_script(uint64_t seed, double seconds, glm::uvec2 size) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   const Key held[] = {Key::W, Key::A, Key::S, Key::D, Key::Q, Key::E, Key::Left, Key::Right, Key::Up, Key::Down,
@@ -156,6 +164,11 @@ Script random_script(uint64_t seed, double seconds) {
       event.type = Type::Look;
       event.values[0] = 200.0f * (unit(rng) - 0.5f);
       event.values[1] = 100.0f * (unit(rng) - 0.5f);
+    } else if (size.x > 0 && pick < 0.72f) {
+      event.type = Type::Resize;
+      const float scale = 0.5f + 0.25f * static_cast<float>(rng() % 4);
+      event.values[0] = 2.0f * std::round(0.5f * scale * static_cast<float>(size.x));
+      event.values[1] = 2.0f * std::round(0.5f * scale * static_cast<float>(size.y));
     } else {
       event.type = Type::Press;
       event.key = pressed[rng() % std::size(pressed)];
@@ -166,8 +179,8 @@ Script random_script(uint64_t seed, double seconds) {
   return script;
 }
 
-Script soak_script(uint64_t seed, double seconds, const DemoControls& start) {
-  const Script play = random_script(seed, seconds / 2.0 - 0.1);
+Script soak_script(uint64_t seed, double seconds, const DemoControls& start, glm::uvec2 size) {
+  const Script play = random_script(seed, seconds / 2.0 - 0.1, size);
   // The events that put the controls back where `start` has them.
   std::vector<ScriptEvent> reset(5);
   reset[0].type = Type::Camera;
@@ -183,6 +196,13 @@ Script soak_script(uint64_t seed, double seconds, const DemoControls& start) {
   reset[3].number = start.resolution;
   reset[4].type = Type::Technique;
   reset[4].technique = start.technique;
+  if (size.x > 0) {
+    ScriptEvent resize;
+    resize.type = Type::Resize;
+    resize.values[0] = static_cast<float>(size.x);
+    resize.values[1] = static_cast<float>(size.y);
+    reset.push_back(resize);
+  }
   Script soak;
   soak.source = "soak:" + std::to_string(seed);
   for (int pass = 0; pass < 2; ++pass) {
@@ -220,6 +240,7 @@ std::string script_text(const Script& script) {
       case Type::Views:
       case Type::Resolution:
       case Type::Lod: std::snprintf(line, sizeof line, "%.4f %s %u\n", e.time_s, name.c_str(), e.number); break;
+      case Type::Resize: std::snprintf(line, sizeof line, "%.4f resize %g %g\n", e.time_s, e.values[0], e.values[1]); break;
       case Type::Screenshot: std::snprintf(line, sizeof line, "%.4f screenshot %s\n", e.time_s, e.path.c_str()); break;
       case Type::Quit: std::snprintf(line, sizeof line, "%.4f quit\n", e.time_s); break;
     }
@@ -253,6 +274,7 @@ void ScriptPlayer::advance(double time_s, DemoControls& controls, InputState& in
       case Type::Views: controls.views = e.number; break;
       case Type::Resolution: controls.resolution = e.number; break;
       case Type::Lod: controls.lod = e.number; break;
+      case Type::Resize: controls.resize_request = glm::uvec2(e.values[0], e.values[1]); break;
       case Type::Screenshot:
         controls.screenshot_requested = true;
         controls.screenshot_path = e.path;

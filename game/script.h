@@ -23,12 +23,12 @@
 namespace penumbra::game {
 
 struct ScriptEvent {
-  enum class Type : uint8_t { Camera, Press, Hold, Look, Light, Technique, Views, Resolution, Lod, Screenshot, Quit };
+  enum class Type : uint8_t { Camera, Press, Hold, Look, Light, Technique, Views, Resolution, Lod, Resize, Screenshot, Quit };
   double time_s = 0.0;
   Type type = Type::Quit;
   Key key = Key::Escape;
   bool shift = false;
-  float values[5] = {};  // camera: x y z yaw pitch; hold: seconds; look: dx dy; light: x y z
+  float values[5] = {};  // camera: x y z yaw pitch; hold: seconds; look: dx dy; light: x y z; resize: width height
   uint32_t number = 0;   // views, res, lod
   render::ShadowTechnique technique = render::ShadowTechnique::Off;
   std::string path;      // screenshot
@@ -45,13 +45,14 @@ Result<Script> parse_script(const std::string& text, const std::string& source);
 Result<Script> load_script(const std::string& path);
 
 // Random play for soak runs: `seconds` of events (camera moves, holds, key
-// presses, technique, V and R switches), the same for the same seed.
-Script random_script(uint64_t seed, double seconds);
+// presses, technique, V and R switches, and with a `size` resizes to half,
+// three quarters, all and five quarters of it), the same for the same seed.
+Script random_script(uint64_t seed, double seconds, glm::uvec2 size = glm::uvec2(0));
 // Soak play: `seconds` of two passes of the same random play, each starting
-// from `start`'s camera, light, technique, V and R, so the first pass reaches
-// every size the pools and caches will have and resident memory must hold
-// still over the second.
-Script soak_script(uint64_t seed, double seconds, const DemoControls& start);
+// from `start`'s camera, light, technique, V and R (and `size`, the frame's),
+// so the first pass reaches every size the pools and caches will have and
+// resident memory must hold still over the second.
+Script soak_script(uint64_t seed, double seconds, const DemoControls& start, glm::uvec2 size = glm::uvec2(0));
 std::string script_text(const Script& script);
 
 // Replays a script into controls and input, frame by frame.

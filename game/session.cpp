@@ -36,7 +36,8 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(Device& device, const D
     // An hour of play unless --frames says how long (the run ends there), in
     // two passes of the same play from the state the demo started in.
     const double seconds = options.frames ? static_cast<double>(*options.frames) * kClockStep_s : 3600.0;
-    session->script_.emplace(soak_script(*options.random_input_seed, seconds, session->controls_));
+    session->script_.emplace(soak_script(*options.random_input_seed, seconds, session->controls_,
+                                         glm::uvec2(options.width, options.height)));
     session->start_controls_ = session->controls_;
     if (options.frames) session->soak_restart_frame_ = *options.frames / 2;
     session->quit_at_end_ = !options.frames;

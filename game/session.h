@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 
 #include "core/result.h"
@@ -38,6 +39,8 @@ class DemoSession {
 
   render::FrameLoop& loop() { return *loop_; }
   DemoControls& controls() { return controls_; }
+  // A script's resize, once: the caller resizes the window or the offscreen frame.
+  std::optional<glm::uvec2> take_resize_request() { return std::exchange(controls_.resize_request, std::nullopt); }
   bool quit_requested() const { return controls_.quit_requested || (script_ && script_->finished() && quit_at_end_); }
   // The last reload's error (the previous scene stays); empty after a good reload.
   const std::string& reload_error() const { return reload_error_; }

@@ -152,6 +152,8 @@ int run_windowed(const DemoOptions& options) {
         if (session.overlay()) session.overlay()->forget_targets();
       }
       session.begin_frame(&input, dt);
+      // A script's resize: the swapchain follows on a later frame, as for a user's.
+      if (const auto size = session.take_resize_request()) glfwSetWindowSize(window, int(size->x), int(size->y));
       loop.set_size(swapchain.extent.width, swapchain.extent.height);
       const uint32_t index = acquired.value().index;
       status = loop.render_to(targets[index], {{image_available[slot], 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT}},

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace penumbra::game {
 namespace {
 
@@ -114,6 +116,39 @@ TEST(Script, SoakScriptPlaysTheSameRandomPassTwiceFromTheStart) {
   EXPECT_EQ(controls.views, 12u);
   EXPECT_EQ(controls.resolution, 384u);
   EXPECT_EQ(controls.technique, render::ShadowTechnique::Pcss);
+}
+
+// With a frame size the random play resizes (the windowed soak's resizes) to
+// half, three quarters, all or five quarters of it; the soak puts the size
+// back at each pass's start; "resize" reads and writes as a script line.
+TEST(Script, RandomPlayResizesAroundTheFrameSizeAndTheSoakPutsItBack) {
+  const glm::uvec2 size(480, 270);
+  const Script play = random_script(7, 120.0, size);
+  size_t resizes = 0;
+  for (const ScriptEvent& e : play.events) {
+    if (e.type != ScriptEvent::Type::Resize) continue;
+    ++resizes;
+    EXPECT_GE(e.values[0], 240.0f);
+    EXPECT_LE(e.values[0], 600.0f);
+    EXPECT_NEAR(e.values[0] / e.values[1], 480.0f / 270.0f, 0.02f);
+  }
+  EXPECT_GT(resizes, 3u);
+  const Script unsized = random_script(7, 120.0);
+  EXPECT_EQ(std::count_if(unsized.events.begin(), unsized.events.end(),
+                          [](const ScriptEvent& e) { return e.type == ScriptEvent::Type::Resize; }),
+            0) << "without a size, no resizes";
+  DemoControls controls;
+  InputState input;
+  ScriptPlayer player(soak_script(7, 20.0, DemoControls{}, size));
+  player.advance(10.0, controls, input);
+  ASSERT_TRUE(controls.resize_request.has_value());
+  EXPECT_EQ(*controls.resize_request, size);
+  const auto parsed = parse_script("0.5 resize 320 180\n", "resize.txt");
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  EXPECT_EQ(script_text(parsed.value()), "# resize.txt\n0.5000 resize 320 180\n");
+  const auto bad = parse_script("0.5 resize 8 180\n", "resize.txt");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "resize.txt:1: resize needs a width and a height from 16 to 8192");
 }
 
 TEST(Script, RandomScriptIsDeterministicAndRoundTrips) {

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "gpu/buffer.h"
 #include "gpu/device.h"
 #include "gpu/vk_check.h"
@@ -31,6 +35,14 @@ void free_memory(const Device& device, Allocation& allocation) {
   if (!allocation.memory) return;
   vkFreeMemory(device.device, allocation.memory, nullptr);  // unmaps implicitly
   device.memory_use.used[device.memory_properties.memoryTypes[allocation.memory_type].heapIndex].fetch_sub(allocation.size);
+#ifdef __GLIBC__
+  if (device.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+      device.memory_use.freed_since_trim.fetch_add(allocation.size) + allocation.size >= kTrimAfterBytes) {
+    device.memory_use.freed_since_trim = 0;
+    ++device.memory_use.trims;
+    malloc_trim(0);
+  }
+#endif
   allocation = {};
 }
 

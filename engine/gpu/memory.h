@@ -17,6 +17,8 @@ struct Device;
 struct MemoryAccounting {
   std::atomic<uint64_t> used[VK_MAX_MEMORY_HEAPS]{};
   std::atomic<uint64_t> peak[VK_MAX_MEMORY_HEAPS]{};
+  std::atomic<uint64_t> freed_since_trim{0};  // CPU devices: see free_memory
+  std::atomic<uint64_t> trims{0};
 };
 
 struct Allocation {
@@ -29,6 +31,13 @@ struct Allocation {
 // chains allocate info (e.g. VkMemoryAllocateFlagsInfo).
 Allocation allocate_memory(const Device& device, const VkMemoryRequirements& requirements, VkMemoryPropertyFlags flags,
                            const void* next = nullptr);
+// On a CPU device (lavapipe) device memory is the process's own heap, and
+// what is freed stays resident in malloc's arenas: measured, the soak's
+// resident memory grew 12 % over a second half that replayed the first with
+// the engine's device memory the same at every point. So after every
+// kTrimAfterBytes freed there, the free pages go back to the system
+// (malloc_trim; glibc only): 1.4 % then.
+inline constexpr uint64_t kTrimAfterBytes = 32ull << 20;
 void free_memory(const Device& device, Allocation& allocation);
 
 // The largest device-local heap: its size, the engine's use and peak, and

@@ -47,6 +47,17 @@ TEST_F(DeviceTest, DeviceMemoryIsCountedPerHeapWithItsPeak) {
   EXPECT_NE(memory_report_line(device()).find("within_budget=yes"), std::string::npos) << memory_report_line(device());
 }
 
+// On a CPU device the freed memory goes back to the system after every
+// kTrimAfterBytes (gpu/memory.h); elsewhere it is the driver's to keep.
+TEST_F(DeviceTest, FreedMemoryOfACpuDeviceIsTrimmed) {
+  const uint64_t before = device().memory_use.trims.load();
+  Buffer big = create_buffer(device(), kTrimAfterBytes + (1 << 20), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false, 0);
+  destroy_buffer(device(), big);
+  const bool cpu = device().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  EXPECT_EQ(device().memory_use.trims.load(), before + (cpu ? 1 : 0));
+  EXPECT_LT(device().memory_use.freed_since_trim.load(), kTrimAfterBytes);
+}
+
 TEST_F(DeviceTest, LimitsAreRead) {
   const DeviceLimits& l = device().limits;
   EXPECT_GE(l.maxStorageBufferRange, 1u << 27);  // spec minimum is 128 MiB

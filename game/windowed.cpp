@@ -147,6 +147,7 @@ int run_windowed(const DemoOptions& options) {
         continue;
       }
       if (swapchain.generation != generation) {  // resized
+        PENUMBRA_INFO("swapchain resized to %ux%u", swapchain.extent.width, swapchain.extent.height);
         targets = wrap_swapchain_images(swapchain);
         generation = swapchain.generation;
         if (session.overlay()) session.overlay()->forget_targets();

@@ -1,12 +1,15 @@
 #!/bin/sh
 # A soak of the demo outside the test suite: FRAMES (default 10,000) frames of
 # random play (--random-input: camera and light moves, key presses, technique,
-# V and R switches) on the default scene, headless under validation, while the
-# scene file is swapped every SWAP seconds between a broken copy (the reload
-# fails, the previous scene stays) and the good one (it reloads). Then the
-# same play windowed under Xvfb when xvfb-run is installed (SOAK_WINDOWED=0: not). It fails unless
-# every frame ran, the layer counted 0 errors and resident memory grew less
-# than 2 % over the second half (the demo's "memory:" line).
+# V and R switches, resizes of the frame or the window) on the default scene,
+# headless under validation, while the scene file is swapped every SWAP
+# seconds between a broken copy (the reload fails, the previous scene stays)
+# and the good one (it reloads). Then the same play windowed under Xvfb when
+# xvfb-run is installed (SOAK_WINDOWED=0: not). It fails unless
+# every frame ran, the layer counted 0 errors and the second half's highest
+# resident memory is less than 2 % over the first half's (the demo's
+# "memory:" line; the second half replays the first, so a run that does not
+# leak reaches no new high).
 #   tools/soak.sh [FRAMES] [SEED]     (from anywhere; builds build/ first)
 set -eu
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,7 +36,8 @@ check() {  # LOG: the demo's output
   summary=$(grep '^summary:' "$1" | tail -1)
   memory=$(grep '^memory:' "$1" | tail -1)
   echo "$summary"; echo "$memory"
-  echo "reloads: $(grep -c 'reload failed' "$1") failed (broken file), $(grep -c 'reloaded' "$1") good"
+  echo "reloads: $(grep -c 'reload failed' "$1") failed (broken file), $(grep -c 'reloaded' "$1") good;" \
+    "swapchain resizes: $(grep -c 'swapchain resized' "$1")"
   echo "$summary" | grep -q "frames=$FRAMES " || { echo "FAILED: not every frame ran"; return 1; }
   echo "$summary" | grep -q "validation_errors=0" || { echo "FAILED: validation errors"; return 1; }
   growth=$(echo "$memory" | sed -n 's/.*growth_percent=\([-0-9.]*\).*/\1/p')

@@ -202,11 +202,12 @@ TEST_F(DemoWindowed, ScriptedTourUnderXvfbShowsACharacterShadow) {
 TEST(DemoSoak, TwoThousandFramesOfRandomInputKeepResidentMemoryFlat) {
   const fs::path dir = work_dir("soak");
   const double pass_s = 1000.0 / 60.0;
-  const Script random = random_script(2026, pass_s - 0.1);
+  const Script random = random_script(2026, pass_s - 0.1, glm::uvec2(160, 90));  // with resizes
   Script soak;
   soak.source = "soak";
   for (int pass = 0; pass < 2; ++pass) {
-    auto reset = parse_script("0 camera 0 4.5 11 0 -20\n0 light 0 7 0\n0 views 4\n0 res 128\n0 technique vir\n", "reset");
+    auto reset = parse_script(
+        "0 camera 0 4.5 11 0 -20\n0 light 0 7 0\n0 views 4\n0 res 128\n0 technique vir\n0 resize 160 90\n", "reset");
     ASSERT_TRUE(reset);
     for (ScriptEvent e : reset.value().events) {
       e.time_s += pass * pass_s;

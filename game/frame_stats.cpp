@@ -14,13 +14,22 @@ double percentile(std::vector<double> values, double p) {
   return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
 }
 
+void SampleSeries::add(double value) {
+  if (count_++ % stride_ == 0) kept_.push_back(value);
+  if (kept_.size() < kMaxSamples) return;
+  // Keep samples 0, 2s, 4s, ... (kMaxSamples is even, so the next one kept, at 2s steps, lines up).
+  for (size_t i = 0; i < kMaxSamples / 2; ++i) kept_[i] = kept_[2 * i];
+  kept_.resize(kMaxSamples / 2);
+  stride_ *= 2;
+}
+
 void FrameStats::add_frame(double frame_ms, const fg::FrameTimings& timings) {
-  frame_ms_.push_back(frame_ms);
+  frame_ms_.add(frame_ms);
   for (const fg::PassTiming& pass : timings.passes) {
     auto [it, inserted] = passes_.try_emplace(pass.name);
     if (inserted) it->second.order = static_cast<uint32_t>(passes_.size());
-    it->second.cpu_ms.push_back(pass.cpu_ms);
-    if (pass.gpu_clock != fg::GpuClock::None) it->second.gpu_ms.push_back(pass.gpu_ms);
+    it->second.cpu_ms.add(pass.cpu_ms);
+    if (pass.gpu_clock != fg::GpuClock::None) it->second.gpu_ms.add(pass.gpu_ms);
     ++it->second.clocks[fg::to_string(pass.gpu_clock)];
   }
   for (const fg::CulledPass& culled : timings.culled) ++culled_[culled.name];
@@ -28,10 +37,11 @@ void FrameStats::add_frame(double frame_ms, const fg::FrameTimings& timings) {
 }
 
 std::string FrameStats::summary_line(uint32_t validation_errors) const {
-  const double median = percentile(frame_ms_, 50.0);
+  const double median = percentile(frame_ms_.kept(), 50.0);
   char line[256];
-  std::snprintf(line, sizeof(line), "summary: frames=%zu median_frame_ms=%.3f p95_frame_ms=%.3f fps=%.1f validation_errors=%u",
-                frame_ms_.size(), median, percentile(frame_ms_, 95.0), median > 0.0 ? 1000.0 / median : 0.0,
+  std::snprintf(line, sizeof(line), "summary: frames=%llu median_frame_ms=%.3f p95_frame_ms=%.3f fps=%.1f validation_errors=%u",
+                static_cast<unsigned long long>(frame_ms_.count()), median, percentile(frame_ms_.kept(), 95.0),
+                median > 0.0 ? 1000.0 / median : 0.0,
                 validation_errors);
   return line;
 }
@@ -47,8 +57,8 @@ std::string FrameStats::pass_table() const {
     std::string clocks;
     for (const auto& [clock, count] : s.clocks)
       clocks += (clocks.empty() ? "" : ", ") + clock + " x" + std::to_string(count);
-    std::snprintf(line, sizeof(line), "%-20s %14.3f  %14.3f  %s\n", name.c_str(), percentile(s.cpu_ms, 50.0),
-                  percentile(s.gpu_ms, 50.0), clocks.c_str());
+    std::snprintf(line, sizeof(line), "%-20s %14.3f  %14.3f  %s\n", name.c_str(), percentile(s.cpu_ms.kept(), 50.0),
+                  percentile(s.gpu_ms.kept(), 50.0), clocks.c_str());
     out += line;
   }
   for (const auto& [name, frames] : culled_) out += "culled: " + name + " (" + std::to_string(frames) + " frames)\n";

@@ -1,6 +1,6 @@
 # The demo's library: controls and scripts (unit), the session on the GPU,
 # and the executable end to end (label demo: a window under Xvfb, a soak).
-add_executable(game_unit_tests script_test.cpp controls_test.cpp options_test.cpp)
+add_executable(game_unit_tests script_test.cpp controls_test.cpp options_test.cpp frame_stats_test.cpp)
 target_link_libraries(game_unit_tests PRIVATE penumbra_game GTest::gtest_main)
 penumbra_warnings(game_unit_tests)
 gtest_discover_tests(game_unit_tests PROPERTIES LABELS unit)

@@ -74,6 +74,7 @@ struct OverlayModel {
   bool overflow_at_limit = false;  // ... the buffers are as large as one binding holds
   uint32_t raster_meshes = 0, point_meshes = 0;  // VIR's hybrid split (render/hybrid_raster.h)
   uint32_t unbindable_meshes = 0;                // of the raster meshes, those too big for one binding
+  uint32_t spilled_meshes = 0;                   // ... and those whose point set outgrew one binding
   uint64_t raster_triangles = 0, point_triangles = 0;
   double transient_mb = 0.0;             // the frame graph's pooled transients (10^6 bytes)
   uint32_t validation_errors = 0;

@@ -89,6 +89,7 @@ OverlayModel make_overlay_model(const OverlaySources& sources) {
     model.raster_meshes = plan->raster_meshes;
     model.point_meshes = plan->point_meshes;
     model.unbindable_meshes = plan->unbindable_meshes;
+    model.spilled_meshes = plan->spilled_meshes;
     model.raster_triangles = plan->raster_triangles;
     model.point_triangles = plan->point_triangles;
   }

@@ -100,6 +100,8 @@ void points_memory_and_errors(const OverlayModel& model) {
                 static_cast<unsigned long long>(model.culled_points));
     if (model.unbindable_meshes)
       ImGui::TextColored(kErrorRed, "  %u meshes rasterized: vertices past one storage binding", model.unbindable_meshes);
+    if (model.spilled_meshes)
+      ImGui::TextColored(kErrorRed, "  %u meshes rasterized: their point set past one storage binding", model.spilled_meshes);
     if (model.overflow_at_limit)
       ImGui::TextColored(kErrorRed, "  %llu points dropped: past one storage binding",
                          static_cast<unsigned long long>(model.overflow_points));

@@ -376,7 +376,7 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
   if (s.overflow_at_limit && !set.warned_at_limit) {
     set.warned_at_limit = true;
     PENUMBRA_WARN("vir: the %s set needs more room than one storage binding holds (%llu bytes): %llu points or "
-                  "candidates are dropped each generation (a lower R, fewer views or the hybrid need fewer)",
+                  "candidates are dropped in this generation (the hybrid rasterizes the largest mesh instead)",
                   set.dynamic ? "dynamic" : "static", static_cast<unsigned long long>(range),
                   static_cast<unsigned long long>(s.overflow()));
   }
@@ -680,6 +680,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   const lights::AreaLightShape& shape = frame.shape;
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   for (auto& set : sets_) read_counters(*set, slot);
+  stats_.static_set = sets_[0]->stats;  // what the hybrid's next plan sees (HybridRaster::spill_past_binding)
+  stats_.dynamic_set = sets_[1]->stats;
 
   // What the points depend on: the light, the views' finest texel and
   // nearest plane (rounded, see quantize_down), the settings and the draws.

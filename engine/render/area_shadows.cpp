@@ -421,7 +421,7 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   const AreaShadowPacket& area = packet.area;
   const points::VirFrame frame{area.settings.vir, area.settings.resolution, area.shape, area.views,
                                glm::dvec3(packet.world.camera_position)};
-  const HybridPlan* plan = vir ? &hybrid_->plan(frame, triangles, packet.draws.size()) : nullptr;
+  const HybridPlan* plan = vir ? &hybrid_->plan(frame, triangles, packet.draws.size(), &vir_->stats()) : nullptr;
   write_slot(slot, packet, width, height, plan ? plan->raster_rect : glm::vec4(0.0f));
   points::VirPoints::Outputs vir_outputs;
   HybridRaster::Maps hybrid_maps;

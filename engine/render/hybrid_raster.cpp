@@ -133,7 +133,7 @@ HybridRaster::~HybridRaster() {
 }
 
 const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<const points::TriangleDraw> draws,
-                                     size_t draw_items) {
+                                     size_t draw_items, const points::PointStats* last) {
   const points::VirSettings& vir = frame.vir;
   plan_.raster.resize(draw_items);
   plan_.point_draws.clear();
@@ -171,6 +171,7 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
     }
   }
   raster_unbindable_meshes(vir, draws);
+  if (last) spill_past_binding(draws, *last);
   plan_.raster_rect = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f);
   for (const points::TriangleDraw& d : draws) {
     const points::MeshFootprint mesh = footprint(d, outline_views);
@@ -208,6 +209,36 @@ void HybridRaster::raster_unbindable_meshes(const points::VirSettings& vir, std:
                     "VIR maps instead of made points",
                     d.mesh, d.vertex_count, static_cast<unsigned long long>(limit));
   }
+}
+
+// A point set past one storage binding drops the points that do not fit
+// (PointSetStats::overflow_at_limit). Instead its largest point mesh is
+// rasterized, one more each generation that still overflows (the counters
+// arrive a frame or two late: a generation spills once), said once a mesh.
+void HybridRaster::spill_past_binding(std::span<const points::TriangleDraw> draws, const points::PointStats& stats) {
+  const std::array<const points::PointSetStats*, 2> sets = {&stats.static_set, &stats.dynamic_set};
+  for (size_t s = 0; s < sets.size(); ++s) {
+    const points::PointSetStats& set = *sets[s];
+    if (!set.exists || !set.overflow_at_limit || set.generations <= spilled_at_generation_[s]) continue;
+    const points::TriangleDraw* largest = nullptr;
+    for (const points::TriangleDraw& d : draws)
+      if ((d.skinned_vertices >= 0) == (s == 1) && !plan_.raster.at(d.draw_item) && !spilled_.count(d.mesh) &&
+          (!largest || d.index_count > largest->index_count))
+        largest = &d;
+    if (!largest) continue;
+    spilled_.insert(largest->mesh);
+    spilled_at_generation_[s] = set.generations;
+    PENUMBRA_WARN("vir: the %s point set is past one storage binding (%llu dropped): mesh %u (%u triangles) rasterized "
+                  "into the maps instead",
+                  s == 1 ? "dynamic" : "static", static_cast<unsigned long long>(set.overflow()), largest->mesh,
+                  largest->index_count / 3);
+  }
+  plan_.spilled_meshes = 0;
+  for (const points::TriangleDraw& d : draws)
+    if (spilled_.count(d.mesh) && !plan_.raster.at(d.draw_item)) {
+      plan_.raster.at(d.draw_item) = 1;
+      ++plan_.spilled_meshes;
+    }
 }
 
 HybridRaster::Maps HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene,

@@ -28,6 +28,7 @@
 // their maps are splatted once and copied each frame, which no per-frame
 // raster pass beats; the hybrid then prices only the skinned meshes.
 #include <cstdint>
+#include <array>
 #include <memory>
 #include <set>
 #include <span>
@@ -61,6 +62,9 @@ struct HybridPlan {
   // Static meshes rasterized because their vertices fit no storage binding
   // (VirSettings::max_vertex_binding_bytes), whatever the model or the hybrid setting says.
   uint32_t unbindable_meshes = 0;
+  // Meshes rasterized because their point set outgrew one storage binding
+  // (PointSetStats::overflow_at_limit): the largest, one a generation, until it fits.
+  uint32_t spilled_meshes = 0;
   // Where in the maps (uv: min xy, max zw) some view may see a raster mesh:
   // their world bounds projected into every view, two texels wider; made
   // every frame (skinned meshes move). Empty (min > max) with none.
@@ -90,8 +94,9 @@ class HybridRaster {
 
   // Splits `draws` (`draw_items` in the frame). With the hybrid off, every
   // draw is a point draw.
+  // `last`: the point sets' latest counters (a set past one binding spills its largest mesh).
   const HybridPlan& plan(const points::VirFrame& frame, std::span<const points::TriangleDraw> draws,
-                         size_t draw_items);
+                         size_t draw_items, const points::PointStats* last = nullptr);
   const HybridPlan& last_plan() const { return plan_; }
 
   struct Maps {
@@ -130,9 +135,12 @@ class HybridRaster {
   VkPipelineLayout merge_layout_ = VK_NULL_HANDLE;
   DescriptorLayout merge_descriptors_;  // owned
   void raster_unbindable_meshes(const points::VirSettings& vir, std::span<const points::TriangleDraw> draws);
+  void spill_past_binding(std::span<const points::TriangleDraw> draws, const points::PointStats& stats);
   HybridPlan plan_;
   uint64_t key_ = 0;  // of the views and meshes the choices were made for
   std::set<uint32_t> unbindable_warned_;  // meshes said once in the log
+  std::set<uint32_t> spilled_;            // meshes rasterized for a point set past one binding
+  std::array<uint64_t, 2> spilled_at_generation_{};  // static, dynamic: the set's generation that spilled last
 };
 
 }  // namespace penumbra::render

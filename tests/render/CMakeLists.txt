@@ -74,19 +74,27 @@ endforeach()
 # validation. The 16 M scene's index buffer (192 MB) exceeds one storage
 # binding and its ground (4.64 M triangles) one dispatch: the point generation
 # reads them through windows and pieces; its static set needs more candidates
-# than one binding holds, which is said once and drops points, never crashes.
+# than one binding holds, which is said once, and the hybrid rasterizes the
+# largest mesh instead until the set fits; never a crash.
 foreach(size 8m 16m)
   set(big ${CMAKE_CURRENT_BINARY_DIR}/scale/scene_${size}.glb)
   add_test(NAME scale_scene_${size}_generate
            COMMAND $<TARGET_FILE:penumbra-contentgen> --out ${big} --complexity ${size})
   set_tests_properties(scale_scene_${size}_generate PROPERTIES LABELS scale FIXTURES_SETUP scale_${size})
-  # Within the device's memory: VK_EXT_memory_budget's budget, or the heap's size where the device lacks it.
-  set(expect "device memory: peak_mb=[0-9.]+ held_at_end_mb=[0-9.]+ budget_mb=[0-9.]+ [(][^)]+[)] within_budget=yes\nsummary: frames=3 median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0")
+  # 16 M: the static set's first generation outgrows one binding; its
+  # counters arrive two frames later, the hybrid then rasterizes the largest
+  # mesh (the 4.64 M-triangle ground) and the set made again fits: 5 frames.
+  set(frames 3)
   if(size STREQUAL "16m")
-    set(expect "needs more room than one storage binding holds.*overflow [0-9]+ at the binding limit.*${expect}")
+    set(frames 5)
+  endif()
+  # Within the device's memory: VK_EXT_memory_budget's budget, or the heap's size where the device lacks it.
+  set(expect "device memory: peak_mb=[0-9.]+ held_at_end_mb=[0-9.]+ budget_mb=[0-9.]+ [(][^)]+[)] within_budget=yes\nsummary: frames=${frames} median_frame_ms=[0-9.]+ p95_frame_ms=[0-9.]+ fps=[0-9.]+ validation_errors=0")
+  if(size STREQUAL "16m")
+    set(expect "needs more room than one storage binding holds.*mesh 0 [(][0-9]+ triangles[)] rasterized into the maps instead.*vir points [(]level 0[)]: static [0-9]+ from [0-9]+ triangles [(][^)]*overflow 0, .*${expect}")
   endif()
   penumbra_add_output_test(scale_scene_${size} "${expect}"
-    $<TARGET_FILE:penumbra> --headless --frames 3 --validate --scene ${big} --width 320 --height 180)
+    $<TARGET_FILE:penumbra> --headless --frames ${frames} --validate --scene ${big} --width 320 --height 180)
   set_tests_properties(scale_scene_${size} PROPERTIES LABELS scale FIXTURES_REQUIRED scale_${size} RESOURCE_LOCK scale)
 endforeach()
 # Windowed under Xvfb: window, surface, swapchain, present; 0 validation errors.

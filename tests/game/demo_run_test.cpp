@@ -227,10 +227,12 @@ TEST(DemoSoak, TwoThousandFramesOfRandomInputKeepResidentMemoryFlat) {
   ASSERT_EQ(code, 0) << output.substr(output.size() > 4000 ? output.size() - 4000 : 0);
   EXPECT_EQ(field(output, "summary:", "frames"), 2000.0);
   EXPECT_EQ(field(output, "summary:", "validation_errors"), 0.0);
-  const double growth = field(output, "memory:", "growth_percent");
-  EXPECT_LT(growth, 5.0) << output.substr(output.rfind("memory:"));
-  std::printf("%s\n", output.substr(output.rfind("memory:"), output.find('\n', output.rfind("memory:")) -
-                                                                 output.rfind("memory:")).c_str());
+  // The second half's highest resident memory against the first half's (resident_memory.h).
+  const double growth = field(output, "memory: rss_", "growth_percent");
+  const size_t line = output.rfind("memory: rss_");
+  ASSERT_NE(line, std::string::npos) << output.substr(output.size() > 4000 ? output.size() - 4000 : 0);
+  EXPECT_LT(growth, 2.0) << output.substr(line);
+  std::printf("%s\n", output.substr(line, output.find('\n', line) - line).c_str());
   fs::remove_all(dir);
 }
 

@@ -108,7 +108,7 @@ struct VirSettings {
   // maps instead of made points (render/hybrid_raster.cpp). Tests lower it.
   uint64_t max_vertex_binding_bytes = 0;
   // With grow_capacity, a set's first generation has room for R^2 views'
-  // worth of points (vir_points.cpp, first_frame_points): a frame that
+  // worth of points (vir_points_detail.h, first_frame_points): a frame that
   // overflows is nondeterministic. Off: point_capacity (the growth test).
   bool first_frame_room = true;
   // Reuse points while geometry and light hold still; off makes them every

@@ -1,0 +1,58 @@
+#pragma once
+// Internal to render/: what area_shadows.cpp, area_shadow_maps.cpp and
+// area_shadow_readbacks.cpp share.
+#include <algorithm>
+#include <cmath>
+
+#include <vulkan/vulkan.h>
+
+#include "fg/frame_graph.h"
+#include "fg_vulkan/vulkan_backend.h"
+#include "gpu/descriptors.h"
+#include "gpu/vk_check.h"
+#include "render/area_shadows.h"
+
+namespace penumbra::render::detail {
+
+using fg::PassBuilder;
+using fg::PassContext;
+using fg::Stage;
+using fg::Use;
+using fg_vulkan::buffer_of;
+using fg_vulkan::image_of;
+using fg_vulkan::VulkanBackend;
+
+constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
+
+inline VkSampler make_sampler(const Device& device, VkFilter filter, bool compare) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = info.minFilter = filter;
+  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  info.compareEnable = compare ? VK_TRUE : VK_FALSE;
+  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit when the receiver's depth <= the stored depth
+  info.maxLod = 0.0f;
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &sampler));
+  return sampler;
+}
+
+// The resolves' views (binding 2, a uniform buffer: resolve_common.glsl),
+// bound as far as this frame's views reach.
+inline DescriptorWrite views_descriptor(const Device& device, const Buffer& views, size_t view_count) {
+  return buffer_descriptor(device, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, views, 0,
+                           std::max<size_t>(view_count, 1) * sizeof(shader::ShadowView));
+}
+
+// resolve_vir.glsl's push constants.
+struct VirResolvePush {
+  float blend_spread = 0.0f;
+  float same_surface = 0.0f;
+};
+
+// The light's radius for PCSS's disk model of a rectangle: the radius of the
+// disk of the same area.
+inline float equal_area_radius(const lights::AreaLightShape& shape) {
+  return std::sqrt(std::max(shape.width * shape.height, 0.0f) / 3.14159265f);
+}
+
+}  // namespace penumbra::render::detail

@@ -92,7 +92,7 @@ inline uint64_t hash_of(const std::vector<float>& v) {
 
 // With PENUMBRA_TEST_DUMP_DIR set, writes `v` (and its reference, if given)
 // as PNGs there: for a look at a failure.
-void dump(const std::string& name, const std::vector<float>& v, uint32_t width, uint32_t height,
+inline void dump(const std::string& name, const std::vector<float>& v, uint32_t width, uint32_t height,
           const metrics::VisibilityImage* reference = nullptr) {
   const char* dir = std::getenv("PENUMBRA_TEST_DUMP_DIR");
   if (dir == nullptr) return;

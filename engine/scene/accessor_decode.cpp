@@ -78,19 +78,27 @@ void check_range(const ImportContext& ctx, const std::string& where, uint64_t of
     ctx.fail(where, "runs past bufferView " + std::to_string(view) + " (" + std::to_string(length) + " bytes)");
 }
 
+// visit(k, raw) for each component k (element * components + component) the
+// accessor's bufferView stores, before any sparse substitution.
+template <class Visit>
+void visit_stored(const ImportContext& ctx, int index, Visit visit) {
+  const tinygltf::Accessor& a = ctx.model.accessors[size_t(index)];
+  const uint32_t comps = component_count(a.type), csize = component_size(a.componentType);
+  const uint64_t elem = element_size(a.type, csize);
+  const auto bytes = buffer_view_bytes(ctx, a.bufferView, accessor_name(index));
+  const uint64_t stride = ctx.model.bufferViews[size_t(a.bufferView)].byteStride ? ctx.model.bufferViews[size_t(a.bufferView)].byteStride : elem;
+  for (size_t i = 0; i < a.count; ++i)
+    for (uint32_t c = 0; c < comps; ++c)
+      visit(i * comps + c, read_component(bytes.data() + a.byteOffset + i * stride + component_offset(a.type, csize, c), a.componentType));
+}
+
 template <class T, class Convert>
 std::vector<T> gather(const ImportContext& ctx, int index, Convert convert) {
   const tinygltf::Accessor& a = ctx.model.accessors[size_t(index)];
   const uint32_t comps = component_count(a.type), csize = component_size(a.componentType);
   std::vector<T> out(a.count * comps, T{});  // a sparse accessor without bufferView starts from zeros
   const uint64_t elem = element_size(a.type, csize);
-  if (a.bufferView >= 0) {
-    const auto bytes = buffer_view_bytes(ctx, a.bufferView, accessor_name(index));
-    const uint64_t stride = ctx.model.bufferViews[size_t(a.bufferView)].byteStride ? ctx.model.bufferViews[size_t(a.bufferView)].byteStride : elem;
-    for (size_t i = 0; i < a.count; ++i)
-      for (uint32_t c = 0; c < comps; ++c)
-        out[i * comps + c] = convert(read_component(bytes.data() + a.byteOffset + i * stride + component_offset(a.type, csize, c), a.componentType));
-  }
+  if (a.bufferView >= 0) visit_stored(ctx, index, [&](size_t k, double raw) { out[k] = convert(raw); });
   if (a.sparse.isSparse) {
     const auto idx = buffer_view_bytes(ctx, a.sparse.indices.bufferView, accessor_name(index) + ".sparse.indices");
     const auto val = buffer_view_bytes(ctx, a.sparse.values.bufferView, accessor_name(index) + ".sparse.values");
@@ -118,13 +126,22 @@ void check_bounds(const ImportContext& ctx, int index, const tinygltf::Accessor&
   if ((a.minValues.empty() && a.maxValues.empty()) || a.bufferView < 0) return;
   const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
   const auto precise = [&](double v) { return is_float ? double(static_cast<float>(v)) : v; };
-  const std::vector<double> values = gather<double>(ctx, index, [](double raw) { return raw; });
   std::vector<double> lo(comps, INFINITY), hi(comps, -INFINITY);
-  for (size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i])) return;  // read_floats names the element
-    lo[i % comps] = std::min(lo[i % comps], values[i]);
-    hi[i % comps] = std::max(hi[i % comps], values[i]);
+  bool finite = true;
+  const auto extend = [&](size_t k, double v) {
+    finite = finite && std::isfinite(v);
+    lo[k % comps] = std::min(lo[k % comps], v);
+    hi[k % comps] = std::max(hi[k % comps], v);
+  };
+  // Streamed from the buffer (a large POSITION would take as many doubles
+  // again); a sparse accessor's substitutions need its values gathered.
+  if (a.sparse.isSparse) {
+    const std::vector<double> values = gather<double>(ctx, index, [](double raw) { return raw; });
+    for (size_t k = 0; k < values.size(); ++k) extend(k, values[k]);
+  } else {
+    visit_stored(ctx, index, extend);
   }
+  if (!finite) return;  // read_floats names the element
   for (uint32_t c = 0; c < comps; ++c) {
     const std::string at = "[" + std::to_string(c) + "]";
     if (!a.minValues.empty() && precise(a.minValues[c]) != lo[c])

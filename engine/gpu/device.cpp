@@ -112,12 +112,19 @@ Result<std::unique_ptr<Device>> create_device(const DeviceOptions& options) {
   return device;
 }
 
-uint64_t largest_device_local_heap(const Device& device) {
-  uint64_t largest = 0;
+int largest_device_local_heap_index(const Device& device) {
+  int largest = -1;
   const VkPhysicalDeviceMemoryProperties& memory = device.memory_properties;
   for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
-    if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) largest = std::max<uint64_t>(largest, memory.memoryHeaps[h].size);
+    if ((memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) &&
+        (largest < 0 || memory.memoryHeaps[h].size > memory.memoryHeaps[largest].size))
+      largest = int(h);
   return largest;
+}
+
+uint64_t largest_device_local_heap(const Device& device) {
+  const int heap = largest_device_local_heap_index(device);
+  return heap < 0 ? 0 : device.memory_properties.memoryHeaps[heap].size;
 }
 
 void destroy_device(Device& d) {

@@ -136,6 +136,7 @@ Result<std::unique_ptr<Device>> create_device(const DeviceOptions& options);
 // The largest DEVICE_LOCAL memory heap, in bytes (0 if none is reported):
 // what one frame's images and buffers share.
 uint64_t largest_device_local_heap(const Device& device);
+int largest_device_local_heap_index(const Device& device);  // -1 if none
 
 // Waits for the device to go idle and destroys everything in reverse order;
 // idempotent. ~Device calls it. Call it yourself to see messages the layer

@@ -48,12 +48,10 @@ void free_memory(const Device& device, Allocation& allocation) {
 
 HeapReport device_local_heap_report(const Device& device) {
   HeapReport r;
-  const VkPhysicalDeviceMemoryProperties& memory = device.memory_properties;
-  for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
-    if ((memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) && memory.memoryHeaps[h].size > r.size) {
-      r.heap = h;
-      r.size = memory.memoryHeaps[h].size;
-    }
+  const int heap = largest_device_local_heap_index(device);
+  if (heap < 0) return r;
+  r.heap = uint32_t(heap);
+  r.size = device.memory_properties.memoryHeaps[r.heap].size;
   r.used = device.memory_use.used[r.heap].load();
   r.peak = device.memory_use.peak[r.heap].load();
   r.budget = r.size;

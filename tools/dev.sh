@@ -16,7 +16,7 @@ packages=(
   cmake ninja-build g++ pkg-config make
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev libembree-dev libosd-dev libimgui-dev
-  nlohmann-json3-dev libcli11-dev libstb-dev libmeshoptimizer-dev
+  nlohmann-json3-dev libcli11-dev libstb-dev libmeshoptimizer-dev libtbb-dev
   python3                       # tools/bench/scripts (the VIR ratio check in CI)
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth

@@ -8,4 +8,5 @@ penumbra_module(ecs
     registry.cpp
     schedule.cpp
     schedule_plan.cpp
-  DEPS penumbra::core)
+  DEPS penumbra::core
+  PRIVATE_DEPS TBB::tbb)

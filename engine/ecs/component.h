@@ -22,8 +22,16 @@ template <class T>
 concept Component = std::is_object_v<T> && std::same_as<T, std::remove_cvref_t<T>> &&
                     std::is_move_constructible_v<T> && std::is_move_assignable_v<T>;
 
+class StorageBase;
+
 namespace detail {
 ComponentId next_component_id();  // thread-safe counter
+// Makes an empty ComponentStorage<T> (defined in component_storage.h, which
+// this header includes at its end), so that a Registry can create the storage
+// of a component it knows only from a ComponentInfo: Schedule::run creates
+// every declared storage before systems run in parallel.
+template <class T>
+StorageBase* make_storage();
 }
 
 // Ids follow first-use order, which can differ between programs; nothing that
@@ -37,6 +45,7 @@ ComponentId component_id() {
 struct ComponentInfo {
   ComponentId id = 0;
   std::string_view name = {};
+  StorageBase* (*make_storage)() = nullptr;
 
   friend bool operator==(const ComponentInfo& a, const ComponentInfo& b) { return a.id == b.id; }
 };
@@ -44,7 +53,7 @@ struct ComponentInfo {
 template <class T>
 ComponentInfo component_info() {
   using Plain = std::remove_const_t<T>;
-  return {component_id<Plain>(), kTypeName<Plain>};
+  return {component_id<Plain>(), kTypeName<Plain>, &detail::make_storage<Plain>};
 }
 
 // A small list in declaration order (systems declare a handful of components,
@@ -68,3 +77,6 @@ ComponentSet components() {
 }
 
 }  // namespace penumbra::ecs
+
+// The storage template, for detail::make_storage (see above).
+#include "ecs/component_storage.h"

@@ -74,6 +74,32 @@ class StorageBase {
     pages_[page][e.index() % kPageSize] = static_cast<uint32_t>(entities_.size());
     entities_.push_back(e);
   }
+  // Dense position i gets the entity at old position order[i] (a
+  // permutation); the derived class has moved its components the same way.
+  void permute_entities(const std::vector<uint32_t>& order) {
+    std::vector<Entity> entities;
+    entities.reserve(order.size());
+    for (uint32_t from : order) entities.push_back(entities_[from]);
+    entities_ = std::move(entities);
+    for (uint32_t i = 0; i < entities_.size(); ++i) sparse_entry(entities_[i]) = i;
+  }
+  // The order that puts the entities `leader` also holds first, in leader's
+  // dense order, then the rest in their current order.
+  std::vector<uint32_t> order_like(const StorageBase& leader) const {
+    std::vector<uint32_t> order;
+    order.reserve(entities_.size());
+    std::vector<uint8_t> taken(entities_.size(), 0);
+    for (Entity e : leader.entities())
+      if (const uint32_t pos = index_of(e); pos != kMissing) {
+        order.push_back(pos);
+        taken[pos] = 1;
+      }
+    for (uint32_t i = 0; i < entities_.size(); ++i)
+      if (!taken[i]) order.push_back(i);
+    return order;
+  }
+  virtual void sort_like(const StorageBase& leader) = 0;
+
   // Moves the last entity into e's position; the derived class has already
   // done the same with the component.
   void swap_remove_entity(Entity e, uint32_t pos) {
@@ -118,6 +144,16 @@ class ComponentStorage final : public StorageBase {
     insert_entity(e);
     return components_.back();
   }
+  // Reorders the dense arrays as order_like(leader) says; values and
+  // membership do not change, only where they sit.
+  void sort_like(const StorageBase& leader) override {
+    const std::vector<uint32_t> order = order_like(leader);
+    std::vector<T> components;
+    components.reserve(order.size());
+    for (uint32_t from : order) components.push_back(std::move(components_[from]));
+    components_ = std::move(components);
+    permute_entities(order);
+  }
   void remove(Entity e) override {
     uint32_t pos = index_of(e);
     PENUMBRA_ASSERT(pos != kMissing, "ComponentStorage<" + std::string(info().name) + ">::remove: " + to_string(e) +
@@ -129,5 +165,12 @@ class ComponentStorage final : public StorageBase {
 
   std::vector<T> components_;
 };
+
+namespace detail {
+template <class T>
+StorageBase* make_storage() {
+  return new ComponentStorage<T>();
+}
+}  // namespace detail
 
 }  // namespace penumbra::ecs

@@ -4,6 +4,11 @@ namespace penumbra::ecs {
 
 namespace {
 
+// The system running on this thread and the registry it runs on (a thread
+// runs at most one system at a time; a test may hold several registries).
+thread_local const Registry* t_registry = nullptr;
+thread_local const SystemAccess* t_system = nullptr;
+
 std::string op_name(std::string_view op, std::string_view component) {
   std::string out(op);
   if (!component.empty()) out += "<" + std::string(component) + ">";
@@ -11,6 +16,48 @@ std::string op_name(std::string_view op, std::string_view component) {
 }
 
 }  // namespace
+
+Registry::Registry(Registry&& other) noexcept
+    : slots_(std::move(other.slots_)),
+      free_slots_(std::move(other.free_slots_)),
+      alive_count_(other.alive_count_),
+      storages_(std::move(other.storages_)),
+      iteration_depth_(other.iteration_depth_.load()),
+      systems_running_(other.systems_running_.load()) {}
+
+Registry& Registry::operator=(Registry&& other) noexcept {
+  slots_ = std::move(other.slots_);
+  free_slots_ = std::move(other.free_slots_);
+  alive_count_ = other.alive_count_;
+  storages_ = std::move(other.storages_);
+  iteration_depth_ = other.iteration_depth_.load();
+  systems_running_ = other.systems_running_.load();
+  return *this;
+}
+
+void Registry::set_running_system(const SystemAccess* system) {
+  if (system != nullptr) {
+    PENUMBRA_ASSERT(t_system == nullptr, "Registry: system '" + std::string(system->name) +
+                                             "' started on a thread that still runs system '" +
+                                             std::string(t_system ? t_system->name : "") + "'");
+    t_registry = this;
+    t_system = system;
+    systems_running_.fetch_add(1, std::memory_order_relaxed);
+  } else if (t_registry == this) {
+    t_registry = nullptr;
+    t_system = nullptr;
+    systems_running_.fetch_sub(1, std::memory_order_relaxed);
+  }
+}
+
+const SystemAccess* Registry::running_system() const { return t_registry == this ? t_system : nullptr; }
+
+void Registry::ensure_storage(const ComponentInfo& info) {
+  PENUMBRA_ASSERT(info.make_storage != nullptr,
+                  "Registry::ensure_storage: " + std::string(info.name) + " has no storage factory");
+  if (info.id >= storages_.size()) storages_.resize(info.id + 1);
+  if (!storages_[info.id]) storages_[info.id].reset(info.make_storage());
+}
 
 Entity Registry::create() {
   check_structural("create", kNullEntity, {});
@@ -80,12 +127,13 @@ void Registry::remove_component(ComponentId id, Entity e) {
   s->remove(e);
 }
 
-void Registry::check_declared(const ComponentInfo& c, bool write, std::string_view op) const {
-  const bool declared_write = running_->writes && running_->writes->contains(c.id);
-  const bool declared_read = running_->reads && running_->reads->contains(c.id);
+void Registry::check_declared(const SystemAccess& running, const ComponentInfo& c, bool write,
+                              std::string_view op) const {
+  const bool declared_write = running.writes && running.writes->contains(c.id);
+  const bool declared_read = running.reads && running.reads->contains(c.id);
   if (declared_write || (!write && declared_read)) return;
   const std::string what = op_name(op, c.name);
-  const std::string system = "system '" + std::string(running_->name) + "'";
+  const std::string system = "system '" + std::string(running.name) + "'";
   if (declared_read)
     assert_failed("declared write access", system + ": " + what + " writes " + std::string(c.name) +
                   ", which the system declares read-only; use " + op_name(op, "const " + std::string(c.name)) +
@@ -101,8 +149,9 @@ void Registry::fail_unusable(Entity e, std::string_view op, std::string_view com
 
 void Registry::fail_structural(std::string_view op, Entity e, std::string_view component) const {
   std::string what = op_name(op, component) + "(" + (e.is_null() ? std::string() : to_string(e)) + ")";
-  if (running_ != nullptr)
-    assert_failed("no structural change in a system", what + " during system '" + std::string(running_->name) +
+  if (systems_running_.load(std::memory_order_relaxed) != 0)
+    assert_failed("no structural change in a system", what + " during system '" +
+                  std::string(running_system() ? running_system()->name : "(on another thread)") +
                   "': structural changes in a phase go through the system's CommandBuffer, applied at the "
                   "phase boundary", __FILE__, __LINE__);
   assert_failed("no structural change while iterating", what + " while a view is iterating: it would move "

@@ -7,6 +7,7 @@
 // through the system's CommandBuffer), and, inside a system, an access the
 // system did not declare — the schedule's conflict analysis trusts those
 // declarations, so they are checked where the data is touched.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -35,8 +36,10 @@ class Registry {
   Registry() = default;
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
-  Registry(Registry&&) = default;
-  Registry& operator=(Registry&&) = default;
+  // Moving a registry while a system runs or a view iterates on it is a bug;
+  // the counters move as plain values.
+  Registry(Registry&& other) noexcept;
+  Registry& operator=(Registry&& other) noexcept;
 
   // --- entities --------------------------------------------------------------
   Entity create();
@@ -86,10 +89,28 @@ class Registry {
   bool has_component(ComponentId id, Entity e) const;
   void remove_component(ComponentId id, Entity e);
 
+  // Reorders Follower's dense array so that the entities Leader also holds
+  // come first, in Leader's order (then the rest as they were). Churn
+  // scatters the arrays of components added at different times; a view over
+  // both then probes the sparse index for every entity instead of finding it
+  // at the same position (docs/BENCHMARKS.md, "ECS": EcsUnaligned against
+  // EcsRealigned). A structural change: not inside a system or a view.
+  template <Component Follower, Component Leader>
+  void align();
+
+  // Creates the storage of a component known by its info (the schedule does
+  // this for every declared component before systems run in parallel, so no
+  // system creates one while another reads the storage table).
+  void ensure_storage(const ComponentInfo& info);
+
   // --- schedule hooks ----------------------------------------------------------
-  void set_running_system(const SystemAccess* system) { running_ = system; }
-  const SystemAccess* running_system() const { return running_; }
-  bool iterating() const { return iteration_depth_ > 0; }
+  // The running system is per thread: systems of one stage run at the same
+  // time on a thread pool, each checked against its own declaration. Null
+  // ends the calling thread's system.
+  void set_running_system(const SystemAccess* system);
+  // The system running on the calling thread, or null.
+  const SystemAccess* running_system() const;
+  bool iterating() const { return iteration_depth_.load(std::memory_order_relaxed) > 0; }
 
  private:
   struct Slot {
@@ -102,13 +123,15 @@ class Registry {
       fail_unusable(e, op, component);
   }
   void check_structural(std::string_view op, Entity e, std::string_view component) const {
-    if (iteration_depth_ != 0 || running_ != nullptr) [[unlikely]]
+    if (iterating() || systems_running_.load(std::memory_order_relaxed) != 0) [[unlikely]]
       fail_structural(op, e, component);
   }
+  // Outside a schedule (no system running anywhere) this is one relaxed load.
   void check_access(const ComponentInfo& c, bool write, std::string_view op) const {
-    if (running_ != nullptr) check_declared(c, write, op);
+    if (systems_running_.load(std::memory_order_relaxed) != 0) [[unlikely]]
+      if (const SystemAccess* running = running_system()) check_declared(*running, c, write, op);
   }
-  void check_declared(const ComponentInfo& c, bool write, std::string_view op) const;
+  void check_declared(const SystemAccess& running, const ComponentInfo& c, bool write, std::string_view op) const;
   template <class T>
   T* find_for(Entity e, std::string_view op);  // shared by get and try_get, `op` names the caller
   template <class T>
@@ -128,8 +151,8 @@ class Registry {
   std::vector<uint32_t> free_slots_;  // LIFO: reuse the most recently freed slot
   size_t alive_count_ = 0;
   std::vector<std::unique_ptr<StorageBase>> storages_;  // indexed by ComponentId
-  uint32_t iteration_depth_ = 0;                        // live views (IterationGuard)
-  const SystemAccess* running_ = nullptr;
+  std::atomic<uint32_t> iteration_depth_ = 0;  // live views (IterationGuard), on any thread
+  std::atomic<uint32_t> systems_running_ = 0;  // systems between set_running_system(s) and (null), on any thread
 };
 
 // --- template definitions -------------------------------------------------------
@@ -145,6 +168,13 @@ ComponentStorage<T>& Registry::storage() {
 template <Component T>
 const ComponentStorage<T>* Registry::find_storage() const {
   return static_cast<const ComponentStorage<T>*>(find_storage(component_id<T>()));
+}
+
+template <Component Follower, Component Leader>
+void Registry::align() {
+  check_structural("align", kNullEntity, kTypeName<Follower>);
+  static_assert(!std::is_same_v<Follower, Leader>, "align a storage to another one");
+  storage<Follower>().sort_like(storage<Leader>());
 }
 
 template <Component T>

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 namespace penumbra::ecs {
 
 namespace {
@@ -26,6 +29,24 @@ std::string describe_dependency(const SystemDesc& on, const Dependency& d) {
 }
 
 }  // namespace
+
+// A task arena of exactly the requested concurrency (the caller's thread is
+// one of them), so "2 threads" means two whatever the machine has.
+struct Schedule::Pool {
+  explicit Pool(uint32_t threads) : arena(static_cast<int>(threads)) {}
+  tbb::task_arena arena;
+};
+
+Schedule::Schedule() = default;
+Schedule::Schedule(Schedule&&) noexcept = default;
+Schedule& Schedule::operator=(Schedule&&) noexcept = default;
+Schedule::~Schedule() = default;
+
+void Schedule::set_threads(uint32_t threads) {
+  PENUMBRA_ASSERT(!running_, "Schedule::set_threads while the schedule runs");
+  threads_ = std::max(threads, 1u);
+  pool_ = threads_ > 1 ? std::make_unique<Pool>(threads_) : nullptr;
+}
 
 void Schedule::add_system(SystemDesc system) {
   PENUMBRA_ASSERT(!running_, "Schedule::add_system('" + system.name + "') while the schedule runs");
@@ -78,7 +99,8 @@ std::string Schedule::describe() const {
       const SystemDesc& system = systems_[s];
       std::vector<std::string> deps;
       for (const Dependency& d : p.dependencies[s]) deps.push_back(describe_dependency(systems_[d.on], d));
-      out += "  " + std::to_string(++position) + ". " + system.name + " (stage " + std::to_string(p.stage[s]) + ")\n";
+      out += "  " + std::to_string(++position) + ". " + system.name + " (stage " + std::to_string(p.stage[s]) +
+             (system.serial ? ", serial" : "") + ")\n";
       out += "       reads:      " + system.reads.names() + "\n";
       out += "       writes:     " + system.writes.names() + "\n";
       out += "       depends on: " + (deps.empty() ? std::string("-") : join(deps, ", ")) + "\n";
@@ -103,17 +125,46 @@ void Schedule::run(Registry& registry, const FrameContext& frame) {
 
   // Leftovers exist only if a system asserted (and a test caught it) last run.
   for (CommandBuffer& buffer : buffers_) buffer.clear();
+  // Every declared storage exists before any system runs: a system creating
+  // one would grow the storage table while another system reads it.
+  for (const SystemDesc& system : systems_) {
+    for (const ComponentInfo& c : system.reads.items) registry.ensure_storage(c);
+    for (const ComponentInfo& c : system.writes.items) registry.ensure_storage(c);
+  }
   last_order_.clear();
-  std::vector<uint32_t> shuffled;
   for (const PhasePlan& phase : p.phases) {
-    if (shuffle_state_) shuffled = shuffled_order(phase, p, *shuffle_state_);
-    for (uint32_t s : shuffle_state_ ? shuffled : phase.order) {
-      last_order_.push_back(s);
-      run_system(registry, s, frame);
-    }
+    const std::vector<uint32_t> order = shuffle_state_ ? shuffled_order(phase, systems_, *shuffle_state_) : phase.order;
+    last_order_.insert(last_order_.end(), order.begin(), order.end());
+    run_phase(registry, phase, order, frame);
     // Phase boundary. Declaration order, not execution order, so that entity
     // ids and dense order come out the same however the phase was ordered.
     for (uint32_t s : phase.systems) buffers_[s].apply(registry);
+  }
+}
+
+// `order` is stage-major (schedule_plan.h): each stage's parallel systems,
+// then its serial ones.
+void Schedule::run_phase(Registry& registry, const PhasePlan& phase, const std::vector<uint32_t>& order,
+                         const FrameContext& frame) {
+  size_t first = 0;
+  for (const std::vector<uint32_t>& stage : phase.stages) {
+    const size_t end = first + stage.size();
+    size_t serial = first;
+    while (serial < end && !systems_[order[serial]].serial) ++serial;
+    if (pool_ && serial - first > 1) {
+      pool_->arena.execute([&] {
+        tbb::parallel_for(first, serial, [&](size_t i) { run_system(registry, order[i], frame); });
+      });
+    } else {
+      for (size_t i = first; i < serial; ++i) run_system(registry, order[i], frame);
+    }
+    for (size_t i = serial; i < end; ++i) {
+      const SystemDesc& system = systems_[order[i]];
+      if (serial_hook_) serial_hook_(system, true);
+      run_system(registry, order[i], frame);
+      if (serial_hook_) serial_hook_(system, false);
+    }
+    first = end;
   }
 }
 

@@ -11,6 +11,7 @@
 //   EXPECT_THAT(schedule.validate(), IsEmpty());   // tests: any conflict is an error
 //   schedule.run(registry, frame);                 // once per frame
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,9 +26,9 @@ namespace penumbra::ecs {
 
 class Schedule {
  public:
-  Schedule() = default;
-  Schedule(Schedule&&) = default;
-  Schedule& operator=(Schedule&&) = default;
+  Schedule();
+  Schedule(Schedule&&) noexcept;
+  Schedule& operator=(Schedule&&) noexcept;
 
   // Asserts on an empty or duplicate name or a missing function.
   void add_system(SystemDesc system);
@@ -56,12 +57,31 @@ class Schedule {
   // The order the last run() used, by name.
   std::vector<std::string> last_run_order() const;
 
-  // For each phase: run its systems in order, each with its own CommandBuffer,
-  // then apply the buffers in declaration order (the phase boundary).
+  // Threads for the parallel systems of a stage (1: everything runs on the
+  // caller's thread, in execution order). More than one runs a stage's
+  // parallel systems at the same time on a oneTBB task arena of that many
+  // threads; serial systems still run on the caller's thread after them.
+  void set_threads(uint32_t threads);
+  uint32_t threads() const { return threads_; }
+
+  // Called on the caller's thread just before (entering = true) and after
+  // each serial system, e.g. to name the owner of the frame-graph passes it adds.
+  using SerialHook = std::function<void(const SystemDesc& system, bool entering)>;
+  void set_serial_hook(SerialHook hook) { serial_hook_ = std::move(hook); }
+
+  // For each phase, stage by stage: the stage's parallel systems (at the same
+  // time with set_threads > 1), then its serial ones, each system with its own
+  // CommandBuffer; then the buffers are applied in declaration order (the
+  // phase boundary).
   void run(Registry& registry, const FrameContext& frame);
 
+  ~Schedule();
+
  private:
+  struct Pool;  // the oneTBB arena (schedule.cpp), made by set_threads
   void run_system(Registry& registry, uint32_t index, const FrameContext& frame);
+  void run_phase(Registry& registry, const PhasePlan& phase, const std::vector<uint32_t>& order,
+                 const FrameContext& frame);
 
   std::vector<SystemDesc> systems_;
   std::vector<CommandBuffer> buffers_;  // one per system, reused every frame
@@ -69,6 +89,9 @@ class Schedule {
   std::optional<uint64_t> shuffle_state_;
   std::vector<uint32_t> last_order_;
   bool running_ = false;
+  uint32_t threads_ = 1;
+  std::unique_ptr<Pool> pool_;
+  SerialHook serial_hook_;
 };
 
 }  // namespace penumbra::ecs

@@ -210,36 +210,22 @@ uint64_t splitmix64(uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-// Kahn's algorithm over all dependencies of a phase: the ready system with the
-// lowest declaration index goes first, or a random ready one when `rng` is set.
-std::vector<uint32_t> topological_order(const PhasePlan& phase, const SchedulePlan& plan, uint64_t* rng) {
-  const std::vector<uint32_t>& members = phase.systems;  // ascending
-  const size_t n = members.size();
-  auto local = [&](uint32_t global) {
-    return static_cast<uint32_t>(std::lower_bound(members.begin(), members.end(), global) - members.begin());
-  };
-  std::vector<uint32_t> waiting(n, 0);
-  std::vector<std::vector<uint32_t>> successors(n);
-  for (uint32_t v = 0; v < n; ++v)
-    for (const Dependency& d : plan.dependencies[members[v]]) {
-      successors[local(d.on)].push_back(v);
-      ++waiting[v];
-    }
-  std::vector<uint32_t> ready;  // ascending
-  for (uint32_t v = 0; v < n; ++v)
-    if (waiting[v] == 0) ready.push_back(v);
+// Stage by stage: a stage's parallel systems (declaration order, or a random
+// permutation when `rng` is set), then its serial ones in declaration order.
+// Serial systems are never permuted: they change state the registry cannot
+// split by component (the frame graph), so their order is the contract.
+std::vector<uint32_t> stage_major_order(const PhasePlan& phase, std::span<const SystemDesc> systems, uint64_t* rng) {
   std::vector<uint32_t> order;
-  order.reserve(n);
-  while (!ready.empty()) {
-    size_t pick = rng ? static_cast<size_t>(splitmix64(*rng) % ready.size()) : 0;
-    uint32_t u = ready[pick];
-    ready.erase(ready.begin() + static_cast<std::ptrdiff_t>(pick));
-    order.push_back(members[u]);
-    for (uint32_t v : successors[u])
-      if (--waiting[v] == 0) ready.insert(std::lower_bound(ready.begin(), ready.end(), v), v);
+  for (const std::vector<uint32_t>& stage : phase.stages) {
+    const size_t first = order.size();
+    for (uint32_t s : stage)
+      if (!systems[s].serial) order.push_back(s);
+    if (rng)  // Fisher-Yates with splitmix64: the same seed gives the same orders on every platform
+      for (size_t i = order.size() - first; i > 1; --i)
+        std::swap(order[first + i - 1], order[first + static_cast<size_t>(splitmix64(*rng) % i)]);
+    for (uint32_t s : stage)
+      if (systems[s].serial) order.push_back(s);
   }
-  PENUMBRA_ASSERT(order.size() == n, "schedule plan: dependencies of phase " + std::string(phase_name(phase.phase)) +
-                                         " form a cycle (planner bug)");
   return order;
 }
 
@@ -256,7 +242,7 @@ void finish_phase(const PhaseGraph& g, SchedulePlan& plan, PhasePlan& out) {
   }
   out.stages.assign(stage_count, {});
   for (uint32_t global : g.members) out.stages[plan.stage[global]].push_back(global);
-  out.order = topological_order(out, plan, nullptr);
+  out.order = stage_major_order(out, g.all, nullptr);
 }
 
 }  // namespace
@@ -287,8 +273,9 @@ SchedulePlan plan_schedule(std::span<const SystemDesc> systems) {
   return plan;
 }
 
-std::vector<uint32_t> shuffled_order(const PhasePlan& phase, const SchedulePlan& plan, uint64_t& rng_state) {
-  return topological_order(phase, plan, &rng_state);
+std::vector<uint32_t> shuffled_order(const PhasePlan& phase, std::span<const SystemDesc> systems,
+                                     uint64_t& rng_state) {
+  return stage_major_order(phase, systems, &rng_state);
 }
 
 }  // namespace penumbra::ecs

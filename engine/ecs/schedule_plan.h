@@ -11,8 +11,11 @@
 //      falls back to base order so the plan stays deterministic;
 //   4. stages: a system's stage is one past its latest dependency, so each
 //      stage is a batch of mutually non-conflicting systems;
-//   5. execution order: topological over all dependencies, declaration order
-//      as tie-break.
+//   5. execution order: stage by stage; in each, the parallel systems, then
+//      the serial ones (SystemDesc::serial), each group in declaration order.
+//      Run with several threads, a stage's parallel systems run at the same
+//      time and its serial ones after them, one at a time in this order, so
+//      what serial systems build (the frame graph) never depends on timing.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -33,7 +36,7 @@ struct Dependency {
 struct PhasePlan {
   Phase phase = Phase::Input;
   std::vector<uint32_t> systems;              // declaration order
-  std::vector<uint32_t> order;                // execution order
+  std::vector<uint32_t> order;                // execution order (stage-major, see above)
   std::vector<std::vector<uint32_t>> stages;  // mutually independent batches, each in declaration order
 };
 
@@ -47,10 +50,11 @@ struct SchedulePlan {
 
 SchedulePlan plan_schedule(std::span<const SystemDesc> systems);
 
-// A random execution order of `phase` that respects every dependency in
-// `plan`: systems with no ordering relation between them are permuted.
-// Advances `rng_state` (splitmix64), so a seed gives the same sequence on
-// every platform.
-std::vector<uint32_t> shuffled_order(const PhasePlan& phase, const SchedulePlan& plan, uint64_t& rng_state);
+// A random execution order of `phase`: each stage's parallel systems are
+// permuted (they have no ordering relation), stages and serial systems keep
+// their places. Advances `rng_state` (splitmix64), so a seed gives the same
+// sequence on every platform.
+std::vector<uint32_t> shuffled_order(const PhasePlan& phase, std::span<const SystemDesc> systems,
+                                     uint64_t& rng_state);
 
 }  // namespace penumbra::ecs

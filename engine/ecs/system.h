@@ -10,6 +10,8 @@
 // Inside a phase, systems are unordered unless `after` / `before` say
 // otherwise; two unordered systems whose access conflicts (one writes what the
 // other reads or writes) are a schedule error reported by Schedule::validate().
+// Systems with no conflict between them may run at the same time
+// (Schedule::set_threads), so a system touches only what it declares.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -64,6 +66,12 @@ struct SystemDesc {
   // `after`) or a later one (for `before`) is already satisfied by phase order.
   std::vector<std::string> after = {};
   std::vector<std::string> before = {};
+  // A serial system changes state the registry cannot split by component
+  // (the Render phase's systems add passes to the one frame graph). It runs
+  // after its stage's parallel systems, one serial system at a time in
+  // declaration order and on the thread that called Schedule::run, so what it
+  // builds is the same whatever the thread count or shuffle.
+  bool serial = false;
   SystemFn run = nullptr;
 };
 

@@ -16,6 +16,7 @@
 // its registry assert: they would move components under the loop. Record them
 // in a CommandBuffer and apply it afterwards.
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -28,10 +29,11 @@
 namespace penumbra::ecs {
 
 // Counts live iterations on a registry; copies count too, so a range-for
-// iterator holds it for exactly as long as the loop lives.
+// iterator holds it for exactly as long as the loop lives. Atomic: systems of
+// one stage iterate the same registry from several threads.
 class IterationGuard {
  public:
-  explicit IterationGuard(uint32_t* depth) : depth_(depth) { ++*depth_; }
+  explicit IterationGuard(std::atomic<uint32_t>* depth) : depth_(depth) { ++*depth_; }
   IterationGuard(const IterationGuard& other) : depth_(other.depth_) { ++*depth_; }
   IterationGuard& operator=(const IterationGuard& other) {
     IterationGuard copy(other);
@@ -41,7 +43,7 @@ class IterationGuard {
   ~IterationGuard() { --*depth_; }
 
  private:
-  uint32_t* depth_;
+  std::atomic<uint32_t>* depth_;
 };
 
 template <class... Ts>
@@ -61,7 +63,7 @@ class View {
   using Indices = std::index_sequence_for<Ts...>;
 
  public:
-  View(uint32_t* iteration_depth, StorageOf<Ts>*... storages)
+  View(std::atomic<uint32_t>* iteration_depth, StorageOf<Ts>*... storages)
       : depth_(iteration_depth), storages_(storages...) {
     const StorageBase* all[] = {storages...};
     for (size_t i = 0; i < kCount; ++i) {
@@ -148,7 +150,7 @@ class View {
     return Row(e, static_cast<Ts&>(*storage<I>()->find(e))...);
   }
 
-  uint32_t* depth_;
+  std::atomic<uint32_t>* depth_;
   std::tuple<StorageOf<Ts>*...> storages_;
   size_t driver_ = 0;
   const StorageBase* driver_storage_ = nullptr;

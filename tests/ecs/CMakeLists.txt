@@ -1,6 +1,7 @@
 add_executable(ecs_tests
   command_buffer_test.cpp
   entity_test.cpp
+  schedule_parallel_test.cpp
   schedule_shuffle_test.cpp
   schedule_test.cpp
   storage_test.cpp

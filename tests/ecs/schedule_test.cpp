@@ -81,9 +81,9 @@ TEST_F(ScheduleTest, AfterAndBeforeConstraintsOverrideDeclarationOrder) {
   schedule.add_system(traced("input_side", Phase::Simulate, {}, {}, {"poll"}));  // earlier phase: already true
   schedule.add_system(traced("poll", Phase::Input));
   EXPECT_TRUE(schedule.validate().empty()) << join_lines(schedule.validate());
-  // Whenever several systems are ready, the earliest-declared runs first:
-  // early (declared 3rd) frees middle (2nd) and late (1st) before input_side (4th).
-  EXPECT_EQ(run_once(schedule), (Names{"poll", "early", "middle", "late", "input_side"}));
+  // Stage by stage, each in declaration order: early and input_side wait for
+  // nothing (stage 0), middle waits for early (1), late for middle (2).
+  EXPECT_EQ(run_once(schedule), (Names{"poll", "early", "input_side", "middle", "late"}));
 }
 
 TEST_F(ScheduleTest, AccessOrdersDependenciesAlongDeclaredOrder) {
@@ -210,14 +210,14 @@ phase Simulate
        reads:      InputState
        writes:     Velocity
        depends on: -
-  3. integrate (stage 1)
-       reads:      Velocity
-       writes:     Transform
-       depends on: steer (declared; Velocity)
-  4. spin (stage 0)
+  3. spin (stage 0)
        reads:      -
        writes:     Spin
        depends on: -
+  4. integrate (stage 1)
+       reads:      Velocity
+       writes:     Transform
+       depends on: steer (declared; Velocity)
 phase Hierarchy
   stages: [world_matrices]
   5. world_matrices (stage 0)
@@ -232,7 +232,7 @@ phase Extract
        depends on: -
 )";
   EXPECT_EQ(schedule.describe(), expected);
-  EXPECT_EQ(run_once(schedule), (Names{"read_input", "steer", "integrate", "spin", "world_matrices", "extract_draws"}));
+  EXPECT_EQ(run_once(schedule), (Names{"read_input", "steer", "spin", "integrate", "world_matrices", "extract_draws"}));
 }
 
 // --- running ---------------------------------------------------------------------

@@ -31,6 +31,41 @@ TEST_F(StorageTest, ComponentsAreDenseAndParallelToTheirEntities) {
   }
 }
 
+// After churn the Position array is in another order than Health's; align
+// puts it back in Health's order without changing a value, and keeps
+// entities Health lacks after the rest.
+TEST_F(StorageTest, AlignPutsAStorageInAnothersOrderKeepingEveryValue) {
+  Registry registry;
+  std::vector<Entity> entities = make_entities_with_health(registry, 50);
+  for (int k = 0; k < 50; ++k) {
+    const int i = (k * 17) % 50;  // 17 is coprime with 50: every entity once, scrambled
+    registry.add(entities[i], Position{static_cast<float>(i), 0, 0});
+  }
+  const Entity no_health = registry.create();
+  registry.add(no_health, Position{-1, 0, 0});
+  registry.remove<Health>(entities[7]);
+  registry.align<Position, Health>();
+  const ComponentStorage<Position>& positions = registry.storage<Position>();
+  const ComponentStorage<Health>& health = registry.storage<Health>();
+  ASSERT_EQ(positions.size(), 51u);
+  for (uint32_t i = 0; i < health.size(); ++i) EXPECT_EQ(positions.entities()[i], health.entities()[i]) << i;
+  EXPECT_EQ(positions.entities()[49], entities[7]) << "the entities Health lacks come after, in their old order";
+  EXPECT_EQ(positions.entities()[50], no_health);
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(registry.get<Position>(entities[i]).x, static_cast<float>(i)) << i;
+  EXPECT_EQ(registry.get<Position>(no_health).x, -1.0f);
+  for (uint32_t i = 0; i < positions.size(); ++i) EXPECT_EQ(positions.index_of(positions.entities()[i]), i);
+}
+
+TEST_F(StorageTest, AligningWhileAViewIteratesAsserts) {
+  Registry registry;
+  std::vector<Entity> entities = make_entities_with_health(registry, 3);
+  for (Entity e : entities) registry.add(e, Position{});
+  const std::string message = assert_message([&] {
+    registry.view<const Health>().each([&](const Health&) { registry.align<Position, Health>(); });
+  });
+  EXPECT_MESSAGE_HAS(message, "align<");
+}
+
 TEST_F(StorageTest, SwapRemoveKeepsEveryOtherEntitysComponent) {
   Registry registry;
   std::vector<Entity> entities = make_entities_with_health(registry, 10);

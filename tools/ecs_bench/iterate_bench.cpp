@@ -5,6 +5,7 @@
 // test every object.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <vector>
 
 #include "bench_components.h"
@@ -38,8 +39,8 @@ void BM_Iterate_Ecs(benchmark::State& state) {
 // Every entity has all three, but Velocity and Mass were added in a scrambled
 // order (as after churn), so the dense arrays are not aligned and each probe
 // goes through the sparse index instead of the same-position shortcut.
-void BM_Iterate_EcsUnaligned(benchmark::State& state) {
-  Registry registry;
+// Every entity has all three components, added in scrambled orders.
+void add_scrambled(Registry& registry) {
   std::vector<Entity> entities;
   for (int i = 0; i < kEntities; ++i) {
     entities.push_back(registry.create());
@@ -54,10 +55,49 @@ void BM_Iterate_EcsUnaligned(benchmark::State& state) {
     uint32_t i = static_cast<uint32_t>(kEntities - 1 - (k * stride) % kEntities);
     registry.add(entities[i], mass_for(static_cast<int>(i)));
   }
+}
+
+void iterate_all(benchmark::State& state, Registry& registry) {
   for (auto _ : state) {
     registry.view<Position, const Velocity, const Mass>().each(
         [](Position& p, const Velocity& v, const Mass& m) { integrate(p, v, m, kDt); });
     benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kEntities);
+}
+
+// Every entity has all three, but Velocity and Mass were added in a scrambled
+// order (as after churn), so the dense arrays are not aligned and each probe
+// goes through the sparse index instead of the same-position shortcut.
+void BM_Iterate_EcsUnaligned(benchmark::State& state) {
+  Registry registry;
+  add_scrambled(registry);
+  iterate_all(state, registry);
+}
+
+// The same world after Registry::align has put Velocity and Mass in
+// Position's order once.
+void BM_Iterate_EcsRealigned(benchmark::State& state) {
+  Registry registry;
+  add_scrambled(registry);
+  registry.align<Velocity, Position>();
+  registry.align<Mass, Position>();
+  iterate_all(state, registry);
+}
+
+// What realigning the two 1M-entity storages costs, to weigh against what it saves per iteration.
+void BM_AlignTwoStorages(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto registry = std::make_unique<Registry>();
+    add_scrambled(*registry);
+    state.ResumeTiming();
+    registry->align<Velocity, Position>();
+    registry->align<Mass, Position>();
+    benchmark::ClobberMemory();
+    state.PauseTiming();
+    registry.reset();
+    state.ResumeTiming();
   }
   state.SetItemsProcessed(state.iterations() * kEntities);
 }
@@ -99,6 +139,8 @@ void BM_Iterate_NaiveHeapObjects(benchmark::State& state) {
 // Argument: one entity in N has a Mass.
 BENCHMARK(BM_Iterate_Ecs)->ArgName("mass_every")->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Iterate_EcsUnaligned)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Iterate_EcsRealigned)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AlignTwoStorages)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Iterate_NaiveOptionalStructs)->ArgName("mass_every")->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Iterate_NaiveHeapObjects)->ArgName("mass_every")->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
 

@@ -23,6 +23,7 @@ render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frame
   loop.shadows = options.shadows;
   loop.frames_in_flight = frames_in_flight;
   loop.timing = options.timing;
+  loop.schedule_threads = options.threads;
   if (options.scene_path != "builtin") loop.scene_path = options.scene_path;
   if (options.technique) loop.shadow_technique = render::parse_shadow_technique(*options.technique).value();
   loop.shadow_views = options.views;
@@ -46,6 +47,11 @@ Status RunRecorder::finish(render::FrameLoop& loop) {
     std::ofstream file(path, std::ios::binary);
     file << (dot ? loop.plan_dot() : loop.plan_text());
     if (!file) return Error{"--dump-graph: cannot write " + path};
+  }
+  if (!options_.dump_schedule_path.empty()) {
+    std::ofstream file(options_.dump_schedule_path, std::ios::binary);
+    file << loop.schedule_text();
+    if (!file) return Error{"--dump-schedule: cannot write " + options_.dump_schedule_path};
   }
   if (!options_.trace_path.empty()) {
     if (Status written = trace_.write_file(options_.trace_path); !written) return written;

@@ -60,6 +60,12 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
   app.add_option("--trace", options.trace_path, "Write per-pass CPU/GPU timings as Chrome Trace Event JSON");
   app.add_option("--dump-graph", options.dump_graph_path,
                  "Write the last frame's frame-graph plan (text; a .dot name gives Graphviz)");
+  app.add_option("--dump-schedule", options.dump_schedule_path,
+                 "Write the last frame's ECS schedule: each system with its access and the passes it added");
+  app.add_option("--threads", options.threads,
+                 "Threads for the ECS systems that may run at the same time (the frame graph is the same at any "
+                 "count)")
+      ->check(CLI::Range(1, 64));
   app.add_flag("--validate", options.validate, "Enable VK_LAYER_KHRONOS_validation; errors are counted");
   app.add_flag("--sync-validation", options.sync_validation, "Also enable synchronization validation");
   app.add_option("--device", options.device_name, "Use the Vulkan device whose name contains this text");

@@ -19,6 +19,8 @@ struct DemoOptions {
   std::string script_path;     // timed input events to replay (game/script.h)
   std::optional<uint64_t> random_input_seed;  // or random play (game/script.h random_script), for soak runs
   std::string dump_graph_path; // .dot: Graphviz, anything else: text plan
+  std::string dump_schedule_path;  // the last frame's systems and the passes each added
+  uint32_t threads = 1;        // for the schedule's parallel systems (ecs::Schedule::set_threads)
   bool validate = false;
   bool sync_validation = false;
   std::string device_name;

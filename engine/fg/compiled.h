@@ -49,12 +49,14 @@ struct CompiledPass {
   bool side_effect = false;
   std::vector<ResourceAccess> accesses;  // sorted by resource id
   std::vector<Barrier> barriers;         // the batch recorded before this pass; may be empty
+  std::string owner = {};                // the system that added it, or empty
 };
 
 struct CulledPass {
   uint32_t declaration = 0;
   std::string name;
   std::string reason;  // e.g. "nothing reads 'shadow_map' v1"
+  std::string owner = {};  // the system that added (or skipped) it, or empty
 };
 
 // A resource over the whole frame: its lifetime in executed-pass indices and,

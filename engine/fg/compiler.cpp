@@ -98,7 +98,7 @@ void cull_from_sinks(GraphState& s) {
     }
   }
   for (const auto& p : s.passes) {
-    if (p->culled) s.result.culled.push_back(CulledPass{p->declaration, p->name, cull_reason(s, *p)});
+    if (p->culled) s.result.culled.push_back(CulledPass{p->declaration, p->name, cull_reason(s, *p), p->owner});
   }
 }
 
@@ -191,7 +191,7 @@ Status order_passes(GraphState& s) {
     PassNode& p = *s.passes[ready.top()];
     ready.pop();
     p.order = static_cast<uint32_t>(s.result.passes.size());
-    CompiledPass compiled{p.order, p.declaration, p.name, p.side_effect, p.accesses, {}};
+    CompiledPass compiled{p.order, p.declaration, p.name, p.side_effect, p.accesses, {}, p.owner};
     std::sort(compiled.accesses.begin(), compiled.accesses.end(),
               [](const ResourceAccess& a, const ResourceAccess& b) { return a.resource < b.resource; });
     s.result.passes.push_back(std::move(compiled));

@@ -19,6 +19,7 @@ uint32_t FrameGraph::begin_pass(std::string_view name, std::unique_ptr<detail::P
   }
   state_.compiled = false;
   node->name = std::string(name);
+  node->owner = state_.owner;
   node->declaration = static_cast<uint32_t>(state_.passes.size());
   state_.passes.push_back(std::move(node));
   return state_.passes.back()->declaration;
@@ -133,10 +134,18 @@ void FrameGraph::add_dependency(std::string_view before, std::string_view after)
 }
 
 void FrameGraph::skip_pass(std::string_view name, std::string_view reason) {
-  state_.skipped.push_back(CulledPass{static_cast<uint32_t>(state_.passes.size()), std::string(name), std::string(reason)});
+  state_.skipped.push_back(
+      CulledPass{static_cast<uint32_t>(state_.passes.size()), std::string(name), std::string(reason), state_.owner});
+}
+
+bool FrameGraph::has_pass(std::string_view name) const {
+  for (const auto& pass : state_.passes)
+    if (pass->name == name) return true;
+  return false;
 }
 
 void FrameGraph::reset() {
+  state_.owner.clear();
   state_.skipped.clear();
   state_.passes.clear();
   state_.resources.clear();

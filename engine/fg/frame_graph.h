@@ -20,6 +20,7 @@
 #include <span>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "core/result.h"
 #include "fg/backend.h"
@@ -77,6 +78,11 @@ class FrameGraph {
   // output from an earlier frame still holds, e.g. cached points), so the
   // plan and the timings show it skipped, beside the culled ones.
   void skip_pass(std::string_view name, std::string_view reason);
+  // The system adding the passes that follow (the ECS schedule's Render
+  // phase sets it around each of its systems); plans, traces and the
+  // schedule's printout name it beside each pass. Empty: no owner.
+  void set_pass_owner(std::string_view owner) { state_.owner = std::string(owner); }
+  const std::string& pass_owner() const { return state_.owner; }
   // Order `before` ahead of `after` (both must exist). Ordering only: it
   // keeps nothing alive.
   void add_dependency(std::string_view before, std::string_view after);
@@ -97,6 +103,10 @@ class FrameGraph {
   uint64_t frame_index() const { return state_.frame; }
   bool is_compiled() const { return state_.compiled; }
   const CompiledGraph& compiled() const;
+  // Whether a pass of that name was added this frame.
+  bool has_pass(std::string_view name) const;
+  // The passes systems chose not to add this frame (skip_pass), in call order.
+  const std::vector<CulledPass>& skipped() const { return state_.skipped; }
   const FrameTimings& last_timings() const { return timings_; }
   const TransientPool& pool() const { return pool_; }
 

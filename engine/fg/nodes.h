@@ -23,6 +23,7 @@ struct PassNode {
   virtual void run(PassContext& ctx) = 0;
 
   std::string name;
+  std::string owner;  // the system that added it (FrameGraph::set_pass_owner), or empty
   uint32_t declaration = 0;
   bool side_effect = false;
   std::vector<ResourceAccess> accesses;  // merged per resource, in declaration order
@@ -68,6 +69,7 @@ struct GraphState {
   std::vector<ResourceNode> resources;            // by ResourceId
   std::vector<std::pair<uint32_t, uint32_t>> dependencies;  // explicit (before, after)
   std::vector<CulledPass> skipped;  // skip_pass(), declaration order
+  std::string owner;                // set_pass_owner(): given to the passes added next
   uint64_t frame = 0;
   bool compiled = false;
   CompiledGraph result;

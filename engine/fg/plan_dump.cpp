@@ -62,18 +62,20 @@ std::string plan_text(const FrameGraph& graph) {
                     " culled\n\nexecution order:\n";
   for (const CompiledPass& p : c.passes) {
     out += "  [" + std::to_string(p.index) + "] " + p.name + " (declared " + std::to_string(p.declaration) +
-           (p.side_effect ? ", side effect" : "") + ")\n";
+           (p.side_effect ? ", side effect" : "") + (p.owner.empty() ? "" : ", system " + p.owner) + ")\n";
     for (const ResourceAccess& a : p.accesses) out += "      " + describe_access(a) + "\n";
     dump_barriers(out, p.barriers, "      ");
   }
   out += "\nculled:\n";
   if (c.culled.empty()) out += "  none\n";
   for (const CulledPass& p : c.culled) {
-    out += "  " + p.name + " (declared " + std::to_string(p.declaration) + "): " + p.reason + "\n";
+    out += "  " + p.name + " (declared " + std::to_string(p.declaration) +
+           (p.owner.empty() ? "" : ", system " + p.owner) + "): " + p.reason + "\n";
   }
   if (!s.skipped.empty()) {  // only frames that skip something (older plans read the same)
     out += "\nskipped:\n";
-    for (const CulledPass& p : s.skipped) out += "  " + p.name + ": " + p.reason + "\n";
+    for (const CulledPass& p : s.skipped)
+      out += "  " + p.name + (p.owner.empty() ? "" : " (system " + p.owner + ")") + ": " + p.reason + "\n";
   }
   out += "\nresources:\n";
   for (const ResourceInfo& r : c.resources) out += "  " + describe_resource(r, s.resources[r.id]) + "\n";

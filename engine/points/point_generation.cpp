@@ -1,5 +1,5 @@
 // One generation of a point set: the passes that turn triangles into VIR
-// points (culling, splitting and tiling inside one generation callback).
+// points (generate, split, tile, cull), each a pass of the frame graph.
 #include "points/vir_points.h"
 
 #include <algorithm>
@@ -39,6 +39,30 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   const VirSettings& vir = frame.vir;
   set.origin = frame.camera_position;
 
+  write_params(set, frame, slot);
+
+  SetHandles handles;
+  const char* names[8] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces", "deferred"};
+  const std::string set_name = dynamic ? "dynamic" : "static";
+  auto buffers = set.buffers();
+  for (size_t i = 0; i < handles.size(); ++i) {
+    handles[i] = graph.import_buffer("vir_" + set_name + "_" + names[i], {buffers[i]->size},
+                                     physical_handle(*buffers[i]), set.states[i]);
+    set.ids[i] = handles[i].id;
+  }
+  const GenerationBindings bindings{&set, &set.params.at(slot), arenas_.empty() ? nullptr : &arenas_.at(slot)};
+  handles = add_generate_pass(graph, "vir_points_" + set_name, bindings, handles, scene, std::move(draws), vir);
+  handles = add_split_tile_cull(graph, set, set_name, bindings, handles, slot);
+  set.pending.at(slot) = true;
+  set.valid = true;
+  ++set.generations;
+  return {handles[0], handles[1]};
+}
+
+
+// The set's VirParams for this generation, into the slot's host-visible buffer.
+void VirPoints::write_params(PointSet& set, const VirFrame& frame, uint32_t slot) const {
+  const VirSettings& vir = frame.vir;
   // The rate's inputs: the finest texel of any view (per unit depth), the
   // nearest near plane, the light's rectangle. All relative to the origin.
   const RateInputs inputs = rate_inputs(frame);
@@ -68,39 +92,88 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   params.tangents = inputs.tangents;
   params.deferral = glm::vec4(static_cast<float>(set.deferred_capacity), 0.0f, 0.0f, 0.0f);
   std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
+}
 
-  std::array<fg::BufferHandle, 8> handles;
-  const char* names[8] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces", "deferred"};
-  const std::string prefix = dynamic ? "vir_dynamic_" : "vir_static_";
-  auto buffers = set.buffers();
-  for (size_t i = 0; i < handles.size(); ++i) {
-    handles[i] = graph.import_buffer(prefix + names[i], {buffers[i]->size}, physical_handle(*buffers[i]), set.states[i]);
-    set.ids[i] = handles[i].id;
+// After generation: split, tile and cull, each a pass of its own, so the graph
+// derives the barriers between them and the trace times each.
+VirPoints::SetHandles VirPoints::add_split_tile_cull(fg::FrameGraph& graph, PointSet& set,
+                                                     const std::string& set_name, const GenerationBindings& bindings,
+                                                     SetHandles handles, uint32_t slot) {
+  const uint32_t split_levels = set.split_levels;
+  if (split_levels > 0) {
+    const auto split = [this, split_levels, s = &set](VkCommandBuffer cmd) {
+      // The split levels, breadth first: parts of depth d are read from
+      // queue (d - 1) % 2 and split into the other. Levels nobody split
+      // into dispatch no groups.
+      for (uint32_t depth = 1; depth <= split_levels; ++depth) {
+        const std::array<uint32_t, 2> push = {depth, (depth - 1) % 2};
+        after_compute(cmd);
+        vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), push.data());
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_args_);
+        vkCmdDispatch(cmd, 1, 1, 1);
+        after_compute(cmd);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_);
+        vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_SPLIT_DISPATCH * sizeof(uint32_t));
+      }
+    };
+    handles = add_set_pass(graph, "vir_split_" + set_name, bindings, handles, split);
+  } else {
+    graph.skip_pass("vir_split_" + set_name, "no split levels (VirSettings::max_splits is 0)");
   }
+  handles = add_set_pass(graph, "vir_tiles_" + set_name, bindings, handles, [this, s = &set](VkCommandBuffer cmd) {
+    dispatch_args(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_);
+    vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_TILE_DISPATCH * sizeof(uint32_t));
+  });
+  const Buffer* readback = &set.readback.at(slot);
+  const auto cull = [this, readback, s = &set](VkCommandBuffer cmd) {
+    // Spatial-coherence culling in two phases (vir_cull.comp), then the
+    // counts the splat and the host read.
+    dispatch_args(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cull_);
+    for (uint32_t phase = 0; phase < 2; ++phase) {
+      vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(phase), &phase);
+      vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_DISPATCH * sizeof(uint32_t));
+      after_compute(cmd);
+    }
+    dispatch_args(cmd);
+    const VkBufferCopy copy{0, 0, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t)};
+    vkCmdCopyBuffer(cmd, s->counters.buffer, readback->buffer, 1, &copy);
+    compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                    VK_ACCESS_2_HOST_READ_BIT);
+  };
+  handles = add_set_pass(graph, "vir_cull_" + set_name, bindings, handles, cull);
+  return handles;
+}
+
+// Clear the counters and hash, run every draw through the fast pass (in
+// pieces that fit one dispatch and one binding, points/draw_windows.h), then
+// the general path over what it deferred.
+VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const std::string& name,
+                                                   const GenerationBindings& bindings, const SetHandles& in,
+                                                   const TriangleSources& scene, std::vector<TriangleDraw> draws,
+                                                   const VirSettings& vir) {
   struct Generation {
     TriangleSources scene;
-    std::array<fg::BufferHandle, 8> out;
+    SetHandles out;
   };
-  PointSet* s = &set;
-  const Buffer* params_buffer = &set.params.at(slot);
-  const Buffer* readback = &set.readback.at(slot);
-  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
-  const glm::dmat4 to_origin = glm::translate(glm::dmat4(1.0), -set.origin);
+  const glm::dmat4 to_origin = glm::translate(glm::dmat4(1.0), -bindings.set->origin);
   const VirGraphics* raster = vir.generator == PointGenerator::Raster ? graphics_.get() : nullptr;
   const Stage stages = raster ? Stage::Compute | Stage::Vertex | Stage::Geometry | Stage::Fragment : Stage::Compute;
   const Generation& pass = graph.add_pass<Generation>(
-      dynamic ? "vir_points_dynamic" : "vir_points_static",
+      name,
       [&](PassBuilder& b, Generation& d) {
         d.scene = scene;
         d.scene.vertices = b.read(scene.vertices, Use::StorageRead, stages);
         d.scene.indices = b.read(scene.indices, Use::StorageRead, stages);
         for (fg::BufferHandle& h : d.scene.skinned) h = b.read(h, Use::StorageRead, stages);
-        for (size_t i = 0; i < handles.size(); ++i) d.out[i] = b.write(handles[i], Use::StorageWrite, stages);
+        for (size_t i = 0; i < in.size(); ++i) d.out[i] = b.write(in[i], Use::StorageWrite, stages);
         b.side_effect();  // the points are kept for later frames, which the graph cannot see
       },
-      [this, s, params_buffer, readback, arena, raster, draws = std::move(draws), to_origin,
-       split_levels = set.split_levels, fast_pass = vir.fast_pass](const Generation& d, PassContext& ctx) {
+      [this, bindings, raster, draws = std::move(draws), to_origin, fast_pass = vir.fast_pass](const Generation& d,
+                                                                                              PassContext& ctx) {
         VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const PointSet* s = bindings.set;
         std::vector<const Buffer*> skinned;
         for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&buffer_of(ctx.buffer(h).handle));
         const Buffer& vertices = buffer_of(ctx.buffer(d.scene.vertices).handle);
@@ -112,123 +185,133 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
                         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT |
                             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        std::vector<DescriptorWrite> writes = {
-            buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *params_buffer),
-            buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->counters),
-            level_descriptor(2, *s, 0),
-            buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->candidates),
-            buffer_descriptor(device_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->records),
-            buffer_descriptor(device_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->tiles),
-            buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->hash),
-            // 7, 8: a draw's windows (below); until then the first binding's worth.
-            buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices, 0,
-                              std::min<VkDeviceSize>(vertices.size, device_.limits.maxStorageBufferRange)),
-            buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices, 0,
-                              std::min<VkDeviceSize>(indices.size, device_.limits.maxStorageBufferRange)),
-            level_descriptor(9, *s, 1),
-            level_descriptor(10, *s, 2),
-            level_descriptor(11, *s, 3),
-            buffer_descriptor(device_, 12, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->pieces),
-            buffer_descriptor(device_, 13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s->deferred)};
-        const VkPipelineBindPoint bind_point = raster ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
-        if (!raster) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
-        bool first_draw = true;
-        // Each draw in pieces that fit one dispatch and one binding, its
-        // vertices and indices bound as windows (points/draw_windows.h).
-        const BindingLimits limits{device_.limits.maxStorageBufferRange, device_.limits.minStorageBufferOffsetAlignment,
-                                   PENUMBRA_MAX_DISPATCH_GROUPS, PENUMBRA_VIR_GROUP_SIZE};
-        for (const TriangleDraw& draw : draws) {
-          const Buffer& source =
-              draw.skinned_vertices >= 0 ? *skinned.at(static_cast<size_t>(draw.skinned_vertices)) : vertices;
-          const uint64_t vertex_count = draw.vertex_count ? draw.vertex_count : source.size / PENUMBRA_VERTEX_STRIDE;
-          shader::VirDrawPush push{};
-          push.model = glm::mat4(to_origin * glm::dmat4(draw.model));
-          push.flags.x = fast_pass ? 0.0f : 1.0f;  // 1: the fast pass defers every triangle
-          for (const DrawPiece& piece : draw_pieces(draw.index_count / 3, limits)) {
-            const std::optional<DrawWindow> window =
-                draw_window(draw.first_index, draw.vertex_offset, vertex_count, piece, source.size, indices.size,
-                            PENUMBRA_VERTEX_STRIDE, limits);
-            if (!window) {  // its vertices fit no binding: the mesh makes no points (said once)
-              if (unbindable_meshes_.insert(draw.mesh).second)
-                PENUMBRA_WARN("vir: mesh %u: its %llu vertices exceed one storage binding (%llu bytes): it makes no "
-                              "points and casts no VIR shadow",
-                              draw.mesh, static_cast<unsigned long long>(vertex_count),
-                              static_cast<unsigned long long>(limits.max_range));
-              break;
-            }
-            writes[7] = buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, source,
-                                          window->vertex_offset_bytes, window->vertex_range);
-            writes[8] = buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices,
-                                          window->index_offset_bytes, window->index_range);
-            bind_descriptors(device_, cmd, bind_point, point_layout_, 0, point_descriptors_, writes, arena);
-            push.range = glm::vec4(as_float(window->first_index), as_float(piece.triangles * 3),
-                                   as_float(static_cast<uint32_t>(window->vertex_offset)), 0.0f);
-            vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
-            if (raster) {
-              // The dissertation's form: geometry shader, rasterizer, fragments
-              // append. One rendering scope per draw with a barrier between:
-              // draws append to the same buffers (atomics, but the validation
-              // layer cannot tell), and no barrier may sit inside a scope.
-              if (!first_draw)
-                compute_barrier(cmd, VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-              raster->begin_generation(cmd);
-              raster->draw_generation(cmd, piece.triangles * 3);
-              raster->end_generation(cmd);
-            } else {
-              vkCmdDispatch(cmd, (piece.triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
-            }
-            first_draw = false;
-          }
-        }
+        std::vector<DescriptorWrite> writes = generation_writes(bindings, vertices, indices);
+        record_draws(cmd, writes, bindings.arena, raster, draws, skinned, vertices, indices, to_origin, fast_pass);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
-                         arena);
-        auto args = [&] {
-          after_compute(cmd);
-          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, args_);
-          vkCmdDispatch(cmd, 1, 1, 1);
-          after_compute(cmd);
-        };
+                         bindings.arena);
         // The triangles the fast pass left to the general path.
-        args();
+        dispatch_args(cmd);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_full_);
         vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_DEFERRED_DISPATCH * sizeof(uint32_t));
-        // The split levels, breadth first: parts of depth d are read from
-        // queue (d - 1) % 2 and split into the other. Levels nobody split
-        // into dispatch no groups.
-        for (uint32_t depth = 1; depth <= split_levels; ++depth) {
-          const std::array<uint32_t, 2> push = {depth, (depth - 1) % 2};
-          after_compute(cmd);
-          vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), push.data());
-          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_args_);
-          vkCmdDispatch(cmd, 1, 1, 1);
-          after_compute(cmd);
-          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_);
-          vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_SPLIT_DISPATCH * sizeof(uint32_t));
-        }
-        args();
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_);
-        vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_TILE_DISPATCH * sizeof(uint32_t));
-        args();
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cull_);
-        for (uint32_t phase = 0; phase < 2; ++phase) {
-          vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(phase), &phase);
-          vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_DISPATCH * sizeof(uint32_t));
-          after_compute(cmd);
-        }
-        args();
-        const VkBufferCopy copy{0, 0, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t)};
-        vkCmdCopyBuffer(cmd, s->counters.buffer, readback->buffer, 1, &copy);
-        compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                        VK_ACCESS_2_HOST_READ_BIT);
       });
-  set.pending.at(slot) = true;
-  set.valid = true;
-  ++set.generations;
-  return {pass.out[0], pass.out[1]};
+  return pass.out;
 }
 
+// Each draw in pieces that fit one dispatch and one binding, its vertices and
+// indices bound as windows (points/draw_windows.h); `writes` is left with the
+// last window bound.
+void VirPoints::record_draws(VkCommandBuffer cmd, std::vector<DescriptorWrite>& writes, DescriptorArena* arena,
+                             const VirGraphics* raster, const std::vector<TriangleDraw>& draws,
+                             const std::vector<const Buffer*>& skinned, const Buffer& vertices, const Buffer& indices,
+                             const glm::dmat4& to_origin, bool fast_pass) {
+  const VkPipelineBindPoint bind_point = raster ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
+  if (!raster) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_);
+  bool first_draw = true;
+  const BindingLimits limits{device_.limits.maxStorageBufferRange, device_.limits.minStorageBufferOffsetAlignment,
+                             PENUMBRA_MAX_DISPATCH_GROUPS, PENUMBRA_VIR_GROUP_SIZE};
+  for (const TriangleDraw& draw : draws) {
+    const Buffer& source =
+        draw.skinned_vertices >= 0 ? *skinned.at(static_cast<size_t>(draw.skinned_vertices)) : vertices;
+    const uint64_t vertex_count = draw.vertex_count ? draw.vertex_count : source.size / PENUMBRA_VERTEX_STRIDE;
+    shader::VirDrawPush push{};
+    push.model = glm::mat4(to_origin * glm::dmat4(draw.model));
+    push.flags.x = fast_pass ? 0.0f : 1.0f;  // 1: the fast pass defers every triangle
+    for (const DrawPiece& piece : draw_pieces(draw.index_count / 3, limits)) {
+      const std::optional<DrawWindow> window = draw_window(draw.first_index, draw.vertex_offset, vertex_count, piece,
+                                                           source.size, indices.size, PENUMBRA_VERTEX_STRIDE, limits);
+      if (!window) {  // its vertices fit no binding: the mesh makes no points (said once)
+        if (unbindable_meshes_.insert(draw.mesh).second)
+          PENUMBRA_WARN("vir: mesh %u: its %llu vertices exceed one storage binding (%llu bytes): it makes no "
+                        "points and casts no VIR shadow",
+                        draw.mesh, static_cast<unsigned long long>(vertex_count),
+                        static_cast<unsigned long long>(limits.max_range));
+        break;
+      }
+      writes[7] = buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, source, window->vertex_offset_bytes,
+                                    window->vertex_range);
+      writes[8] = buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices, window->index_offset_bytes,
+                                    window->index_range);
+      bind_descriptors(device_, cmd, bind_point, point_layout_, 0, point_descriptors_, writes, arena);
+      push.range = glm::vec4(as_float(window->first_index), as_float(piece.triangles * 3),
+                             as_float(static_cast<uint32_t>(window->vertex_offset)), 0.0f);
+      vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
+      if (raster) {
+        // The dissertation's form: geometry shader, rasterizer, fragments
+        // append. One rendering scope per draw with a barrier between: draws
+        // append to the same buffers (atomics, but the validation layer
+        // cannot tell), and no barrier may sit inside a scope.
+        if (!first_draw)
+          compute_barrier(cmd, VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        raster->begin_generation(cmd);
+        raster->draw_generation(cmd, piece.triangles * 3);
+        raster->end_generation(cmd);
+      } else {
+        vkCmdDispatch(cmd, (piece.triangles + PENUMBRA_VIR_GROUP_SIZE - 1) / PENUMBRA_VIR_GROUP_SIZE, 1, 1);
+      }
+      first_draw = false;
+    }
+  }
+}
+
+std::vector<DescriptorWrite> VirPoints::generation_writes(const GenerationBindings& bindings, const Buffer& vertices,
+                                                          const Buffer& indices) const {
+  const PointSet& set = *bindings.set;
+  return {buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *bindings.params),
+          buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.counters),
+          level_descriptor(2, set, 0),
+          buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.candidates),
+          buffer_descriptor(device_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.records),
+          buffer_descriptor(device_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.tiles),
+          buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.hash),
+          // 7, 8: a draw's windows (add_generate_pass); until then the first binding's worth.
+          buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices, 0,
+                            std::min<VkDeviceSize>(vertices.size, device_.limits.maxStorageBufferRange)),
+          buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices, 0,
+                            std::min<VkDeviceSize>(indices.size, device_.limits.maxStorageBufferRange)),
+          level_descriptor(9, set, 1),
+          level_descriptor(10, set, 2),
+          level_descriptor(11, set, 3),
+          buffer_descriptor(device_, 12, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.pieces),
+          buffer_descriptor(device_, 13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.deferred)};
+}
+
+// The indirect arguments of the next dispatch from the counters (vir_args.comp).
+void VirPoints::dispatch_args(VkCommandBuffer cmd) const {
+  after_compute(cmd);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, args_);
+  vkCmdDispatch(cmd, 1, 1, 1);
+  after_compute(cmd);
+}
+
+// The passes after generation read and rewrite the set's buffers only.
+// Bindings 7 and 8 (the scene's vertices and indices) get the set's points
+// buffer: the layout has them, but no shader after generation reads them, and
+// so the scene stays out of these passes' declared reads.
+VirPoints::SetHandles VirPoints::add_set_pass(fg::FrameGraph& graph, const std::string& name,
+                                              const GenerationBindings& bindings, const SetHandles& in,
+                                              std::function<void(VkCommandBuffer)> record) {
+  struct SetPass {
+    fg::BufferHandle vertices, indices;
+    SetHandles out;
+  };
+  const GenerationBindings b = bindings;
+  const SetPass& pass = graph.add_pass<SetPass>(
+      name,
+      [&](PassBuilder& builder, SetPass& d) {
+        for (size_t i = 0; i < in.size(); ++i) d.out[i] = builder.write(in[i], Use::StorageWrite, Stage::Compute);
+        builder.side_effect();  // the points are kept for later frames, which the graph cannot see
+      },
+      [this, b, record = std::move(record)](const SetPass&, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const std::vector<DescriptorWrite> writes = generation_writes(b, b.set->points, b.set->points);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
+                         b.arena);
+        record(cmd);
+      });
+  return pass.out;
+}
 
 }  // namespace penumbra::points

@@ -22,6 +22,7 @@
 // that one is made.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -29,6 +30,8 @@
 #include <span>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "core/result.h"
 #include "fg/frame_graph.h"
@@ -178,11 +181,36 @@ class VirPoints {
   void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles, uint64_t expected_points);
   // Binding `binding` to level `level` of the set's points (levels are ranges of one buffer).
   DescriptorWrite level_descriptor(uint32_t binding, const PointSet& set, uint32_t level) const;
-  // Returns this frame's versions of the set's counters and points.
+  // One generation of a set (point_generation.cpp): vir_points_<set>
+  // (generate), vir_split_<set>, vir_tiles_<set>, vir_cull_<set>, each a
+  // pass that rewrites the set's buffers, so the graph orders them, derives
+  // the barriers between them and times each. Returns this frame's versions
+  // of the set's counters and points.
   std::pair<fg::BufferHandle, fg::BufferHandle> add_generation(fg::FrameGraph& graph, PointSet& set,
                                                                const VirFrame& frame, uint32_t slot,
                                                                const TriangleSources& scene,
                                                                std::vector<TriangleDraw> draws, bool dynamic);
+  using SetHandles = std::array<fg::BufferHandle, 8>;  // in PointSet::buffers() order
+  struct GenerationBindings {  // what the generation's passes bind, for one slot
+    const PointSet* set = nullptr;
+    const Buffer* params = nullptr;
+    DescriptorArena* arena = nullptr;
+  };
+  void write_params(PointSet& set, const VirFrame& frame, uint32_t slot) const;
+  SetHandles add_split_tile_cull(fg::FrameGraph& graph, PointSet& set, const std::string& set_name,
+                                 const GenerationBindings& bindings, SetHandles handles, uint32_t slot);
+  SetHandles add_generate_pass(fg::FrameGraph& graph, const std::string& name, const GenerationBindings& bindings,
+                               const SetHandles& in, const TriangleSources& scene, std::vector<TriangleDraw> draws,
+                               const VirSettings& vir);
+  void record_draws(VkCommandBuffer cmd, std::vector<DescriptorWrite>& writes, DescriptorArena* arena,
+                    const VirGraphics* raster, const std::vector<TriangleDraw>& draws,
+                    const std::vector<const Buffer*>& skinned, const Buffer& vertices, const Buffer& indices,
+                    const glm::dmat4& to_origin, bool fast_pass);
+  SetHandles add_set_pass(fg::FrameGraph& graph, const std::string& name, const GenerationBindings& bindings,
+                          const SetHandles& in, std::function<void(VkCommandBuffer)> record);
+  std::vector<DescriptorWrite> generation_writes(const GenerationBindings& bindings, const Buffer& vertices,
+                                                 const Buffer& indices) const;
+  void dispatch_args(VkCommandBuffer cmd) const;
 
   Device& device_;
   DescriptorLayout point_descriptors_, splat_descriptors_;

@@ -5,6 +5,7 @@
 #include "fg/plan_dump.h"
 #include "render/asset_scene.h"
 #include "render/components.h"
+#include "render/render_systems.h"
 #include "render/skinning_system.h"
 #include "render/systems.h"
 #include "render/view_math.h"
@@ -26,8 +27,16 @@ Result<std::unique_ptr<FrameLoop>> FrameLoop::create(Device& device, const Frame
   } else if (Status loaded = loop->load_asset_scene(); !loaded) {
     return loaded.error();
   }
+  add_render_components(loop->registry_, loop->scene_.frame);
   anim::register_animation_systems(loop->schedule_);
   register_render_systems(loop->schedule_);
+  register_render_phase(loop->schedule_);
+  loop->schedule_.set_threads(options.schedule_threads);
+  // Every pass names the Render system that added it (plans, traces, schedule_text).
+  fg::FrameGraph* graph = &loop->graph_;
+  loop->schedule_.set_serial_hook([graph](const ecs::SystemDesc& system, bool entering) {
+    graph->set_pass_owner(entering ? std::string_view(system.name) : std::string_view());
+  });
   if (std::vector<std::string> problems = loop->schedule_.validate(); !problems.empty())
     return Error{"render schedule: " + problems.front()};
   loop->set_shadows(options.shadows);
@@ -144,12 +153,10 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
   const uint32_t slot = backend_->acquire_frame_slot(frame_);
   const ecs::FrameContext context{frame_, static_cast<double>(frame_) * options_.fixed_dt_s,
                                   static_cast<float>(options_.fixed_dt_s)};
-  schedule_.run(registry_, context);
-
+  // The Render phase's systems add this frame's passes (render/render_systems.h).
   graph_.reset();
-  std::vector<fg::BufferHandle> skinned;
-  if (skinning_) skinned = add_skinning_for_changed_poses(registry_, *skinning_, graph_, slot);
-  renderer_->add_passes(graph_, packet(), slot, output, skinned);
+  registry_.get<RenderContext>(scene_.frame) = RenderContext{&graph_, renderer_.get(), skinning_.get(), slot, output};
+  schedule_.run(registry_, context);
   if (Status compiled = graph_.compile(); !compiled) return compiled;
   backend_->set_frame_semaphores(std::move(waits), std::move(signals));
   graph_.execute(*backend_);
@@ -188,5 +195,6 @@ const points::PointStats& FrameLoop::point_stats() {
 
 std::string FrameLoop::plan_text() const { return fg::plan_text(graph_); }
 std::string FrameLoop::plan_dot() const { return fg::plan_dot(graph_); }
+std::string FrameLoop::schedule_text() const { return describe_frame_schedule(schedule_, graph_); }
 
 }  // namespace penumbra::render

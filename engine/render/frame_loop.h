@@ -1,9 +1,9 @@
 #pragma once
 // One frame, end to end, shared by the demo and the GPU tests: run the ECS
 // schedule (animate → hierarchy → skin palettes, spin → world matrices →
-// extract), rebuild the frame graph from the frame packet (the Render phase:
-// GPU skinning for changed poses, then the drawing passes), compile, execute
-// on the Vulkan backend, and keep the plan and timings for the dumps.
+// extract → the Render phase, whose systems rebuild the frame graph from the
+// frame packet: render/render_systems.h), compile, execute on the Vulkan
+// backend, and keep the plan and timings for the dumps.
 //
 // The scene is a glTF file (FrameLoopOptions::scene_path: every node drawn,
 // skinned and morphed meshes through GpuSkinning, the file's clips playing as
@@ -47,6 +47,8 @@ struct FrameLoopOptions {
   std::optional<uint32_t> vir_sampling_view;  // VirSettings::sampling_view
   std::optional<bool> vir_hybrid;             // VirSettings::hybrid
   std::optional<points::HybridCosts> vir_costs;  // VirSettings::costs (points/hybrid_costs.h: a device's fitted file)
+  // Threads for the schedule's parallel systems (ecs::Schedule::set_threads).
+  uint32_t schedule_threads = 1;
   bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
   bool readback_shadow_maps = false; // and the V shadow maps (read_shadow_maps)
 };
@@ -109,6 +111,9 @@ class FrameLoop {
   // The text plan and Graphviz of the last compiled frame.
   std::string plan_text() const;
   std::string plan_dot() const;
+  // The schedule of the last frame with the passes each system added
+  // (render::describe_frame_schedule).
+  std::string schedule_text() const;
 
  private:
   FrameLoop(Device& device, const FrameLoopOptions& options) : device_(device), options_(options) {}

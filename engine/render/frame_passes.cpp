@@ -1,6 +1,7 @@
-// Renderer::add_passes: the first frame's passes in the frame graph. Each
-// pass declares exactly what it touches; the graph derives the barriers and
-// culls the shadow map when shading does not sample it.
+// The Renderer's passes, one method per Render-phase system
+// (render/render_systems.h). Each pass declares exactly what it touches; the
+// graph derives the barriers and culls the shadow map when shading does not
+// sample it.
 #include <cstring>
 #include <string>
 
@@ -73,6 +74,8 @@ void begin_rendering(VkCommandBuffer cmd, uint32_t width, uint32_t height, const
   set_viewport(cmd, width, height);
 }
 
+}  // namespace
+
 // The overlay pass: the callback draws over `target` as a colour attachment
 // (loading what is there); returns the version it leaves, for the sink.
 ImageHandle add_overlay_pass(fg::FrameGraph& graph, ImageHandle target, const OverlayRecorder& overlay) {
@@ -86,7 +89,6 @@ ImageHandle add_overlay_pass(fg::FrameGraph& graph, ImageHandle target, const Ov
   return pass.target;
 }
 
-}  // namespace
 
 void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
                            std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances,
@@ -123,35 +125,36 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const F
   }
 }
 
-void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output,
-                          std::span<const fg::BufferHandle> skinned_vertices) {
-  PENUMBRA_ASSERT((output.swapchain_image != nullptr) != output.readback,
-                  "FrameOutput: set exactly one of swapchain_image and readback");
+SceneInputs Renderer::begin_frame(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                  std::span<const fg::BufferHandle> skinned_vertices) {
   std::memcpy(uniforms_.at(slot).mapped, &packet.uniforms, sizeof(packet.uniforms));
-  DescriptorArena* arena = nullptr;
+  frame_slot_ = slot;
+  frame_arena_ = nullptr;
   if (!arenas_.empty()) {
-    arena = &arenas_.at(slot);
-    reset_descriptor_arena(device_, *arena);  // the slot's previous frame has finished
+    frame_arena_ = &arenas_.at(slot);
+    reset_descriptor_arena(device_, *frame_arena_);  // the slot's previous frame has finished
   }
-
+  for (const DrawItem& draw : packet.draws)
+    PENUMBRA_ASSERT(draw.skinned_vertices < static_cast<int32_t>(skinned_vertices.size()),
+                    "Renderer::begin_frame: a draw names skinned mesh " + std::to_string(draw.skinned_vertices) +
+                        " but only " + std::to_string(skinned_vertices.size()) + " skinned buffers were given");
   // Persistent inputs: uploaded once (vertex/index) or written by the host
   // before submission (uniforms), so they start in a read state.
   const fg::ResourceState vertex_state = fg::ResourceState::of(Use::VertexBuffer);
   const fg::ResourceState index_state = fg::ResourceState::of(Use::IndexBuffer);
-  SceneInputs scene{
+  return SceneInputs{
       graph.import_buffer("mesh_vertices", {vertices_.size}, physical_handle(vertices_), vertex_state, vertex_state),
       graph.import_buffer("mesh_indices", {indices_.size}, physical_handle(indices_), index_state, index_state),
       graph.import_buffer("frame_uniforms", {sizeof(shader::FrameUniforms)}, physical_handle(uniforms_.at(slot)),
                           fg::ResourceState::undefined()),
       {skinned_vertices.begin(), skinned_vertices.end()}};
-  for (const DrawItem& draw : packet.draws)
-    PENUMBRA_ASSERT(draw.skinned_vertices < static_cast<int32_t>(skinned_vertices.size()),
-                    "Renderer::add_passes: a draw names skinned mesh " + std::to_string(draw.skinned_vertices) +
-                        " but only " + std::to_string(skinned_vertices.size()) + " skinned buffers were given");
-  const Buffer* uniforms = &uniforms_.at(slot);
-  const uint32_t width = output.width, height = output.height;
+}
 
+ImageHandle Renderer::add_depth_prepass(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                                        uint32_t width, uint32_t height) {
   struct DepthPass { SceneInputs scene; ImageHandle depth; };
+  const Buffer* uniforms = &uniforms_.at(frame_slot_);
+  DescriptorArena* arena = frame_arena_;
   const DepthPass& depth_pass = graph.add_pass<DepthPass>(
       "depth_prepass",
       [&](PassBuilder& b, DepthPass& d) {
@@ -169,77 +172,85 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
         vkCmdEndRendering(cmd);
       });
+  return depth_pass.depth;
+}
 
-  // The directional light's hard shadow map exists in the graph whether or
-  // not the light casts a shadow; when nothing samples it, the graph culls
-  // the pass (and says so). Area lights make their own (AreaShadows).
-  struct ShadowPass { SceneInputs scene; ImageHandle shadow; };
-  const ShadowPass* shadow_pass = nullptr;
-  ImageHandle visibility;
-  const bool area_shadow = packet.area_light && packet.area.technique != ShadowTechnique::Off;
-  if (packet.area_light) {  // with Off, its passes are added, culled and listed as skipped
-    const DrawScene draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout,
-                                           std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances,
-                                           const DrawSubset& subset) {
-      if (debug.vir_raster_meshes_draw_nothing && !subset.only.empty()) return;  // only the hybrid draws a subset
-      draw_meshes(cmd, layout, packet, skinned, params, instances, subset);
-    };
-    std::vector<points::TriangleDraw> triangles;
-    if (packet.area.technique == ShadowTechnique::Vir) {
-      for (size_t i = 0; i < packet.draws.size(); ++i) {
-        const DrawItem& item = packet.draws[i];
-        if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
-        const MeshRange& mesh = meshes_.at(item.mesh);
-        points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, mesh.vertex_count,
-                               item.skinned_vertices, item.model, item.mesh};
-        t.draw_item = static_cast<uint32_t>(i);
-        t.outlines = mesh.outlines;
-        t.axis_areas = mesh.axis_areas;
-        t.centre = bounds_centre(item.world_bounds);
-        t.half_extent = bounds_half_extent(item.world_bounds);
-        triangles.push_back(t);
-      }
+ImageHandle Renderer::add_area_shadows(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                                       ImageHandle depth, uint32_t width, uint32_t height, bool readback_maps) {
+  const DrawScene draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout,
+                                         std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances,
+                                         const DrawSubset& subset) {
+    if (debug.vir_raster_meshes_draw_nothing && !subset.only.empty()) return;  // only the hybrid draws a subset
+    draw_meshes(cmd, layout, packet, skinned, params, instances, subset);
+  };
+  std::vector<points::TriangleDraw> triangles;
+  if (packet.area.technique == ShadowTechnique::Vir) {
+    for (size_t i = 0; i < packet.draws.size(); ++i) {
+      const DrawItem& item = packet.draws[i];
+      if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
+      const MeshRange& mesh = meshes_.at(item.mesh);
+      points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, mesh.vertex_count,
+                             item.skinned_vertices, item.model, item.mesh};
+      t.draw_item = static_cast<uint32_t>(i);
+      t.outlines = mesh.outlines;
+      t.axis_areas = mesh.axis_areas;
+      t.centre = bounds_centre(item.world_bounds);
+      t.half_extent = bounds_half_extent(item.world_bounds);
+      triangles.push_back(t);
     }
-    area_->test_hooks.raster_into_kept_maps = debug.raster_into_kept_maps;
-    visibility = area_->add_passes(graph, packet, slot, depth_pass.depth, scene, width, height, draw, triangles,
-                                   output.readback_shadow_maps);
-  } else if (!packet.area_light) {
-    const uint32_t shadow_res = packet.shadow_resolution;
-    const bool draw_nothing = debug.shadow_pass_writes_nothing;
-    shadow_pass = &graph.add_pass<ShadowPass>(
-        "shadow_map",
-        [&](PassBuilder& b, ShadowPass& d) {
-          d.scene = read_scene(b, scene, Stage::Vertex);
-          d.shadow = b.write(b.create_image("shadow_map", {shadow_res, shadow_res, 1, fg::Format::D32F}),
-                             Use::DepthAttachmentWrite);
-        },
-        [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& ctx) {
-          VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-          const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.shadow).handle), true);
-          begin_rendering(cmd, shadow_res, shadow_res, nullptr, &depth);
-          if (!draw_nothing) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
-            vkCmdSetDepthBias(cmd, 1.25f, 0.0f, 1.75f);  // constant and slope bias against acne
-            const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
-            bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
-                             std::span(&ubo, 1), arena);
-            draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(1.0f, 0.0f, 0.0f, 0.0f), 1);
-          }
-          vkCmdEndRendering(cmd);
-        });
   }
+  area_->test_hooks.raster_into_kept_maps = debug.raster_into_kept_maps;
+  return area_->add_passes(graph, packet, frame_slot_, depth, scene, width, height, draw, triangles, readback_maps);
+}
 
-  struct ShadePass { SceneInputs scene; ImageHandle depth, shadow, visibility, color; bool shadows, area; };
-  const bool shadows = packet.shadows && shadow_pass != nullptr;
+// The directional light's hard shadow map exists in the graph whether or not
+// the light casts a shadow; when nothing samples it, the graph culls the pass
+// (and says so). Area lights make their own (AreaShadows).
+ImageHandle Renderer::add_directional_shadow(fg::FrameGraph& graph, const FramePacket& packet,
+                                             const SceneInputs& scene) {
+  struct ShadowPass { SceneInputs scene; ImageHandle shadow; };
+  const uint32_t shadow_res = packet.shadow_resolution;
+  const bool draw_nothing = debug.shadow_pass_writes_nothing;
+  const Buffer* uniforms = &uniforms_.at(frame_slot_);
+  DescriptorArena* arena = frame_arena_;
+  const ShadowPass& shadow_pass = graph.add_pass<ShadowPass>(
+      "shadow_map",
+      [&](PassBuilder& b, ShadowPass& d) {
+        d.scene = read_scene(b, scene, Stage::Vertex);
+        d.shadow = b.write(b.create_image("shadow_map", {shadow_res, shadow_res, 1, fg::Format::D32F}),
+                           Use::DepthAttachmentWrite);
+      },
+      [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.shadow).handle), true);
+        begin_rendering(cmd, shadow_res, shadow_res, nullptr, &depth);
+        if (!draw_nothing) {
+          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
+          vkCmdSetDepthBias(cmd, 1.25f, 0.0f, 1.75f);  // constant and slope bias against acne
+          const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
+          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
+                           std::span(&ubo, 1), arena);
+          draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx),
+                      glm::vec4(1.0f, 0.0f, 0.0f, 0.0f), 1);
+        }
+        vkCmdEndRendering(cmd);
+      });
+  return shadow_pass.shadow;
+}
+
+ImageHandle Renderer::add_shade(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                                ImageHandle depth, ImageHandle hard_shadow, ImageHandle visibility, uint32_t width,
+                                uint32_t height) {
+  struct ShadePass { SceneInputs scene; ImageHandle depth, shadow, visibility, color; };
+  const Buffer* uniforms = &uniforms_.at(frame_slot_);
+  DescriptorArena* arena = frame_arena_;
   const ShadePass& shade_pass = graph.add_pass<ShadePass>(
       "shade",
       [&](PassBuilder& b, ShadePass& d) {
         d.scene = read_scene(b, scene, Stage::Vertex | Stage::Fragment);
-        d.depth = b.read(depth_pass.depth, Use::DepthAttachmentRead);
-        d.shadows = shadows;
-        d.area = area_shadow;
-        if (shadows) d.shadow = b.read(shadow_pass->shadow, Use::SampledRead, Stage::Fragment);
-        if (area_shadow) d.visibility = b.read(visibility, Use::SampledRead, Stage::Fragment);
+        d.depth = b.read(depth, Use::DepthAttachmentRead);
+        if (hard_shadow.valid()) d.shadow = b.read(hard_shadow, Use::SampledRead, Stage::Fragment);
+        if (visibility.valid()) d.visibility = b.read(visibility, Use::SampledRead, Stage::Fragment);
         d.color = b.write(b.create_image("color", {width, height, 1, fg::Format::RGBA8Unorm}), Use::ColorAttachment);
       },
       [this, &packet, uniforms, width, height, arena](const ShadePass& d, PassContext& ctx) {
@@ -250,19 +261,19 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
         color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         color.clearValue.color = {{kSkyColor[0], kSkyColor[1], kSkyColor[2], kSkyColor[3]}};
-        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.depth).handle), false);
-        begin_rendering(cmd, width, height, &color, &depth);
+        const VkRenderingAttachmentInfo depth_read = depth_attachment(image_of(ctx.image(d.depth).handle), false);
+        begin_rendering(cmd, width, height, &color, &depth_read);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          d.area      ? pipelines_.shade_visibility
-                          : d.shadows ? pipelines_.shade_shadowed
-                                      : pipelines_.shade_unshadowed);
+                          d.visibility.valid() ? pipelines_.shade_visibility
+                          : d.shadow.valid()   ? pipelines_.shade_shadowed
+                                               : pipelines_.shade_unshadowed);
         std::vector<DescriptorWrite> writes = {
             buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms)};
-        if (d.shadows)
+        if (d.shadow.valid())
           writes.push_back(image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                             image_of(ctx.image(d.shadow).handle).view,
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, shadow_sampler_));
-        if (d.area)
+        if (d.visibility.valid())
           writes.push_back(image_descriptor(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                             image_of(ctx.image(d.visibility).handle).view,
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, visibility_sampler_));
@@ -271,62 +282,62 @@ void Renderer::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint
         draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
         vkCmdEndRendering(cmd);
       });
+  return shade_pass.color;
+}
 
-  if (output.readback_visibility && area_shadow) {
-    const VkDeviceSize bytes = VkDeviceSize{width} * height * sizeof(float);
-    ensure_readback_buffer(device_, visibility_readbacks_.at(slot), bytes, "visibility_readback");
-    add_image_readback(graph, "visibility_readback", visibility, visibility_readbacks_.at(slot));
-  }
+void Renderer::add_visibility_readback(fg::FrameGraph& graph, ImageHandle visibility, uint32_t width,
+                                       uint32_t height) {
+  const VkDeviceSize bytes = VkDeviceSize{width} * height * sizeof(float);
+  ensure_readback_buffer(device_, visibility_readbacks_.at(frame_slot_), bytes, "visibility_readback");
+  add_image_readback(graph, "visibility_readback", visibility, visibility_readbacks_.at(frame_slot_));
+}
 
-  // The debug view replaces the shaded image (the demo's F2 to F5).
-  ImageHandle shaded = shade_pass.color;
-  if (debug_view_ != DebugView::Shaded && area_shadow) {
-    DebugSources sources = area_->debug_sources();
-    sources.visibility = visibility;
-    shaded = debug_view_pass_.add_pass(graph, debug_view_, debug_layer_, sources, shaded, width, height, arena);
-  }
+// The debug view replaces the shaded image (the demo's F2 to F5).
+ImageHandle Renderer::add_debug_view(fg::FrameGraph& graph, ImageHandle visibility, ImageHandle shaded,
+                                     uint32_t width, uint32_t height) {
+  if (debug_view_ == DebugView::Shaded) return shaded;
+  DebugSources sources = area_->debug_sources();
+  sources.visibility = visibility;
+  return debug_view_pass_.add_pass(graph, debug_view_, debug_layer_, sources, shaded, width, height, frame_arena_);
+}
 
-  if (output.swapchain_image) {
-    const Image& target = *output.swapchain_image;
-    ImageHandle swapchain = graph.import_image(
-        "swapchain", {target.extent.width, target.extent.height, 1, fg::Format::BGRA8Unorm}, physical_handle(target),
-        // Acquired this frame: contents undefined, the acquire semaphore is waited at the transfer stage.
-        fg::ResourceState::undefined(Stage::Transfer));
-    struct Blit { ImageHandle color, target; };
-    const Blit& blit = graph.add_pass<Blit>(
-        "present_blit",
-        [&](PassBuilder& b, Blit& d) {
-          d.color = b.read(shaded, Use::TransferSrc);
-          d.target = b.write(swapchain, Use::TransferDst);
-        },
-        [width, height](const Blit& d, PassContext& ctx) {
-          VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-          const Image& dst = image_of(ctx.image(d.target).handle);
-          VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
-          region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-          region.srcOffsets[1] = {static_cast<int32_t>(width), static_cast<int32_t>(height), 1};
-          region.dstOffsets[1] = {static_cast<int32_t>(dst.extent.width), static_cast<int32_t>(dst.extent.height), 1};
-          VkBlitImageInfo2 info{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
-          info.srcImage = image_of(ctx.image(d.color).handle).image;
-          info.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-          info.dstImage = dst.image;
-          info.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-          info.regionCount = 1;
-          info.pRegions = &region;
-          info.filter = VK_FILTER_LINEAR;
-          vkCmdBlitImage2(cmd, &info);
-        });
-    ImageHandle presented = blit.target;
-    if (output.overlay) presented = add_overlay_pass(graph, presented, output.overlay);
-    graph.present(presented);
-    return;
-  }
+ImageHandle Renderer::add_present_blit(fg::FrameGraph& graph, ImageHandle color, const Image& target,
+                                       uint32_t width, uint32_t height) {
+  ImageHandle swapchain = graph.import_image(
+      "swapchain", {target.extent.width, target.extent.height, 1, fg::Format::BGRA8Unorm}, physical_handle(target),
+      // Acquired this frame: contents undefined, the acquire semaphore is waited at the transfer stage.
+      fg::ResourceState::undefined(Stage::Transfer));
+  struct Blit { ImageHandle color, target; };
+  const Blit& blit = graph.add_pass<Blit>(
+      "present_blit",
+      [&](PassBuilder& b, Blit& d) {
+        d.color = b.read(color, Use::TransferSrc);
+        d.target = b.write(swapchain, Use::TransferDst);
+      },
+      [width, height](const Blit& d, PassContext& ctx) {
+        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+        const Image& dst = image_of(ctx.image(d.target).handle);
+        VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
+        region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.srcOffsets[1] = {static_cast<int32_t>(width), static_cast<int32_t>(height), 1};
+        region.dstOffsets[1] = {static_cast<int32_t>(dst.extent.width), static_cast<int32_t>(dst.extent.height), 1};
+        VkBlitImageInfo2 info{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
+        info.srcImage = image_of(ctx.image(d.color).handle).image;
+        info.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        info.dstImage = dst.image;
+        info.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        info.regionCount = 1;
+        info.pRegions = &region;
+        info.filter = VK_FILTER_LINEAR;
+        vkCmdBlitImage2(cmd, &info);
+      });
+  return blit.target;
+}
 
-  ImageHandle color = shaded;
-  if (output.overlay) color = add_overlay_pass(graph, color, output.overlay);
+void Renderer::add_readback(fg::FrameGraph& graph, ImageHandle color, uint32_t width, uint32_t height) {
   const VkDeviceSize bytes = VkDeviceSize{width} * height * 4;
-  ensure_readback_buffer(device_, readbacks_.at(slot), bytes, "readback");
-  add_image_readback(graph, "readback", color, readbacks_.at(slot));
+  ensure_readback_buffer(device_, readbacks_.at(frame_slot_), bytes, "readback");
+  add_image_readback(graph, "readback", color, readbacks_.at(frame_slot_));
 }
 
 }  // namespace penumbra::render

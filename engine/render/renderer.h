@@ -1,7 +1,7 @@
 #pragma once
-// The first frame's GPU side: meshes in device memory, the depth, shadow and
-// shading pipelines, and the Render-phase work of adding the frame's passes to
-// the frame graph:
+// The GPU side of drawing the scene: meshes in device memory, the depth,
+// shadow and shading pipelines, and the passes the Render-phase systems
+// (render/render_systems.h) add to the frame graph:
 //
 //   (skin)         posed meshes              → skinned vertex buffers  (GpuSkinning, only when a pose changed)
 //   depth_prepass  meshes + camera          → depth
@@ -32,6 +32,10 @@
 namespace penumbra::render {
 
 class AreaShadows;
+
+// The overlay pass: `overlay` draws over `target` as a colour attachment
+// (loading what is there); returns the version it leaves.
+fg::ImageHandle add_overlay_pass(fg::FrameGraph& graph, fg::ImageHandle target, const OverlayRecorder& overlay);
 
 // Every pipeline that takes DrawPushConstants declares them for these stages.
 inline constexpr VkShaderStageFlags kDrawPushStages =
@@ -70,12 +74,37 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Writes the slot's uniforms and adds the frame's passes. `slot` comes from
-  // VulkanBackend::acquire_frame_slot (its previous GPU use has finished).
-  // `skinned_vertices` are this frame's handles of GpuSkinning's outputs, by
-  // mesh id (GpuSkinning::add_pass); every drawing pass reads them.
-  void add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const FrameOutput& output,
-                  std::span<const fg::BufferHandle> skinned_vertices = {});
+  // The frame's passes, one call per Render-phase system
+  // (render/render_systems.h, which calls them in this order).
+  //
+  // begin_frame writes the slot's uniforms and imports the scene's buffers.
+  // `slot` comes from VulkanBackend::acquire_frame_slot (its previous GPU use
+  // has finished); `skinned_vertices` are this frame's handles of
+  // GpuSkinning's outputs, by mesh id (GpuSkinning::add_pass), which every
+  // drawing pass reads. The other calls use the slot given here.
+  SceneInputs begin_frame(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                          std::span<const fg::BufferHandle> skinned_vertices = {});
+  fg::ImageHandle add_depth_prepass(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                                    uint32_t width, uint32_t height);
+  // The area light's technique and resolve (AreaShadows::add_passes); the visibility image.
+  fg::ImageHandle add_area_shadows(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                                   fg::ImageHandle depth, uint32_t width, uint32_t height, bool readback_maps);
+  // The built-in scene's directional light: its hard shadow map.
+  fg::ImageHandle add_directional_shadow(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene);
+  // `hard_shadow` and `visibility` are read when valid; the colour image.
+  fg::ImageHandle add_shade(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                            fg::ImageHandle depth, fg::ImageHandle hard_shadow, fg::ImageHandle visibility,
+                            uint32_t width, uint32_t height);
+  void add_visibility_readback(fg::FrameGraph& graph, fg::ImageHandle visibility, uint32_t width, uint32_t height);
+  // The debug view's image in place of `shaded` (set_debug_view), or `shaded` itself.
+  fg::ImageHandle add_debug_view(fg::FrameGraph& graph, fg::ImageHandle visibility, fg::ImageHandle shaded,
+                                 uint32_t width, uint32_t height);
+  bool shows_debug_view() const { return debug_view_ != DebugView::Shaded; }
+  // Blits `color` into the acquired swapchain image; returns the swapchain's handle.
+  fg::ImageHandle add_present_blit(fg::FrameGraph& graph, fg::ImageHandle color, const Image& target, uint32_t width,
+                                   uint32_t height);
+  // Copies `color` into the slot's host buffer (readback_pixels).
+  void add_readback(fg::FrameGraph& graph, fg::ImageHandle color, uint32_t width, uint32_t height);
   // Error when the settings exceed the device (shadow-map array size, missing features).
   Status check_shadow_settings(const ShadowSettings& settings) const;
   // RGBA8 pixels of the last readback into `slot`, once that frame has finished.
@@ -137,6 +166,8 @@ class Renderer {
   VkSampler shadow_sampler_ = VK_NULL_HANDLE;
   VkSampler visibility_sampler_ = VK_NULL_HANDLE;
   Pipelines pipelines_;
+  uint32_t frame_slot_ = 0;                  // begin_frame's slot
+  DescriptorArena* frame_arena_ = nullptr;   // that slot's arena (null with push descriptors)
   std::unique_ptr<AreaShadows> area_;
   DebugViewPass debug_view_pass_;
   DebugView debug_view_ = DebugView::Shaded;

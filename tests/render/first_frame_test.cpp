@@ -86,7 +86,7 @@ TEST_F(FirstFrameTest, ShadowOffCullsTheShadowPassFromPlanAndTrace) {
   for (const fg::CompiledPass& pass : compiled.passes) EXPECT_NE(pass.name, "shadow_map");
   ASSERT_EQ(compiled.culled.size(), 1u);
   EXPECT_EQ(compiled.culled[0].name, "shadow_map");
-  EXPECT_NE(loop->plan_text().find("shadow_map (declared 1): nothing reads 'shadow_map' v1"), std::string::npos)
+  EXPECT_NE(loop->plan_text().find("shadow_map (declared 1, system directional_shadow): nothing reads 'shadow_map' v1"), std::string::npos)
       << loop->plan_text();
 
   fg::TraceWriter trace;

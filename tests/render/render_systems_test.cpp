@@ -1,0 +1,130 @@
+// The Render phase as ECS systems (render/render_systems.h): every pass names
+// the system that added it, the schedule's printout lists them, a conflicting
+// render system is a schedule error like any other, and the frame graph the
+// systems build is the same bit for bit at 1, 2 and 8 threads and in shuffled
+// order. GPU tests: lavapipe under validation.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "anim/animation_systems.h"
+#include "fg/plan_dump.h"
+#include "gpu/testing/gpu_test_fixture.h"
+#include "render/frame_loop.h"
+#include "render/render_systems.h"
+#include "render/systems.h"
+
+namespace penumbra::render {
+namespace {
+
+const std::string kScene = std::string(PENUMBRA_CONTENT_DIR) + "/scene_10k.gltf";
+
+class RenderSystemsTest : public GpuTest {
+ protected:
+  std::unique_ptr<FrameLoop> make_loop(uint32_t threads, ShadowTechnique technique = ShadowTechnique::Vir) {
+    FrameLoopOptions options;
+    options.width = 240;
+    options.height = 135;
+    options.scene_path = kScene;
+    options.shadow_technique = technique;
+    options.shadow_views = 8;
+    options.shadow_resolution = 128;
+    options.schedule_threads = threads;
+    // visibility_readback then adds a pass in shade's stage, so an order of
+    // serial systems that depended on timing or shuffle would show in the plan.
+    options.readback_visibility = true;
+    auto loop = FrameLoop::create(device(), options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    return loop.ok() ? std::move(loop).value() : nullptr;
+  }
+
+  struct Frames {
+    std::vector<std::string> plans;
+    std::vector<uint8_t> last_pixels;
+  };
+  static Frames render(FrameLoop& loop, int frames) {
+    Frames out;
+    for (int i = 0; i < frames; ++i) {
+      const Status status = loop.render_offscreen();
+      EXPECT_TRUE(status.ok()) << status.error().message;
+      out.plans.push_back(loop.plan_text());
+    }
+    out.last_pixels = loop.read_pixels();
+    return out;
+  }
+};
+
+TEST_F(RenderSystemsTest, EveryPassNamesTheSystemThatAddedIt) {
+  auto loop = make_loop(1);
+  ASSERT_TRUE(loop);
+  render(*loop, 2);
+  const fg::CompiledGraph& compiled = loop->graph().compiled();
+  ASSERT_FALSE(compiled.passes.empty());
+  for (const fg::CompiledPass& pass : compiled.passes) EXPECT_FALSE(pass.owner.empty()) << pass.name;
+  for (const fg::CulledPass& pass : compiled.culled) EXPECT_FALSE(pass.owner.empty()) << pass.name;
+  for (const fg::CulledPass& pass : loop->graph().skipped()) EXPECT_FALSE(pass.owner.empty()) << pass.name;
+  const std::string plan = loop->plan_text();
+  EXPECT_NE(plan.find("depth_prepass (declared 1, system depth_prepass)"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("system area_shadows)"), std::string::npos) << plan;
+  const std::string schedule = loop->schedule_text();
+  EXPECT_NE(schedule.find("area_shadows (stage 3, serial)"), std::string::npos) << schedule;
+  EXPECT_NE(schedule.find("         shadow_resolve\n"), std::string::npos) << schedule;
+  EXPECT_NE(schedule.find("         vir_points_static (skipped: "), std::string::npos)
+      << "frame 2 keeps the static points, and the system that skipped them says so:\n" << schedule;
+}
+
+TEST_F(RenderSystemsTest, ThePlanAndImageAreTheSameAtEveryThreadCountAndShuffle) {
+  auto reference_loop = make_loop(1);
+  ASSERT_TRUE(reference_loop);
+  const Frames reference = render(*reference_loop, 3);
+  reference_loop.reset();
+  struct Run { uint32_t threads; uint64_t shuffle_seed; };
+  for (const Run run : {Run{2, 0}, Run{8, 0}, Run{1, 11}, Run{8, 12}}) {
+    auto loop = make_loop(run.threads);
+    ASSERT_TRUE(loop);
+    if (run.shuffle_seed) loop->schedule().enable_shuffle(run.shuffle_seed);
+    const Frames frames = render(*loop, 3);
+    for (size_t f = 0; f < frames.plans.size(); ++f)
+      EXPECT_EQ(frames.plans[f], reference.plans[f])
+          << run.threads << " threads, shuffle seed " << run.shuffle_seed << ", frame " << f;
+    EXPECT_TRUE(frames.last_pixels == reference.last_pixels)
+        << run.threads << " threads, shuffle seed " << run.shuffle_seed << ": the image differs";
+  }
+}
+
+// A paused character costs no skinning dispatch; the plan says why.
+TEST_F(RenderSystemsTest, APausedCharacterIsSkippedWithTheReason) {
+  auto loop = make_loop(1, ShadowTechnique::Mvr);
+  ASSERT_TRUE(loop);
+  render(*loop, 1);
+  EXPECT_NE(loop->plan_text().find("] skin (declared 0, system skin_meshes)"), std::string::npos);
+  loop->registry().get<anim::AnimationPlayback>(loop->scene().asset).playing = false;
+  render(*loop, 2);
+  const std::string plan = loop->plan_text();
+  EXPECT_EQ(plan.find("] skin ("), std::string::npos) << plan;
+  EXPECT_NE(plan.find("  skin (system skin_meshes): "), std::string::npos) << plan;
+}
+
+// The Render systems are ordered by their declared access as CPU systems
+// are: one more that writes the camera depth beside depth_prepass, with no
+// order between them, is reported.
+TEST(RenderScheduleTest, AConflictingRenderSystemIsAScheduleError) {
+  ecs::Schedule schedule;
+  anim::register_animation_systems(schedule);
+  register_render_systems(schedule);
+  register_render_phase(schedule);
+  ASSERT_TRUE(schedule.validate().empty()) << schedule.validate().front();
+  schedule.add_system({.name = "my_depth_pass", .phase = ecs::Phase::Render, .reads = ecs::components<RenderContext>(),
+                       .writes = ecs::components<CameraDepth>(), .serial = true,
+                       .run = [](ecs::Registry&, ecs::CommandBuffer&, const ecs::FrameContext&) {}});
+  const std::vector<std::string> problems = schedule.validate();
+  ASSERT_FALSE(problems.empty());
+  bool named = false;
+  for (const std::string& p : problems)
+    named = named || (p.find("'my_depth_pass'") != std::string::npos && p.find("CameraDepth") != std::string::npos);
+  EXPECT_TRUE(named) << problems.front();
+}
+
+}  // namespace
+}  // namespace penumbra::render

@@ -1,5 +1,6 @@
 #include "game/demo_common.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -34,8 +35,24 @@ render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frame
   return loop;
 }
 
-void RunRecorder::frame_finished(const fg::FrameGraph& graph) {
+namespace {
+
+double median_of(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace
+
+void RunRecorder::frame_finished(const fg::FrameGraph& graph, const ecs::Schedule& schedule) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  const auto& phases = schedule.last_phase_ms();
+  double cpu = 0.0;
+  for (size_t p = 0; p < ecs::kPhaseCount; ++p)
+    if (static_cast<ecs::Phase>(p) != ecs::Phase::Render) cpu += phases[p];
+  cpu_phases_ms_.push_back(cpu);
+  render_phase_ms_.push_back(phases[static_cast<size_t>(ecs::Phase::Render)]);
   stats_.add_frame(ms, graph.last_timings());
   if (!options_.trace_path.empty()) trace_.add_frame(graph.last_timings());
 }
@@ -57,6 +74,8 @@ Status RunRecorder::finish(render::FrameLoop& loop) {
     if (Status written = trace_.write_file(options_.trace_path); !written) return written;
   }
   std::printf("%s", stats_.pass_table().c_str());
+  std::printf("schedule: threads=%u cpu_phases_median_ms=%.3f render_phase_median_ms=%.3f\n", loop.schedule().threads(),
+              median_of(cpu_phases_ms_), median_of(render_phase_ms_));
   if (loop.packet().area_light && loop.packet().area.technique == render::ShadowTechnique::Vir)
     std::printf("%s\n", points::describe(loop.point_stats()).c_str());
   return Ok{};

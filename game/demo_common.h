@@ -21,7 +21,7 @@ class RunRecorder {
  public:
   explicit RunRecorder(const DemoOptions& options) : options_(options) {}
   void frame_started() { start_ = std::chrono::steady_clock::now(); }
-  void frame_finished(const fg::FrameGraph& graph);
+  void frame_finished(const fg::FrameGraph& graph, const ecs::Schedule& schedule);
   // Writes the plan dump and the trace when asked; prints the pass table.
   Status finish(render::FrameLoop& loop);
   const FrameStats& stats() const { return stats_; }
@@ -31,6 +31,8 @@ class RunRecorder {
   std::chrono::steady_clock::time_point start_;
   FrameStats stats_;
   fg::TraceWriter trace_;
+  std::vector<double> cpu_phases_ms_;  // per frame: the schedule's phases before Render
+  std::vector<double> render_phase_ms_;  // per frame: the Render systems adding passes
 };
 
 // Prints the summary line and returns the exit code: 1 with validation errors.

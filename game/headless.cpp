@@ -36,7 +36,7 @@ int run_headless(const DemoOptions& options) {
       if (const auto size = session.take_resize_request()) loop.set_size(size->x, size->y);
       status = loop.render_offscreen();
       loop.backend().wait_all();
-      recorder.frame_finished(loop.graph());
+      recorder.frame_finished(loop.graph(), loop.schedule());
       if (status) status = session.end_frame(loop.graph().last_timings());
       memory.frame_finished(i + 1, device_local_heap_report(*device.value()).used);
     }

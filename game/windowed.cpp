@@ -160,7 +160,7 @@ int run_windowed(const DemoOptions& options) {
       status = loop.render_to(targets[index], {{image_available[slot], 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT}},
                               {{swapchain.render_finished[index], 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT}});
       if (status) status = present_swapchain_image(dev, swapchain, index);
-      recorder.frame_finished(loop.graph());
+      recorder.frame_finished(loop.graph(), loop.schedule());
       if (status) status = session.end_frame(loop.graph().last_timings());
       memory.frame_finished(++frames, device_local_heap_report(dev).used);
     }

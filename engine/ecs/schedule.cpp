@@ -1,6 +1,7 @@
 #include "ecs/schedule.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -132,13 +133,17 @@ void Schedule::run(Registry& registry, const FrameContext& frame) {
     for (const ComponentInfo& c : system.writes.items) registry.ensure_storage(c);
   }
   last_order_.clear();
+  last_phase_ms_.fill(0.0);
   for (const PhasePlan& phase : p.phases) {
+    const auto start = std::chrono::steady_clock::now();
     const std::vector<uint32_t> order = shuffle_state_ ? shuffled_order(phase, systems_, *shuffle_state_) : phase.order;
     last_order_.insert(last_order_.end(), order.begin(), order.end());
     run_phase(registry, phase, order, frame);
     // Phase boundary. Declaration order, not execution order, so that entity
     // ids and dense order come out the same however the phase was ordered.
     for (uint32_t s : phase.systems) buffers_[s].apply(registry);
+    last_phase_ms_[static_cast<size_t>(phase.phase)] =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
 }
 

@@ -10,6 +10,7 @@
 //                        .run = &integrate});
 //   EXPECT_THAT(schedule.validate(), IsEmpty());   // tests: any conflict is an error
 //   schedule.run(registry, frame);                 // once per frame
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -56,6 +57,9 @@ class Schedule {
   void disable_shuffle() { shuffle_state_.reset(); }
   // The order the last run() used, by name.
   std::vector<std::string> last_run_order() const;
+  // Wall-clock milliseconds each phase took in the last run() (its systems
+  // and its phase boundary), by Phase; 0 for phases without systems.
+  const std::array<double, kPhaseCount>& last_phase_ms() const { return last_phase_ms_; }
 
   // Threads for the parallel systems of a stage (1: everything runs on the
   // caller's thread, in execution order). More than one runs a stage's
@@ -88,6 +92,7 @@ class Schedule {
   mutable std::unique_ptr<SchedulePlan> plan_;
   std::optional<uint64_t> shuffle_state_;
   std::vector<uint32_t> last_order_;
+  std::array<double, kPhaseCount> last_phase_ms_{};
   bool running_ = false;
   uint32_t threads_ = 1;
   std::unique_ptr<Pool> pool_;

@@ -24,6 +24,7 @@ Status FrameGraph::compile() {
   detail::assign_transients(s, pool_);          // 5. pool slots behind the transients
   detail::derive_barriers(s);                   // 6. one barrier batch per pass, final barriers
   s.compiled = true;
+  remember_persistent();                        // 7. the end states persistent resources carry over
   return Ok{};
 }
 

@@ -89,6 +89,37 @@ BufferHandle FrameGraph::import_buffer(std::string_view name, const BufferDesc& 
   return BufferHandle{id, 0};
 }
 
+ImageHandle FrameGraph::import_persistent_image(std::string_view name, const ImageDesc& desc, uint64_t physical) {
+  ResourceState initial = ResourceState::undefined();
+  const auto found = history_.find(name);
+  if (found != history_.end() && found->second.is_image && found->second.physical == physical &&
+      found->second.image == desc)
+    initial = found->second.state;
+  const ImageHandle handle = import_image(name, desc, physical, initial);
+  state_.resources[handle.id].persistent = true;
+  return handle;
+}
+
+BufferHandle FrameGraph::import_persistent_buffer(std::string_view name, const BufferDesc& desc, uint64_t physical) {
+  ResourceState initial = ResourceState::undefined();
+  const auto found = history_.find(name);
+  if (found != history_.end() && !found->second.is_image && found->second.physical == physical &&
+      found->second.buffer == desc)
+    initial = found->second.state;
+  const BufferHandle handle = import_buffer(name, desc, physical, initial);
+  state_.resources[handle.id].persistent = true;
+  return handle;
+}
+
+void FrameGraph::remember_persistent() {
+  for (size_t id = 0; id < state_.resources.size(); ++id) {
+    const detail::ResourceNode& r = state_.resources[id];
+    if (!r.persistent) continue;
+    history_[r.name] = detail::History{r.physical, r.is_image, r.image, r.buffer,
+                                       end_state(static_cast<ResourceId>(id))};
+  }
+}
+
 void FrameGraph::mark_sink(ResourceId id, uint32_t version, bool is_image, std::string_view what) {
   checked(id, version, is_image, what);
   detail::ResourceNode& r = state_.resources[id];

@@ -14,10 +14,12 @@
 //       [](const Shade& d, PassContext& ctx) { ... ctx.image(d.color).handle ... });
 //   graph.present(s.color);
 #include <concepts>
+#include <map>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -67,6 +69,18 @@ class FrameGraph {
                            ResourceState initial, std::optional<ResourceState> final_state = std::nullopt);
   BufferHandle import_buffer(std::string_view name, const BufferDesc& desc, uint64_t physical,
                              ResourceState initial, std::optional<ResourceState> final_state = std::nullopt);
+
+  // Persistent (history) resources: objects whose contents outlive the frame
+  // (kept points, kept static maps, skinned vertices). The graph imports one
+  // in the state the last compiled frame that used it left it in and, after
+  // this frame compiles, remembers the state it ends in, by name, across
+  // reset(); no end-state bookkeeping in the pass's owner. The first import,
+  // or one whose physical object or description changed since (it was
+  // reallocated), starts undefined: contents discarded.
+  ImageHandle import_persistent_image(std::string_view name, const ImageDesc& desc, uint64_t physical);
+  BufferHandle import_persistent_buffer(std::string_view name, const BufferDesc& desc, uint64_t physical);
+  // Forgets every remembered state (the owner destroyed its objects).
+  void clear_history() { history_.clear(); }
 
   // Sinks: what the frame is for. present() needs an imported image and ends
   // it in Layout::Present. read_back() keeps the writers of this version alive;
@@ -128,7 +142,9 @@ class FrameGraph {
   void mark_sink(ResourceId id, uint32_t version, bool is_image, std::string_view what);
   void run_pass(CompiledPass& pass, Backend& backend);
 
+  void remember_persistent();  // after compile
   detail::GraphState state_;
+  std::map<std::string, detail::History, std::less<>> history_;  // by resource name (ordered: deterministic)
   TransientPool pool_;
   FrameTimings timings_;
 };

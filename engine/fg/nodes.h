@@ -59,9 +59,20 @@ struct ResourceNode {
   ImageDesc image;
   BufferDesc buffer;
   uint64_t physical = 0;  // imported: given; transient: realized by execute()
+  bool persistent = false;  // import_persistent_*: its end state is kept for the next frame
   ResourceState initial;
   std::optional<ResourceState> final_state;
   std::vector<VersionNode> versions{1};
+};
+
+// What a persistent resource was left in by the last compiled frame that
+// imported it (FrameGraph::import_persistent_*).
+struct History {
+  uint64_t physical = 0;
+  bool is_image = true;
+  ImageDesc image;
+  BufferDesc buffer;
+  ResourceState state;
 };
 
 struct GraphState {

@@ -6,7 +6,8 @@
 //
 // Physical handles are pointers to gpu::Image / gpu::Buffer structs cast to
 // uint64_t (physical_handle()); imported resources pass their own struct the
-// same way, so a pass reads `image_of(ctx.image(h).handle).view`.
+// same way. Passes do not cast: VkPass (below) hands them the command buffer
+// and the Image or Buffer behind a declared handle.
 //
 // Per-pass GPU times. Timestamps are the normal clock, but some drivers'
 // cannot be trusted (lavapipe: compute timestamps read ~0 once anything has
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "fg/backend.h"
+#include "fg/pass_context.h"
 #include "gpu/buffer.h"
 #include "gpu/commands.h"
 #include "gpu/device.h"
@@ -137,6 +139,29 @@ class VulkanBackend final : public fg::Backend {
   std::vector<std::pair<std::string, double>> latest_gpu_ms_;
   std::vector<VkImageMemoryBarrier2> scratch_image_barriers_;  // record_batch's, reused
   std::vector<VkBufferMemoryBarrier2> scratch_buffer_barriers_;
+};
+
+// A pass's context on the Vulkan backend, typed:
+//
+//   [](const Shade& d, fg::PassContext& pass_ctx) {
+//     const fg_vulkan::VkPass ctx(pass_ctx);
+//     vkCmdDraw(ctx.cmd(), ...);  ...ctx.image(d.color).view...
+//   }
+//
+// image() and buffer() check the access as fg::PassContext does (the pass
+// must have declared that version).
+class VkPass {
+ public:
+  explicit VkPass(fg::PassContext& pass) : pass_(pass), cmd_(pass.backend<VulkanBackend>().command_buffer()) {}
+  VkCommandBuffer cmd() const { return cmd_; }
+  const Image& image(fg::ImageHandle handle) const { return image_of(pass_.image(handle).handle); }
+  const Buffer& buffer(fg::BufferHandle handle) const { return buffer_of(pass_.buffer(handle).handle); }
+  VulkanBackend& backend() const { return pass_.backend<VulkanBackend>(); }
+  fg::PassContext& graph_context() const { return pass_; }
+
+ private:
+  fg::PassContext& pass_;
+  VkCommandBuffer cmd_;
 };
 
 }  // namespace penumbra::fg_vulkan

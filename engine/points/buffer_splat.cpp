@@ -17,8 +17,6 @@ using fg::PassBuilder;
 using fg::PassContext;
 using fg::Stage;
 using fg::Use;
-using fg_vulkan::buffer_of;
-using fg_vulkan::image_of;
 using fg_vulkan::physical_handle;
 using fg_vulkan::VulkanBackend;
 
@@ -97,15 +95,16 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         if (start) d.from = b.read(*start, Use::TransferSrc);
         d.to = b.write(created, Use::TransferDst);
       },
-      [maps_desc, copy = start.has_value()](const Fill& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const Buffer& buffer = buffer_of(ctx.buffer(d.to).handle);
+      [maps_desc, copy = start.has_value()](const Fill& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const Buffer& buffer = ctx.buffer(d.to);
         if (!copy) {
           vkCmdFillBuffer(cmd, buffer.buffer, 0, VK_WHOLE_SIZE, PENUMBRA_EMPTY_DEPTH);
           return;
         }
         const VkBufferImageCopy region = whole_maps(maps_desc);
-        vkCmdCopyImageToBuffer(cmd, image_of(ctx.image(d.from).handle).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+        vkCmdCopyImageToBuffer(cmd, ctx.image(d.from).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                buffer.buffer, 1, &region);
       });
 
@@ -117,9 +116,10 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         d.maps = b.write(fill.to, Use::StorageWrite, Stage::Compute);
       },
       [this, pipeline, view_buffer = &views, arena, base, group, per_chunk, maps_desc, layer_bytes](
-          const Splat& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const Buffer& maps = buffer_of(ctx.buffer(d.maps).handle);
+          const Splat& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const Buffer& maps = ctx.buffer(d.maps);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         const auto level = static_cast<uint32_t>(base.source.x);
         // Bindings 3..: every chunk bound (the unused ones alias the last layer), so none is left undefined.
@@ -157,10 +157,11 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         d.from = b.read(splat.maps, Use::TransferSrc);
         d.to = b.write(graph.create_image("splat_maps", maps_desc), Use::TransferDst);
       },
-      [maps_desc](const ToMaps& d, PassContext& ctx) {
+      [maps_desc](const ToMaps& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
         const VkBufferImageCopy region = whole_maps(maps_desc);
-        vkCmdCopyBufferToImage(ctx.backend<VulkanBackend>().command_buffer(), buffer_of(ctx.buffer(d.from).handle).buffer,
-                               image_of(ctx.image(d.to).handle).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        vkCmdCopyBufferToImage(ctx.cmd(), ctx.buffer(d.from).buffer,
+                               ctx.image(d.to).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
       });
   return to_maps.to;
 }

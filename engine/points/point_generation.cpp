@@ -46,13 +46,25 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   const std::string set_name = dynamic ? "dynamic" : "static";
   auto buffers = set.buffers();
   for (size_t i = 0; i < handles.size(); ++i) {
-    handles[i] = graph.import_buffer("vir_" + set_name + "_" + names[i], {buffers[i]->size},
-                                     physical_handle(*buffers[i]), set.states[i]);
-    set.ids[i] = handles[i].id;
+    handles[i] = graph.import_persistent_buffer("vir_" + set_name + "_" + names[i], {buffers[i]->size},
+                                                physical_handle(*buffers[i]));
   }
   const GenerationBindings bindings{&set, &set.params.at(slot), arenas_.empty() ? nullptr : &arenas_.at(slot)};
-  handles = add_generate_pass(graph, "vir_points_" + set_name, bindings, handles, scene, std::move(draws), vir);
-  handles = add_split_tile_cull(graph, set, set_name, bindings, handles, slot);
+  std::vector<SetStage> stages = split_tile_cull(set, slot);
+  if (vir.generation_passes) {
+    handles = add_generate_pass(graph, "vir_points_" + set_name, bindings, handles, scene, std::move(draws), vir, {});
+    for (SetStage& stage : stages) {
+      const std::string name = "vir_" + stage.name + "_" + set_name;
+      if (stage.skip_reason.empty())
+        handles = add_set_pass(graph, name, bindings, handles, std::move(stage.record));
+      else
+        graph.skip_pass(name, stage.skip_reason);
+    }
+  } else {
+    std::erase_if(stages, [](const SetStage& stage) { return !stage.skip_reason.empty(); });
+    handles = add_generate_pass(graph, "vir_points_" + set_name, bindings, handles, scene, std::move(draws), vir,
+                                std::move(stages));
+  }
   set.pending.at(slot) = true;
   set.valid = true;
   ++set.generations;
@@ -94,37 +106,34 @@ void VirPoints::write_params(PointSet& set, const VirFrame& frame, uint32_t slot
   std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
 }
 
-// After generation: split, tile and cull, each a pass of its own, so the graph
-// derives the barriers between them and the trace times each.
-VirPoints::SetHandles VirPoints::add_split_tile_cull(fg::FrameGraph& graph, PointSet& set,
-                                                     const std::string& set_name, const GenerationBindings& bindings,
-                                                     SetHandles handles, uint32_t slot) {
+// After generation: split, tile and cull. With VirSettings::generation_passes
+// each is a pass of its own, so the graph derives the barriers between them
+// and the trace times each; otherwise they run at the end of the generation pass.
+std::vector<VirPoints::SetStage> VirPoints::split_tile_cull(const PointSet& set, uint32_t slot) const {
+  std::vector<SetStage> stages;
   const uint32_t split_levels = set.split_levels;
-  if (split_levels > 0) {
-    const auto split = [this, split_levels, s = &set](VkCommandBuffer cmd) {
-      // The split levels, breadth first: parts of depth d are read from
-      // queue (d - 1) % 2 and split into the other. Levels nobody split
-      // into dispatch no groups.
-      for (uint32_t depth = 1; depth <= split_levels; ++depth) {
-        const std::array<uint32_t, 2> push = {depth, (depth - 1) % 2};
-        after_compute(cmd);
-        vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), push.data());
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_args_);
-        vkCmdDispatch(cmd, 1, 1, 1);
-        after_compute(cmd);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_);
-        vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_SPLIT_DISPATCH * sizeof(uint32_t));
-      }
-    };
-    handles = add_set_pass(graph, "vir_split_" + set_name, bindings, handles, split);
-  } else {
-    graph.skip_pass("vir_split_" + set_name, "no split levels (VirSettings::max_splits is 0)");
-  }
-  handles = add_set_pass(graph, "vir_tiles_" + set_name, bindings, handles, [this, s = &set](VkCommandBuffer cmd) {
-    dispatch_args(cmd);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_);
-    vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_TILE_DISPATCH * sizeof(uint32_t));
-  });
+  const auto split = [this, split_levels, s = &set](VkCommandBuffer cmd) {
+    // The split levels, breadth first: parts of depth d are read from queue
+    // (d - 1) % 2 and split into the other. Levels nobody split into
+    // dispatch no groups.
+    for (uint32_t depth = 1; depth <= split_levels; ++depth) {
+      const std::array<uint32_t, 2> push = {depth, (depth - 1) % 2};
+      after_compute(cmd);
+      vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), push.data());
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_args_);
+      vkCmdDispatch(cmd, 1, 1, 1);
+      after_compute(cmd);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, split_);
+      vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_SPLIT_DISPATCH * sizeof(uint32_t));
+    }
+  };
+  stages.push_back({"split", split, split_levels > 0 ? "" : "no split levels (VirSettings::max_splits is 0)"});
+  stages.push_back({"tiles", [this, s = &set](VkCommandBuffer cmd) {
+                      dispatch_args(cmd);
+                      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_);
+                      vkCmdDispatchIndirect(cmd, s->counters.buffer,
+                                            PENUMBRA_COUNTER_TILE_DISPATCH * sizeof(uint32_t));
+                    }, ""});
   const Buffer* readback = &set.readback.at(slot);
   const auto cull = [this, readback, s = &set](VkCommandBuffer cmd) {
     // Spatial-coherence culling in two phases (vir_cull.comp), then the
@@ -142,8 +151,8 @@ VirPoints::SetHandles VirPoints::add_split_tile_cull(fg::FrameGraph& graph, Poin
     compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                     VK_ACCESS_2_HOST_READ_BIT);
   };
-  handles = add_set_pass(graph, "vir_cull_" + set_name, bindings, handles, cull);
-  return handles;
+  stages.push_back({"cull", cull, ""});
+  return stages;
 }
 
 // Clear the counters and hash, run every draw through the fast pass (in
@@ -152,7 +161,7 @@ VirPoints::SetHandles VirPoints::add_split_tile_cull(fg::FrameGraph& graph, Poin
 VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const std::string& name,
                                                    const GenerationBindings& bindings, const SetHandles& in,
                                                    const TriangleSources& scene, std::vector<TriangleDraw> draws,
-                                                   const VirSettings& vir) {
+                                                   const VirSettings& vir, std::vector<SetStage> tail) {
   struct Generation {
     TriangleSources scene;
     SetHandles out;
@@ -170,14 +179,15 @@ VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const 
         for (size_t i = 0; i < in.size(); ++i) d.out[i] = b.write(in[i], Use::StorageWrite, stages);
         b.side_effect();  // the points are kept for later frames, which the graph cannot see
       },
-      [this, bindings, raster, draws = std::move(draws), to_origin, fast_pass = vir.fast_pass](const Generation& d,
-                                                                                              PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+      [this, bindings, raster, draws = std::move(draws), to_origin, fast_pass = vir.fast_pass,
+       tail = std::move(tail)](const Generation& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         const PointSet* s = bindings.set;
         std::vector<const Buffer*> skinned;
-        for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&buffer_of(ctx.buffer(h).handle));
-        const Buffer& vertices = buffer_of(ctx.buffer(d.scene.vertices).handle);
-        const Buffer& indices = buffer_of(ctx.buffer(d.scene.indices).handle);
+        for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&ctx.buffer(h));
+        const Buffer& vertices = ctx.buffer(d.scene.vertices);
+        const Buffer& indices = ctx.buffer(d.scene.indices);
         // Clear: counters to 0, the hash's keys and inverted minima to 0 (empty; vir_common.glsl).
         vkCmdFillBuffer(cmd, s->counters.buffer, 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, s->hash.buffer, 0, VK_WHOLE_SIZE, 0);
@@ -193,6 +203,7 @@ VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const 
         dispatch_args(cmd);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, generate_full_);
         vkCmdDispatchIndirect(cmd, s->counters.buffer, PENUMBRA_COUNTER_DEFERRED_DISPATCH * sizeof(uint32_t));
+        for (const SetStage& stage : tail) stage.record(cmd);  // without generation_passes
       });
   return pass.out;
 }
@@ -287,8 +298,8 @@ void VirPoints::dispatch_args(VkCommandBuffer cmd) const {
 }
 
 // The passes after generation read and rewrite the set's buffers only.
-// Bindings 7 and 8 (the scene's vertices and indices) get the set's points
-// buffer: the layout has them, but no shader after generation reads them, and
+// Bindings 7 and 8 (the scene's vertices and indices) get the set's counters
+// (small, within any binding range): the layout has them, but no shader after generation reads them, and
 // so the scene stays out of these passes' declared reads.
 VirPoints::SetHandles VirPoints::add_set_pass(fg::FrameGraph& graph, const std::string& name,
                                               const GenerationBindings& bindings, const SetHandles& in,
@@ -304,9 +315,10 @@ VirPoints::SetHandles VirPoints::add_set_pass(fg::FrameGraph& graph, const std::
         for (size_t i = 0; i < in.size(); ++i) d.out[i] = builder.write(in[i], Use::StorageWrite, Stage::Compute);
         builder.side_effect();  // the points are kept for later frames, which the graph cannot see
       },
-      [this, b, record = std::move(record)](const SetPass&, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const std::vector<DescriptorWrite> writes = generation_writes(b, b.set->points, b.set->points);
+      [this, b, record = std::move(record)](const SetPass&, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const std::vector<DescriptorWrite> writes = generation_writes(b, b.set->counters, b.set->counters);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
                          b.arena);
         record(cmd);

@@ -222,7 +222,6 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   set.deferred_capacity = deferred_capacity;
   set.hash_size = hash_size;
   set.levels = vir.levels;
-  set.states.fill(fg::ResourceState::undefined());
   set.valid = false;
 }
 

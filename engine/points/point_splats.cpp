@@ -36,11 +36,12 @@ fg::ImageHandle VirPoints::add_clear(fg::FrameGraph& graph, const char* name, fg
   struct Clear { fg::ImageHandle maps; };
   const Clear& clear = graph.add_pass<Clear>(
       name, [&](PassBuilder& b, Clear& d) { d.maps = b.write(maps, Use::TransferDst); },
-      [](const Clear& d, PassContext& ctx) {
+      [](const Clear& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
         VkClearColorValue empty{};
         empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
         const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
-        vkCmdClearColorImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.maps).handle).image,
+        vkCmdClearColorImage(ctx.cmd(), ctx.image(d.maps).image,
                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &empty, 1, &all);
       });
   return clear.maps;
@@ -72,9 +73,10 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
         if (keep) b.side_effect();  // the kept maps serve later frames, which the graph cannot see
       },
       [this, pipeline, view_buffer, arena, base, group, view_count, scratch, scratch_fresh, gs](const Splat& d,
-                                                                                              PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const Image& maps = image_of(ctx.image(d.maps).handle);
+                                                                                              PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const Image& maps = ctx.image(d.maps);
         const VkPipelineBindPoint bind_point = gs ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE;
         if (!gs) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         if (scratch_fresh) {
@@ -170,10 +172,11 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
         desc.array_view = true;
         d.counts = b.write(b.create_image("sampling_counts", desc), Use::TransferDst);
       },
-      [](const Clear& d, PassContext& ctx) {
+      [](const Clear& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
         const VkClearColorValue zero{};
         const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.counts).handle).image,
+        vkCmdClearColorImage(ctx.cmd(), ctx.image(d.counts).image,
                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
       });
   struct Count { std::vector<SetRead> sets; fg::ImageHandle counts; };
@@ -184,8 +187,9 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
         for (const SetRead& r : reads) d.sets.push_back(read_point_set(b, r, Stage::Compute));
         d.counts = b.write(clear.counts, Use::StorageWrite, Stage::Compute);
       },
-      [this, view_buffer, base, arena](const Count& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+      [this, view_buffer, base, arena](const Count& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, count_);
         const auto level = static_cast<uint32_t>(base.source.x);
         for (const SetRead& r : d.sets) {
@@ -193,7 +197,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
               buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer),
               buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
               level_descriptor(2, *r.set, level),
-              image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.counts).handle).view,
+              image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.counts).view,
                                VK_IMAGE_LAYOUT_GENERAL)};
           bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_layout_, 0, splat_descriptors_, writes,
                            arena);

@@ -51,7 +51,6 @@ void StaticMaps::ensure(uint32_t views, uint32_t resolution) {
   views_ = views;
   resolution_ = resolution;
   valid_ = false;
-  state_ = fg::ResourceState::undefined();
 }
 
 void StaticMaps::splatting(uint64_t key) {
@@ -63,16 +62,9 @@ void StaticMaps::splatting(uint64_t key) {
 fg::ImageHandle StaticMaps::import(fg::FrameGraph& graph) {
   fg::ImageDesc desc{resolution_, resolution_, views_, fg::Format::R32UI};
   desc.array_view = true;
-  const fg::ImageHandle handle =
-      graph.import_image("vir_static_maps", desc, fg_vulkan::physical_handle(image_), state_);
-  id_ = handle.id;
-  return handle;
-}
-
-void StaticMaps::end_frame(const fg::FrameGraph& graph) {
-  if (id_ == fg::kInvalidResource) return;
-  state_ = graph.end_state(id_);
-  id_ = fg::kInvalidResource;
+  // A persistent resource: the graph carries its state from frame to frame,
+  // and starts it undefined once ensure() has made a new image of another size.
+  return graph.import_persistent_image("vir_static_maps", desc, fg_vulkan::physical_handle(image_));
 }
 
 }  // namespace penumbra::points

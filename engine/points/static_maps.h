@@ -41,10 +41,9 @@ class StaticMaps {
   void invalidate() { valid_ = false; }
   uint64_t splats() const { return splats_; }
 
-  // This frame's handle, in the state the last frame left the image in.
+  // This frame's handle, in the state the last frame left the image in
+  // (a persistent resource of the graph).
   fg::ImageHandle import(fg::FrameGraph& graph);
-  // After compile: the image's end state, for next frame.
-  void end_frame(const fg::FrameGraph& graph);
 
  private:
   Device& device_;
@@ -53,8 +52,6 @@ class StaticMaps {
   bool valid_ = false;
   uint64_t key_ = 0;
   uint64_t splats_ = 0;
-  fg::ResourceState state_ = fg::ResourceState::undefined();
-  fg::ResourceId id_ = fg::kInvalidResource;
 };
 
 }  // namespace penumbra::points

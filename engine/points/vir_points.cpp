@@ -46,8 +46,6 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
                                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
       name_object(device, set->params.back().buffer, "vir_params");
     }
-    set->states.fill(fg::ResourceState::undefined());
-    set->ids.fill(fg::kInvalidResource);
     vir->sets_[s] = std::move(set);
   }
   vir->static_maps_ = std::make_unique<StaticMaps>(device);
@@ -254,10 +252,8 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
       r.points = generated[s]->second;
     } else {
       const std::string prefix = s == 1 ? "vir_dynamic_" : "vir_static_";
-      r.counters = graph.import_buffer(prefix + "counters", {set.counters.size}, physical_handle(set.counters), set.states[0]);
-      r.points = graph.import_buffer(prefix + "points", {set.points.size}, physical_handle(set.points), set.states[1]);
-      set.ids[0] = r.counters.id;
-      set.ids[1] = r.points.id;
+      r.counters = graph.import_persistent_buffer(prefix + "counters", {set.counters.size}, physical_handle(set.counters));
+      r.points = graph.import_persistent_buffer(prefix + "points", {set.points.size}, physical_handle(set.points));
     }
     reads.push_back(r);
   }
@@ -309,13 +305,14 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
             d.from = b.read(kept, Use::TransferSrc);
             d.to = b.write(graph.create_image("splat_maps", maps_desc), Use::TransferDst);
           },
-          [view_count, resolution](const Copy& d, PassContext& ctx) {
+          [view_count, resolution](const Copy& d, PassContext& pass_ctx) {
+            const fg_vulkan::VkPass ctx(pass_ctx);
             VkImageCopy region{};
             region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, view_count};
             region.dstSubresource = region.srcSubresource;
             region.extent = {resolution, resolution, 1};
-            vkCmdCopyImage(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.from).handle).image,
-                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image_of(ctx.image(d.to).handle).image,
+            vkCmdCopyImage(ctx.cmd(), ctx.image(d.from).image,
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ctx.image(d.to).image,
                            VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
           });
       maps = moving.empty() ? copy.to : add_splat(graph, "vir_splat", moving, copy.to, frame, base, views, arena, false);
@@ -337,16 +334,6 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   return outputs;
 }
 
-
-void VirPoints::end_frame(const fg::FrameGraph& graph) {
-  static_maps_->end_frame(graph);
-  for (auto& set : sets_)
-    for (size_t i = 0; i < set->ids.size(); ++i) {
-      if (set->ids[i] == fg::kInvalidResource) continue;
-      set->states[i] = graph.end_state(set->ids[i]);
-      set->ids[i] = fg::kInvalidResource;
-    }
-}
 
 glm::dvec3 VirPoints::origin(bool dynamic_set) const { return sets_.at(dynamic_set ? 1 : 0)->origin; }
 

@@ -143,8 +143,6 @@ class VirPoints {
   Outputs add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot, const TriangleSources& scene,
                      std::span<const TriangleDraw> draws, const Buffer& views, bool drawn_into_after);
 
-  // After compile: the imported point buffers' end states, for next frame.
-  void end_frame(const fg::FrameGraph& graph);
   // After the GPU is idle: the counters of every finished frame.
   void collect_stats();
   const PointStats& stats() const { return stats_; }
@@ -197,11 +195,16 @@ class VirPoints {
     DescriptorArena* arena = nullptr;
   };
   void write_params(PointSet& set, const VirFrame& frame, uint32_t slot) const;
-  SetHandles add_split_tile_cull(fg::FrameGraph& graph, PointSet& set, const std::string& set_name,
-                                 const GenerationBindings& bindings, SetHandles handles, uint32_t slot);
+  struct SetStage {  // one step after generation: its name in vir_<name>_<set>, its commands
+    std::string name;
+    std::function<void(VkCommandBuffer)> record;
+    std::string skip_reason;  // not empty: nothing to do this generation
+  };
+  std::vector<SetStage> split_tile_cull(const PointSet& set, uint32_t slot) const;
+  // `tail`: stages recorded at the end of the pass (without generation_passes).
   SetHandles add_generate_pass(fg::FrameGraph& graph, const std::string& name, const GenerationBindings& bindings,
                                const SetHandles& in, const TriangleSources& scene, std::vector<TriangleDraw> draws,
-                               const VirSettings& vir);
+                               const VirSettings& vir, std::vector<SetStage> tail);
   void record_draws(VkCommandBuffer cmd, std::vector<DescriptorWrite>& writes, DescriptorArena* arena,
                     const VirGraphics* raster, const std::vector<TriangleDraw>& draws,
                     const std::vector<const Buffer*>& skinned, const Buffer& vertices, const Buffer& indices,

@@ -22,8 +22,6 @@ using fg::PassBuilder;
 using fg::PassContext;
 using fg::Stage;
 using fg::Use;
-using fg_vulkan::buffer_of;
-using fg_vulkan::image_of;
 using fg_vulkan::physical_handle;
 using fg_vulkan::VulkanBackend;
 
@@ -140,8 +138,6 @@ struct VirPoints::PointSet {
   std::vector<Buffer> params;    // per slot, host visible
   std::vector<Buffer> readback;  // per slot: the counters after generation
   std::vector<bool> pending;     // per slot: readback holds counters not read yet
-  std::array<fg::ResourceState, 8> states{};  // counters, points, candidates, records, tiles, hash, pieces, deferred
-  std::array<fg::ResourceId, 8> ids{};
   PointSetStats stats;
   std::array<Buffer*, 8> buffers() {
     return {&counters, &points, &candidates, &records, &tiles, &hash, &pieces, &deferred};

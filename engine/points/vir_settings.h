@@ -73,6 +73,11 @@ struct VirSettings {
   // general path. Off: every triangle takes the general path (the A/B of
   // docs/BENCHMARKS.md; the same points either way). Compute generator only.
   bool fast_pass = true;
+  // Splitting, tiling and culling as frame-graph passes of their own
+  // (vir_split_*, vir_tiles_*, vir_cull_*: the graph's barriers between them,
+  // timed apart). Off: all of it inside the generation pass (the A/B of
+  // docs/BENCHMARKS.md; the same points either way).
+  bool generation_passes = true;
   // Raster or points per mesh (points/raster_or_points.h): the meshes that
   // the cost model finds cheaper to rasterize (a wall, the ground as its
   // outline) are drawn into the same maps the other meshes' points splat

@@ -52,9 +52,10 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
         d.maps = b.write(b.create_image("shadow_maps", desc), Use::DepthAttachmentWrite);
       },
       [this, slot_views = &slots_.at(slot).layer_views, view_buffer, arena, settings, views, resolution, layered,
-       multiview, pipeline, draw, outline_views](const MapPass& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const Image& maps = image_of(ctx.image(d.maps).handle);
+       multiview, pipeline, draw, outline_views](const MapPass& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const Image& maps = ctx.image(d.maps);
         const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
         const DrawSubset subset{{}, settings.mvr_outlines, &outline_views};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -110,23 +111,23 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
   struct Resolve { fg::ImageHandle depth, maps, raster_depth, visibility; fg::BufferHandle count, edges; };
   enum class Dispatch { Grid, Cells, Edges };
   auto record = [this, uniforms, view_count, arena, push, stride, width, height](
-                    const Resolve& d, PassContext& ctx, VkPipeline pipeline, Dispatch dispatch) {
-    VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-    const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
+                    const Resolve& d, const fg_vulkan::VkPass& ctx, VkPipeline pipeline, Dispatch dispatch) {
+    VkCommandBuffer cmd = ctx.cmd();
+    const VkImageView maps_view = ctx.image(d.maps).view;
     // Binding 5 is the PCSS blocker search's; VIR reads it only for the
     // raster depth maps (resolve_vir_raster.comp), and binds its maps there
     // otherwise (resolve_vir.comp never reads it).
-    const VkImageView raster_view = d.raster_depth.valid() ? image_of(ctx.image(d.raster_depth).handle).view : maps_view;
+    const VkImageView raster_view = d.raster_depth.valid() ? ctx.image(d.raster_depth).view : maps_view;
     const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    const Buffer& count = buffer_of(ctx.buffer(d.count).handle);
-    const Buffer& edges = d.edges.valid() ? buffer_of(ctx.buffer(d.edges).handle) : count;
+    const Buffer& count = ctx.buffer(d.count);
+    const Buffer& edges = d.edges.valid() ? ctx.buffer(d.edges) : count;
     const std::array<DescriptorWrite, 8> writes = {
-        image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view, read,
+        image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view, read,
                          nearest_),
         image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
         views_descriptor(device_, uniforms->views, view_count),
         buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
-        image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
+        image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.visibility).view,
                          VK_IMAGE_LAYOUT_GENERAL),
         image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, raster_view, read, nearest_),
         buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count),
@@ -155,7 +156,7 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
         d.count = b.write(b.create_buffer("vir_resolve_edge_count", {sizeof(glm::uvec4)}), Use::StorageWrite,
                           Stage::Compute);
       },
-      [record, pipeline = forms.trace](const Resolve& d, PassContext& ctx) { record(d, ctx, pipeline, Dispatch::Grid); });
+      [record, pipeline = forms.trace](const Resolve& d, PassContext& pass_ctx) { record(d, fg_vulkan::VkPass(pass_ctx), pipeline, Dispatch::Grid); });
   if (!fill_in) return trace.visibility;
   const Resolve& fill = graph.add_pass<Resolve>(
       "shadow_resolve",
@@ -168,7 +169,8 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
         d.edges = b.write(b.create_buffer("vir_resolve_edges", {uint64_t{width} * height * sizeof(uint32_t)}),
                           Use::StorageWrite, Stage::Compute);
       },
-      [record, pipeline = forms.fill](const Resolve& d, PassContext& ctx) {
+      [record, pipeline = forms.fill](const Resolve& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
         record(d, ctx, pipeline, Dispatch::Cells);
       });
   const Resolve& edges = graph.add_pass<Resolve>(
@@ -182,7 +184,8 @@ fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FrameP
         d.count = b.read(fill.count, Use::StorageRead, Stage::Compute);
         d.edges = b.read(fill.edges, Use::StorageRead, Stage::Compute);
       },
-      [record, pipeline = forms.edges](const Resolve& d, PassContext& ctx) {
+      [record, pipeline = forms.edges](const Resolve& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
         record(d, ctx, pipeline, Dispatch::Edges);
       });
   return edges.visibility;

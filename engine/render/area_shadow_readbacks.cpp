@@ -56,14 +56,15 @@ void AreaShadows::add_sampling_view(fg::FrameGraph& graph, const FramePacket& pa
         d.depth = b.write(b.create_image("sampling_coverage", {resolution, resolution, 1, fg::Format::D32F}),
                           Use::DepthAttachmentWrite);
       },
-      [this, view_buffer, arena, resolution, draw](const Coverage& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+      [this, view_buffer, arena, resolution, draw](const Coverage& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, serial_);
         vkCmdSetDepthBias(cmd, 0.0f, 0.0f, 0.0f);
         const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
                          std::span(&write, 1), arena);
-        begin_depth_rendering(cmd, image_of(ctx.image(d.depth).handle).view, resolution, 1);
+        begin_depth_rendering(cmd, ctx.image(d.depth).view, resolution, 1);
         draw(cmd, draw_layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1, {});
         vkCmdEndRendering(cmd);
       });
@@ -76,14 +77,15 @@ void AreaShadows::add_sampling_view(fg::FrameGraph& graph, const FramePacket& pa
         d.view = b.write(b.create_image("sampling_view", {resolution, resolution, 1, fg::Format::RGBA8Unorm}),
                          Use::StorageWrite, Stage::Compute);
       },
-      [this, arena, mode, resolution](const Colour& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+      [this, arena, mode, resolution](const Colour& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         const std::array<DescriptorWrite, 3> writes = {
-            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.counts).handle).view,
+            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.counts).view,
                              VK_IMAGE_LAYOUT_GENERAL),
-            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
+            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view,
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, nearest_),
-            image_descriptor(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.view).handle).view,
+            image_descriptor(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.view).view,
                              VK_IMAGE_LAYOUT_GENERAL)};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, sampling_view_);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, sampling_layout_, 0, sampling_descriptors_,

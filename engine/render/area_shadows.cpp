@@ -205,7 +205,7 @@ VkPipeline AreaShadows::multiview_pipeline(uint32_t views) {
 }
 
 Status AreaShadows::check_settings(const ShadowSettings& settings) const {
-  const uint32_t views = settings.technique == ShadowTechnique::Pcss ? 1u : std::max(settings.views, 1u);
+  const uint32_t views = effective_view_count(settings);
   if ((settings.technique == ShadowTechnique::MvrLayered) && layered_ == VK_NULL_HANDLE)
     return Error{"shadow technique mvr_layered needs geometry shaders, which this device does not have"};
   if (settings.technique == ShadowTechnique::MvrMultiview) {
@@ -366,20 +366,21 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                                Stage::Compute);
       },
       [this, uniforms, view_count, arena, pcss, pcf, resolve_pipeline, width, height](const Resolve& d,
-                                                                                          PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const VkImageView maps_view = image_of(ctx.image(d.maps).handle).view;
+                                                                                          PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const VkImageView maps_view = ctx.image(d.maps).view;
         const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
         // PCSS filters with its own disk, so each tap is one binary test; MVR's
         // PCF is the hardware's bilinear comparison.
         const VkSampler compare = (pcf && !pcss) ? compare_linear_ : compare_nearest_;
         const std::array<DescriptorWrite, 6> writes = {
-            image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
+            image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view,
                              read, nearest_),
             image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, compare),
             views_descriptor(device_, uniforms->views, view_count),
             buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
-            image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.visibility).handle).view,
+            image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.visibility).view,
                              VK_IMAGE_LAYOUT_GENERAL),
             image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_)};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_pipeline);

@@ -75,8 +75,6 @@ class AreaShadows {
   // last frame in `slot`, once it has finished: RGBA8, R x R, row 0 first;
   // empty when that frame made none.
   std::vector<uint8_t> read_sampling_view(uint32_t slot, uint32_t* size) const;
-  // After compile (persistent point buffers keep their state for next frame).
-  void end_frame(const fg::FrameGraph& graph) { vir_->end_frame(graph); }
   points::VirPoints& vir() { return *vir_; }
   // How the last VIR frame split its meshes between raster and points.
   const HybridPlan& hybrid_plan() const { return hybrid_->last_plan(); }

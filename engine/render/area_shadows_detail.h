@@ -18,8 +18,6 @@ using fg::PassBuilder;
 using fg::PassContext;
 using fg::Stage;
 using fg::Use;
-using fg_vulkan::buffer_of;
-using fg_vulkan::image_of;
 using fg_vulkan::VulkanBackend;
 
 constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;

@@ -1,6 +1,7 @@
 #pragma once
 // Scene components of the first frame. Plain structs, stored densely by the
 // ECS; systems in render/systems.h transform them.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -106,6 +107,14 @@ struct ShadowSettings {
   bool mvr_outlines = false;
   VirSettings vir;
 };
+
+// The number of light-sample views the settings make: V (at least one), or
+// one, the centre, for PCSS. The one place V is derived from the settings:
+// the light sampling, the limits check and everything after read the views
+// the samples made.
+inline uint32_t effective_view_count(const ShadowSettings& settings) {
+  return settings.technique == ShadowTechnique::Pcss ? 1u : std::max(settings.views, 1u);
+}
 
 // Written by the light-sampling system: this frame's sample positions.
 struct LightSamples {

@@ -15,7 +15,6 @@ using fg::PassBuilder;
 using fg::PassContext;
 using fg::Stage;
 using fg::Use;
-using fg_vulkan::image_of;
 using fg_vulkan::VulkanBackend;
 
 constexpr const char* kShaders[] = {"debug_view_visibility.comp", "debug_view_depth.comp",
@@ -117,12 +116,13 @@ fg::ImageHandle DebugViewPass::add_pass(fg::FrameGraph& graph, DebugView view, u
         d.source = b.read(source, Use::SampledRead, Stage::Compute);
         d.color = b.write(color, Use::StorageWrite, Stage::Compute);
       },
-      [this, kind, push, width, height, arena](const Data& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+      [this, kind, push, width, height, arena](const Data& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         const std::array<DescriptorWrite, 2> writes = {
-            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.color).handle).view,
+            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.color).view,
                              VK_IMAGE_LAYOUT_GENERAL),
-            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.source).handle).view,
+            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.source).view,
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, nearest_)};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_[kind]);
         bind_descriptors(*device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layouts_[kind], 0, descriptors_[kind], writes,

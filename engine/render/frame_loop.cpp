@@ -160,8 +160,6 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
   if (Status compiled = graph_.compile(); !compiled) return compiled;
   backend_->set_frame_semaphores(std::move(waits), std::move(signals));
   graph_.execute(*backend_);
-  if (skinning_) skinning_->end_frame(graph_);
-  renderer_->end_frame(graph_);
   last_slot_ = slot;
   ++frame_;
   return Ok{};

@@ -24,9 +24,9 @@ SceneInputs read_scene(fg::PassBuilder& builder, const SceneInputs& in, fg::Stag
   return read;
 }
 
-std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, fg::PassContext& ctx) {
+std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, const fg_vulkan::VkPass& ctx) {
   std::vector<VkBuffer> buffers;
-  for (fg::BufferHandle h : scene.skinned) buffers.push_back(fg_vulkan::buffer_of(ctx.buffer(h).handle).buffer);
+  for (fg::BufferHandle h : scene.skinned) buffers.push_back(ctx.buffer(h).buffer);
   return buffers;
 }
 
@@ -38,8 +38,6 @@ using fg::PassBuilder;
 using fg::PassContext;
 using fg::Stage;
 using fg::Use;
-using fg_vulkan::buffer_of;
-using fg_vulkan::image_of;
 using fg_vulkan::physical_handle;
 using fg_vulkan::VulkanBackend;
 
@@ -83,8 +81,9 @@ ImageHandle add_overlay_pass(fg::FrameGraph& graph, ImageHandle target, const Ov
   const OverlayPass& pass = graph.add_pass<OverlayPass>(
       "overlay", [&](PassBuilder& b, OverlayPass& d) { d.target = b.write(target, Use::ColorAttachment); },
       // A copy, so the pass does not depend on how long the caller keeps its FrameOutput.
-      [overlay](const OverlayPass& d, PassContext& ctx) {
-        overlay(ctx.backend<VulkanBackend>().command_buffer(), image_of(ctx.image(d.target).handle));
+      [overlay](const OverlayPass& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        overlay(ctx.cmd(), ctx.image(d.target));
       });
   return pass.target;
 }
@@ -161,9 +160,10 @@ ImageHandle Renderer::add_depth_prepass(fg::FrameGraph& graph, const FramePacket
         d.scene = read_scene(b, scene, Stage::Vertex);
         d.depth = b.write(b.create_image("depth", {width, height, 1, fg::Format::D32F}), Use::DepthAttachmentWrite);
       },
-      [this, &packet, uniforms, width, height, arena](const DepthPass& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.depth).handle), true);
+      [this, &packet, uniforms, width, height, arena](const DepthPass& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const VkRenderingAttachmentInfo depth = depth_attachment(ctx.image(d.depth), true);
         begin_rendering(cmd, width, height, nullptr, &depth);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.depth);
         const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
@@ -220,9 +220,10 @@ ImageHandle Renderer::add_directional_shadow(fg::FrameGraph& graph, const FrameP
         d.shadow = b.write(b.create_image("shadow_map", {shadow_res, shadow_res, 1, fg::Format::D32F}),
                            Use::DepthAttachmentWrite);
       },
-      [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const VkRenderingAttachmentInfo depth = depth_attachment(image_of(ctx.image(d.shadow).handle), true);
+      [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const VkRenderingAttachmentInfo depth = depth_attachment(ctx.image(d.shadow), true);
         begin_rendering(cmd, shadow_res, shadow_res, nullptr, &depth);
         if (!draw_nothing) {
           vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
@@ -253,15 +254,16 @@ ImageHandle Renderer::add_shade(fg::FrameGraph& graph, const FramePacket& packet
         if (visibility.valid()) d.visibility = b.read(visibility, Use::SampledRead, Stage::Fragment);
         d.color = b.write(b.create_image("color", {width, height, 1, fg::Format::RGBA8Unorm}), Use::ColorAttachment);
       },
-      [this, &packet, uniforms, width, height, arena](const ShadePass& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+      [this, &packet, uniforms, width, height, arena](const ShadePass& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        color.imageView = image_of(ctx.image(d.color).handle).view;
+        color.imageView = ctx.image(d.color).view;
         color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
         color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         color.clearValue.color = {{kSkyColor[0], kSkyColor[1], kSkyColor[2], kSkyColor[3]}};
-        const VkRenderingAttachmentInfo depth_read = depth_attachment(image_of(ctx.image(d.depth).handle), false);
+        const VkRenderingAttachmentInfo depth_read = depth_attachment(ctx.image(d.depth), false);
         begin_rendering(cmd, width, height, &color, &depth_read);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                           d.visibility.valid() ? pipelines_.shade_visibility
@@ -271,11 +273,11 @@ ImageHandle Renderer::add_shade(fg::FrameGraph& graph, const FramePacket& packet
             buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms)};
         if (d.shadow.valid())
           writes.push_back(image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                            image_of(ctx.image(d.shadow).handle).view,
+                                            ctx.image(d.shadow).view,
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, shadow_sampler_));
         if (d.visibility.valid())
           writes.push_back(image_descriptor(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                            image_of(ctx.image(d.visibility).handle).view,
+                                            ctx.image(d.visibility).view,
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, visibility_sampler_));
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_, writes,
                          arena);
@@ -314,15 +316,16 @@ ImageHandle Renderer::add_present_blit(fg::FrameGraph& graph, ImageHandle color,
         d.color = b.read(color, Use::TransferSrc);
         d.target = b.write(swapchain, Use::TransferDst);
       },
-      [width, height](const Blit& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const Image& dst = image_of(ctx.image(d.target).handle);
+      [width, height](const Blit& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const Image& dst = ctx.image(d.target);
         VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
         region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.srcOffsets[1] = {static_cast<int32_t>(width), static_cast<int32_t>(height), 1};
         region.dstOffsets[1] = {static_cast<int32_t>(dst.extent.width), static_cast<int32_t>(dst.extent.height), 1};
         VkBlitImageInfo2 info{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
-        info.srcImage = image_of(ctx.image(d.color).handle).image;
+        info.srcImage = ctx.image(d.color).image;
         info.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
         info.dstImage = dst.image;
         info.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;

@@ -134,9 +134,8 @@ std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint3
   std::vector<fg::BufferHandle> outputs;
   for (size_t i = 0; i < meshes_.size(); ++i) {
     MeshBuffers& mesh = meshes_[i];
-    outputs.push_back(graph.import_buffer("skinned_vertices[" + std::to_string(i) + "]", {mesh.output.size},
-                                          fg_vulkan::physical_handle(mesh.output), mesh.output_state));
-    mesh.graph_id = outputs.back().id;
+    outputs.push_back(graph.import_persistent_buffer("skinned_vertices[" + std::to_string(i) + "]", {mesh.output.size},
+                                                     fg_vulkan::physical_handle(mesh.output)));
   }
   if (jobs.empty()) return outputs;
 
@@ -182,13 +181,14 @@ std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint3
           d.targets.emplace_back(job.mesh, outputs[job.mesh]);
         }
       },
-      [this, ranges, &uploads, arena](const SkinPass& d, fg::PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<fg_vulkan::VulkanBackend>().command_buffer();
+      [this, ranges, &uploads, arena](const SkinPass& d, fg::PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
         for (size_t i = 0; i < d.targets.size(); ++i) {
           const MeshBuffers& mesh = meshes_.at(d.targets[i].first);
           const Range& r = ranges[i];
-          const Buffer& output = fg_vulkan::buffer_of(ctx.buffer(d.targets[i].second).handle);
+          const Buffer& output = ctx.buffer(d.targets[i].second);
           const VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
           const std::array<DescriptorWrite, 7> writes = {
               buffer_descriptor(device_, 0, type, mesh.bind_vertices),
@@ -208,9 +208,5 @@ std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint3
   return outputs;
 }
 
-void GpuSkinning::end_frame(const fg::FrameGraph& graph) {
-  for (MeshBuffers& mesh : meshes_)
-    if (mesh.graph_id != fg::kInvalidResource) mesh.output_state = graph.end_state(mesh.graph_id);
-}
 
 }  // namespace penumbra::render

@@ -64,8 +64,6 @@ class GpuSkinning {
   // is not empty, adds the "skin" pass that rewrites the posed ones. Returns
   // one handle per mesh (by id), the version later passes must read.
   std::vector<fg::BufferHandle> add_pass(fg::FrameGraph& graph, uint32_t slot, std::span<const SkinJob> jobs);
-  // After the graph compiled: remember the state each output buffer ends in.
-  void end_frame(const fg::FrameGraph& graph);
 
   const Buffer& skinned_vertices(uint32_t mesh) const { return meshes_.at(mesh).output; }
 
@@ -73,8 +71,6 @@ class GpuSkinning {
   struct MeshBuffers {
     shader::SkinningPushConstants params{};
     Buffer bind_vertices, joints, weights, morph_deltas, output;
-    fg::ResourceState output_state = fg::ResourceState::undefined();
-    fg::ResourceId graph_id = fg::kInvalidResource;
   };
   struct FrameUploads {  // host-visible, rewritten each frame the slot is used
     Buffer palettes;

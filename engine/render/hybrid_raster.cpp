@@ -21,7 +21,6 @@ using fg::PassBuilder;
 using fg::PassContext;
 using fg::Stage;
 using fg::Use;
-using fg_vulkan::image_of;
 using fg_vulkan::VulkanBackend;
 
 points::HybridViews hybrid_views(const points::VirFrame& frame) {
@@ -268,9 +267,10 @@ fg::ImageHandle HybridRaster::add_depth_pass(fg::FrameGraph& graph, const SceneI
         d.depth = b.write(b.create_image("vir_raster_depth", desc), Use::DepthAttachmentWrite);
       },
       [this, view_buffer, arena, view_count, resolution, draw, layer_views, only = plan_.raster,
-       views = plan_.views](const Raster& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
-        const Image& image = image_of(ctx.image(d.depth).handle);
+       views = plan_.views](const Raster& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
+        const Image& image = ctx.image(d.depth);
         const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
         const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_pipeline_);
@@ -301,8 +301,9 @@ fg::ImageHandle HybridRaster::add_atomic_pass(fg::FrameGraph& graph, fg::ImageHa
         d.maps = b.write(maps, Use::StorageWrite, Stage::Fragment);
       },
       [this, view_buffer, arena, view_count, resolution, draw, only = plan_.raster, views = plan_.views](
-          const Raster& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+          const Raster& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         // No attachments: the fragments' output is the atomic min into the maps.
         VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
         rendering.renderArea = {{0, 0}, {resolution, resolution}};
@@ -312,7 +313,7 @@ fg::ImageHandle HybridRaster::add_atomic_pass(fg::FrameGraph& graph, fg::ImageHa
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
         const std::array<DescriptorWrite, 2> writes = {
             buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
-            image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.maps).handle).view,
+            image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.maps).view,
                              VK_IMAGE_LAYOUT_GENERAL)};
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, writes, arena);
         // Instance v of each outline draws view v, at the level the plan priced.
@@ -334,14 +335,15 @@ fg::ImageHandle HybridRaster::merged(fg::FrameGraph& graph, const Maps& maps, De
         d.depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
         d.merged = b.write(b.create_image("vir_merged_maps", desc), Use::StorageWrite, Stage::Compute);
       },
-      [this, arena, nearest, desc](const Merge& d, PassContext& ctx) {
-        VkCommandBuffer cmd = ctx.backend<VulkanBackend>().command_buffer();
+      [this, arena, nearest, desc](const Merge& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkCommandBuffer cmd = ctx.cmd();
         const std::array<DescriptorWrite, 3> writes = {
-            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.points).handle).view,
+            image_descriptor(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.points).view,
                              VK_IMAGE_LAYOUT_GENERAL),
-            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, image_of(ctx.image(d.depth).handle).view,
+            image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view,
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, nearest),
-            image_descriptor(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, image_of(ctx.image(d.merged).handle).view,
+            image_descriptor(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.merged).view,
                              VK_IMAGE_LAYOUT_GENERAL)};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, merge_pipeline_);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, merge_layout_, 0, merge_descriptors_, writes,

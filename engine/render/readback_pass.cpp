@@ -29,14 +29,15 @@ void add_image_readback(fg::FrameGraph& graph, const char* pass, fg::ImageHandle
         d.image = b.read(image, fg::Use::TransferSrc);
         d.host = b.write(target, fg::Use::TransferDst);
       },
-      [desc, aspect](const Copy& d, fg::PassContext& ctx) {
+      [desc, aspect](const Copy& d, fg::PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
         VkBufferImageCopy region{};
         region.imageSubresource = {aspect, 0, 0, desc.layers};
         region.imageExtent = {desc.width, desc.height, 1};
-        vkCmdCopyImageToBuffer(ctx.backend<fg_vulkan::VulkanBackend>().command_buffer(),
-                               fg_vulkan::image_of(ctx.image(d.image).handle).image,
+        vkCmdCopyImageToBuffer(ctx.cmd(),
+                               ctx.image(d.image).image,
                                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               fg_vulkan::buffer_of(ctx.buffer(d.host).handle).buffer, 1, &region);
+                               ctx.buffer(d.host).buffer, 1, &region);
       });
   graph.read_back(copy.host);
 }

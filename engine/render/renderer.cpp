@@ -217,6 +217,5 @@ namespace penumbra::render {
 
 Status Renderer::check_shadow_settings(const ShadowSettings& settings) const { return area_->check_settings(settings); }
 
-void Renderer::end_frame(const fg::FrameGraph& graph) { area_->end_frame(graph); }
 
 }  // namespace penumbra::render

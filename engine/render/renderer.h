@@ -112,8 +112,6 @@ class Renderer {
   // The visibility image of the last frame in `slot` that read it back (empty if none).
   std::vector<float> readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const;
 
-  // After compile: state the persistent buffers carry into the next frame.
-  void end_frame(const fg::FrameGraph& graph);
   // VIR's point sets (stats, points) and shadow passes.
   AreaShadows& area_shadows() { return *area_; }
 

@@ -16,6 +16,9 @@
 namespace penumbra::points {
 struct HybridViews;
 }  // namespace penumbra::points
+namespace penumbra::fg_vulkan {
+class VkPass;
+}  // namespace penumbra::fg_vulkan
 
 namespace penumbra::render {
 
@@ -28,7 +31,7 @@ struct SceneInputs {
 SceneInputs read_scene(fg::PassBuilder& builder, const SceneInputs& in, fg::Stage uniform_stages);
 
 // The skinned-vertex buffers of a pass's declared reads, by mesh id.
-std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, fg::PassContext& ctx);
+std::vector<VkBuffer> skinned_buffers(const SceneInputs& scene, const fg_vulkan::VkPass& ctx);
 
 // Which of the frame's draws a pass records, and with which triangles.
 struct DrawSubset {

@@ -31,12 +31,12 @@ void update_world_matrices(ecs::Registry& registry, ecs::CommandBuffer&, const e
 void sample_area_lights(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext& frame) {
   registry.view<const AreaLight, const ShadowSettings, LightSamples>().each(
       [&](ecs::Entity, const AreaLight& light, const ShadowSettings& settings, LightSamples& samples) {
-        if (settings.technique == ShadowTechnique::Pcss) {
+        if (settings.technique == ShadowTechnique::Pcss) {  // effective_view_count: the centre alone
           samples.positions.assign(1, light.shape.center);
           return;
         }
         samples.positions = lights::sample_light(
-            light.shape, {std::max(settings.views, 1u), settings.seed, settings.rotate_per_frame}, frame.frame_index);
+            light.shape, {effective_view_count(settings), settings.seed, settings.rotate_per_frame}, frame.frame_index);
       });
 }
 

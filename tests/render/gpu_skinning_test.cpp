@@ -94,7 +94,6 @@ TEST_F(GpuSkinningTest, MatchesCpuSkinningAndRunsOnlyWhenPosed) {
       skinning.value()->add_pass(graph, 0, jobs);
       EXPECT_TRUE(graph.compile().ok());
       graph.execute(backend);
-      skinning.value()->end_frame(graph);
       backend.wait_all();
     };
 

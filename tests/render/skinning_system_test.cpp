@@ -40,7 +40,6 @@ TEST_F(SkinningSystemTest, OnlyChangedPosesAreSkinnedAndTheResultMatchesTheHandV
       add_skinning_for_changed_poses(registry, *skinning.value(), graph, 0);
       EXPECT_TRUE(graph.compile().ok());
       graph.execute(backend);
-      skinning.value()->end_frame(graph);
       backend.wait_all();
       return fg::plan_text(graph).find("skin (declared") != std::string::npos;
     };

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -77,6 +78,7 @@ class VirFastPassTest : public GpuTest {
     std::vector<glm::uvec4> points;
     points::PointSetStats stats;  // of the last frame
     points::PointSetStats first;  // of the first
+    std::string plan;             // of the first frame (which generates the static set)
   };
   Frame render(bool fast_pass, uint32_t resolution, const points::InitialCapacities& initial = {}, int frames = 3) {
     return render(asset_, fast_pass, resolution, initial, frames);
@@ -92,6 +94,7 @@ class VirFastPassTest : public GpuTest {
     s.views = 8;
     s.resolution = resolution;
     s.vir.fast_pass = fast_pass;
+    s.vir.generation_passes = generation_passes_;
     s.vir.initial_capacities = initial;
     options.shadow_settings = s;
     options.readback_shadow_maps = true;
@@ -100,13 +103,15 @@ class VirFastPassTest : public GpuTest {
     if (!loop.ok()) return {};
     // Three frames: a first frame may overflow (reported) and the set is made again with room.
     points::PointSetStats first;
+    std::string first_plan;
     for (int frame = 0; frame < frames; ++frame) {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
       if (frame == 0) first = loop.value()->point_stats().static_set;
+      if (frame == 0) first_plan = loop.value()->plan_text();
     }
     Frame f{loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().vir().read_points(false, 0),
-            loop.value()->point_stats().static_set, first};
+            loop.value()->point_stats().static_set, first, first_plan};
     EXPECT_EQ(f.stats.overflow(), 0u);
     // The buffer's order is the order of the appends' atomics: sort to compare sets.
     std::sort(f.points.begin(), f.points.end(), [](const glm::uvec4& a, const glm::uvec4& b) {
@@ -115,6 +120,7 @@ class VirFastPassTest : public GpuTest {
     return f;
   }
   std::shared_ptr<const scene::Asset> asset_ = mixed_scene();
+  bool generation_passes_ = true;  // VirSettings::generation_passes
 };
 
 // The same points, bit for bit, and so the same maps; the same counts of
@@ -149,6 +155,23 @@ TEST_F(VirFastPassTest, FastPassMakesTheGeneralPathsPoints) {
                                                << general.points.size() << " points";
     EXPECT_TRUE(fast.maps == general.maps);
   }
+}
+
+// Splitting, tiling and culling as passes of their own (the graph's
+// barriers between them) or inside the generation pass: the same points
+// and maps bit for bit, and the same counts of culled points.
+TEST_F(VirFastPassTest, GenerationPassesMakeThePointsOfOnePass) {
+  const Frame passes = render(true, 256);
+  generation_passes_ = false;
+  const Frame one = render(true, 256);
+  ASSERT_FALSE(passes.points.empty());
+  EXPECT_NE(passes.plan.find("] vir_cull_static (declared"), std::string::npos) << passes.plan;
+  EXPECT_NE(passes.plan.find("] vir_tiles_static (declared"), std::string::npos) << passes.plan;
+  EXPECT_EQ(one.plan.find("vir_cull_static"), std::string::npos) << one.plan;
+  EXPECT_TRUE(passes.points == one.points) << passes.points.size() << " against " << one.points.size();
+  EXPECT_TRUE(passes.maps == one.maps);
+  EXPECT_EQ(passes.stats.culled.at(0), one.stats.culled.at(0));
+  EXPECT_GT(passes.stats.culled.at(0), 0u) << "culling must have had something to do";
 }
 
 // Lattice triangles over a sample (a heightfield's cells of one to a few

@@ -76,6 +76,7 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     else if (name == "levels") vir.levels = static_cast<uint32_t>(value);
     else if (name == "lattice") vir.lattice = value != 0.0;
     else if (name == "fast_pass") vir.fast_pass = value != 0.0;
+    else if (name == "generation_passes") vir.generation_passes = value != 0.0;
     else if (name == "hybrid") vir.hybrid = value != 0.0;
     else if (name == "outline_levels") vir.outline_levels = value != 0.0;
     else if (name == "raster_depth") vir.raster_depth_maps = value != 0.0;

@@ -10,35 +10,6 @@
 namespace penumbra::game {
 namespace {
 
-uint64_t texel_bytes(fg::Format format) {
-  switch (format) {
-    case fg::Format::Undefined: return 0;
-    case fg::Format::R16F: return 2;
-    case fg::Format::RGBA8Unorm:
-    case fg::Format::RGBA8Srgb:
-    case fg::Format::BGRA8Unorm:
-    case fg::Format::BGRA8Srgb:
-    case fg::Format::RG16F:
-    case fg::Format::R32F:
-    case fg::Format::R32UI:
-    case fg::Format::D32F: return 4;
-    case fg::Format::RGBA16F: return 8;
-    case fg::Format::RGBA32F: return 16;
-  }
-  return 0;
-}
-
-uint64_t image_bytes(const fg::ImageDesc& desc) {
-  uint64_t texels = 0;
-  uint64_t width = desc.width, height = desc.height;
-  for (uint32_t mip = 0; mip < desc.mip_levels; ++mip) {
-    texels += width * height;
-    width = std::max<uint64_t>(1, width / 2);
-    height = std::max<uint64_t>(1, height / 2);
-  }
-  return texels * desc.layers * desc.samples * texel_bytes(desc.format);
-}
-
 std::vector<OverlayPassNote> notes(const std::vector<fg::CulledPass>& passes) {
   std::vector<OverlayPassNote> out;
   for (const fg::CulledPass& pass : passes) out.push_back({pass.name, pass.reason});
@@ -52,7 +23,7 @@ uint64_t transient_bytes(const fg::TransientPool& pool) {
   for (uint32_t i = 0; i < pool.slot_count(); ++i) {
     const fg::TransientPool::Slot& slot = pool.slot(i);
     if (!slot.live || slot.physical == 0) continue;  // vacant, or not created yet
-    bytes += slot.key.is_image ? image_bytes(slot.key.image) : slot.key.buffer.size;
+    bytes += slot.key.is_image ? fg::image_bytes(slot.key.image) : slot.key.buffer.size;
   }
   return bytes;
 }

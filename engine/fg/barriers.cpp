@@ -5,6 +5,8 @@
 // barrier is needed when either side writes or the image layout changes.
 #include <vector>
 
+#include <algorithm>
+
 #include "fg/compile_steps.h"
 
 namespace penumbra::fg::detail {
@@ -42,9 +44,19 @@ void derive_barriers(GraphState& s) {
   for (const CompiledPass& p : out.passes) {
     for (const ResourceAccess& a : p.accesses) uses[a.resource].push_back(PassUse{p.index, &a});
   }
-  // Barriers are appended resource by resource, so each batch is sorted by id.
   std::vector<std::vector<Barrier>> batches(out.passes.size());
-  for (ResourceInfo& info : out.resources) {
+  // Lifetimes in the order they start, so that a transient sharing an
+  // earlier one's slot (ResourceInfo::aliases) sees where that one ended.
+  std::vector<ResourceInfo*> order;
+  for (ResourceInfo& info : out.resources) order.push_back(&info);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const ResourceInfo* a, const ResourceInfo* b) { return a->first_pass < b->first_pass; });
+  for (ResourceInfo* resource : order) {
+    ResourceInfo& info = *resource;
+    if (info.aliases != kInvalidResource) {  // contents undefined, after the earlier occupant's last use
+      const ResourceState& before = out.resources[info.aliases].end_state;
+      info.initial = ResourceState{before.uses, before.stages, Layout::Undefined};
+    }
     const std::vector<PassUse>& list = uses[info.id];
     ResourceState previous = info.initial;
     for (size_t begin = 0; begin < list.size();) {
@@ -70,6 +82,10 @@ void derive_barriers(GraphState& s) {
     }
     info.end_state = previous;
   }
+  // Each batch, and the final barriers, by resource id.
+  const auto by_id = [](const Barrier& a, const Barrier& b) { return a.resource < b.resource; };
+  for (std::vector<Barrier>& batch : batches) std::stable_sort(batch.begin(), batch.end(), by_id);
+  std::stable_sort(out.final_barriers.begin(), out.final_barriers.end(), by_id);
   for (CompiledPass& p : out.passes) p.barriers = std::move(batches[p.index]);
 }
 

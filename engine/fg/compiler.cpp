@@ -235,18 +235,61 @@ void compute_lifetimes(GraphState& s) {
 // 5. Each used transient takes a pool slot for its descriptor and uses. A
 //    slot used by an earlier frame starts where that frame left it, with the
 //    contents discarded (layout Undefined).
+namespace {
+
+uint64_t resource_bytes(const ResourceInfo& info) {
+  return info.is_image ? image_bytes(info.image) : info.buffer.size;
+}
+
+// Transients in the order their lifetimes start (ties: declaration order),
+// so each looks for a slot among those whose occupants have already ended.
+std::vector<ResourceInfo*> by_first_use(CompiledGraph& out) {
+  std::vector<ResourceInfo*> order;
+  for (ResourceInfo& info : out.resources)
+    if (!info.imported && info.used()) order.push_back(&info);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const ResourceInfo* a, const ResourceInfo* b) { return a->first_pass < b->first_pass; });
+  return order;
+}
+
+}  // namespace
+
+// 5. Each used transient gets a pool slot: one of this frame's slots of the
+// same description whose occupant's last use came before its first (they
+// alias: one object, used one after the other), else one from the pool (the
+// same object as last frame's, when the description is the same).
 void assign_transients(GraphState& s, TransientPool& pool) {
   pool.begin_acquire();
-  for (ResourceInfo& info : s.result.resources) {
-    if (info.imported || !info.used()) continue;
-    const PoolKey key{info.is_image, info.is_image ? info.image : ImageDesc{},
-                      info.is_image ? BufferDesc{} : info.buffer, info.uses};
+  struct Occupied { uint32_t slot; PoolKey key; ResourceId occupant; uint32_t last_pass; };
+  std::vector<Occupied> occupied;  // this frame's slots and who holds them last
+  for (ResourceInfo* info : by_first_use(s.result)) {
+    info->bytes = resource_bytes(*info);
+    const PoolKey key{info->is_image, info->is_image ? info->image : ImageDesc{},
+                      info->is_image ? BufferDesc{} : info->buffer, info->uses};
+    auto free = std::find_if(occupied.begin(), occupied.end(), [&](const Occupied& o) {
+      return o.key == key && o.last_pass < info->first_pass;
+    });
+    if (free != occupied.end()) {
+      info->pool_slot = static_cast<int>(free->slot);
+      info->pool_reused = true;
+      info->aliases = free->occupant;
+      s.result.aliased_bytes += info->bytes;
+      free->occupant = info->id;
+      free->last_pass = info->last_pass;
+      for (const VersionNode& v : s.resources[info->id].versions)
+        if (v.sink) free->last_pass = kNoPass;
+      continue;
+    }
     bool reused = false;
-    const uint32_t slot = pool.acquire(key, s.frame, info.name, &reused);
-    info.pool_slot = static_cast<int>(slot);
-    info.pool_reused = reused;
+    const uint32_t slot = pool.acquire(key, s.frame, info->name, &reused);
+    info->pool_slot = static_cast<int>(slot);
+    info->pool_reused = reused;
     const TransientPool::Slot& entry = pool.slot(slot);
-    if (entry.has_history) info.initial = ResourceState{entry.last_state.uses, entry.last_state.stages, Layout::Undefined};
+    if (entry.has_history) info->initial = ResourceState{entry.last_state.uses, entry.last_state.stages, Layout::Undefined};
+    // A sink's contents are what the frame is for: its slot is never handed on.
+    bool sink = false;
+    for (const VersionNode& v : s.resources[info->id].versions) sink = sink || v.sink;
+    occupied.push_back({slot, key, info->id, sink ? kNoPass : info->last_pass});
   }
 }
 

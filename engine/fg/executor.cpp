@@ -29,9 +29,14 @@ void FrameGraph::execute(Backend& backend) {
   backend.end_frame();
   backend.collect_timings(timings_.passes);
 
-  // The next frame's first barrier on each pooled object waits for this frame's last use.
+  // The next frame's first barrier on each pooled object waits for this
+  // frame's last use: of a shared slot, its last occupant's.
+  std::vector<uint8_t> superseded(c.resources.size(), 0);
+  for (const ResourceInfo& info : c.resources)
+    if (info.aliases != kInvalidResource) superseded[info.aliases] = 1;
   for (const ResourceInfo& info : c.resources) {
-    if (info.pool_slot >= 0) pool_.remember_state(static_cast<uint32_t>(info.pool_slot), info.end_state);
+    if (info.pool_slot >= 0 && !superseded[info.id])
+      pool_.remember_state(static_cast<uint32_t>(info.pool_slot), info.end_state);
   }
   pool_.end_frame(state_.frame, backend);
 }

@@ -31,7 +31,7 @@ void dump_barriers(std::string& out, const std::vector<Barrier>& batch, const st
   for (const Barrier& b : batch) out += indent + "  " + describe(b) + "\n";
 }
 
-std::string describe_resource(const ResourceInfo& r, const detail::ResourceNode& node) {
+std::string describe_resource(const ResourceInfo& r, const detail::ResourceNode& node, const CompiledGraph& c) {
   std::string out = quoted(r.name) + (r.is_image ? " image " : " buffer ") + (r.imported ? "imported " : "transient ");
   out += (r.is_image ? describe(r.image) : describe(r.buffer)) + ": " + pass_range(r);
   out += ", v0..v" + std::to_string(r.versions - 1);
@@ -44,6 +44,7 @@ std::string describe_resource(const ResourceInfo& r, const detail::ResourceNode&
     if (node.final_state) out += ", final " + describe(*node.final_state, r.is_image);
   } else if (r.pool_slot >= 0) {
     out += ", pool slot " + std::to_string(r.pool_slot) + (r.pool_reused ? " (reused)" : " (new)");
+    if (r.aliases != kInvalidResource) out += ", aliases " + quoted(c.resources[r.aliases].name);
   }
   return out;
 }
@@ -78,7 +79,10 @@ std::string plan_text(const FrameGraph& graph) {
       out += "  " + p.name + (p.owner.empty() ? "" : " (system " + p.owner + ")") + ": " + p.reason + "\n";
   }
   out += "\nresources:\n";
-  for (const ResourceInfo& r : c.resources) out += "  " + describe_resource(r, s.resources[r.id]) + "\n";
+  for (const ResourceInfo& r : c.resources) out += "  " + describe_resource(r, s.resources[r.id], c) + "\n";
+  if (c.aliased_bytes > 0)  // only frames that alias (older plans read the same)
+    out += "  aliasing: " + std::to_string(c.aliased_bytes) +
+           " bytes of transients live in the slot of an earlier one whose lifetime ended\n";
   out += "\nfinal barriers:\n";
   if (c.final_barriers.empty()) out += "  none\n";
   for (const Barrier& b : c.final_barriers) out += "  " + describe(b) + "\n";

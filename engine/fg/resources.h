@@ -24,6 +24,24 @@ enum class Format : uint8_t {
   D32F,
 };
 inline constexpr bool is_depth(Format f) { return f == Format::D32F; }
+// Bytes per texel, for estimates of what an image takes (plan, overlay).
+inline constexpr uint64_t texel_bytes(Format format) {
+  switch (format) {
+    case Format::Undefined: return 0;
+    case Format::R16F: return 2;
+    case Format::RGBA8Unorm:
+    case Format::RGBA8Srgb:
+    case Format::BGRA8Unorm:
+    case Format::BGRA8Srgb:
+    case Format::RG16F:
+    case Format::R32F:
+    case Format::R32UI:
+    case Format::D32F: return 4;
+    case Format::RGBA16F: return 8;
+    case Format::RGBA32F: return 16;
+  }
+  return 0;
+}
 
 struct ImageDesc {
   uint32_t width = 1;
@@ -35,6 +53,19 @@ struct ImageDesc {
   bool array_view = false;  // view it as an array even with one layer (shaders that index layers)
   friend bool operator==(const ImageDesc&, const ImageDesc&) = default;
 };
+
+// What an image of `desc` takes, every mip level and layer (an estimate:
+// tiling and alignment not counted).
+inline uint64_t image_bytes(const ImageDesc& desc) {
+  uint64_t texels = 0;
+  uint64_t width = desc.width, height = desc.height;
+  for (uint32_t mip = 0; mip < desc.mip_levels; ++mip) {
+    texels += width * height;
+    width = width / 2 > 0 ? width / 2 : 1;
+    height = height / 2 > 0 ? height / 2 : 1;
+  }
+  return texels * desc.layers * desc.samples * texel_bytes(desc.format);
+}
 
 struct BufferDesc {
   uint64_t size = 0;  // bytes

@@ -6,7 +6,9 @@
 // the first time it is needed; end_frame() destroys slots left unused for more
 // than `max_idle_frames` frames. Each slot also remembers the state its last
 // frame left it in, so the first barrier of the next frame waits for that work.
-// Within one frame two transients never share a slot (no aliasing yet).
+// Within one frame two transients share a slot only when they have the same
+// key and the second's lifetime begins after the first's ended (aliasing,
+// decided by compile step 5, not by the pool).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -8,6 +8,7 @@ add_executable(fg_tests
   execution_test.cpp
   golden_test.cpp
   ordering_test.cpp
+  aliasing_test.cpp
   persistent_test.cpp
   pool_test.cpp
   trace_test.cpp

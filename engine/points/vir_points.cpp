@@ -154,96 +154,69 @@ Status VirPoints::check_settings(const VirSettings& vir) const {
 }
 
 
-VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
-                                         const TriangleSources& scene, std::span<const TriangleDraw> draws,
-                                         const Buffer& views, bool drawn_into_after) {
+// The draws split into the static and the skinned set, with what each set's
+// points depend on: the light, the views' finest texel and nearest plane
+// (rounded, see quantize_down), the settings and the draws.
+VirPoints::SetInputs VirPoints::set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws) const {
   const VirSettings& vir = frame.vir;
   const lights::AreaLightShape& shape = frame.shape;
-  if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
-  for (auto& set : sets_) read_counters(*set, slot);
-  stats_.static_set = sets_[0]->stats;  // what the hybrid's next plan sees (HybridRaster::spill_past_binding)
-  stats_.dynamic_set = sets_[1]->stats;
-
-  // What the points depend on: the light, the views' finest texel and
-  // nearest plane (rounded, see quantize_down), the settings and the draws.
   const RateInputs inputs = rate_inputs(frame);
-  auto base_key = [&] {
-    uint64_t h = lights::hash_combine(0x5649520000000000ull, std::bit_cast<uint32_t>(inputs.texel));
-    h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.near));
-    for (int i = 0; i < 4; ++i) h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.tangents[i]));
-    for (float f : {shape.center.x, shape.center.y, shape.center.z, shape.orientation.x, shape.orientation.y,
-                    shape.orientation.z, shape.orientation.w, shape.width, shape.height, vir.density, vir.cull_cell})
-      h = lights::hash_combine(h, std::bit_cast<uint32_t>(f));
-    for (uint32_t u : {vir.levels, vir.lod, static_cast<uint32_t>(vir.centre_rate), static_cast<uint32_t>(vir.coherence_culling),
-                       static_cast<uint32_t>(vir.conservative), static_cast<uint32_t>(uses_lattice(vir)),
-                       static_cast<uint32_t>(vir.generator)})
-      h = lights::hash_combine(h, u);
-    return h;
-  };
-  std::array<std::vector<TriangleDraw>, 2> split;
-  std::array<uint64_t, 2> keys = {base_key(), base_key()};
-  std::array<uint64_t, 2> triangles{};
+  uint64_t h = lights::hash_combine(0x5649520000000000ull, std::bit_cast<uint32_t>(inputs.texel));
+  h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.near));
+  for (int i = 0; i < 4; ++i) h = lights::hash_combine(h, std::bit_cast<uint32_t>(inputs.tangents[i]));
+  for (float f : {shape.center.x, shape.center.y, shape.center.z, shape.orientation.x, shape.orientation.y,
+                  shape.orientation.z, shape.orientation.w, shape.width, shape.height, vir.density, vir.cull_cell})
+    h = lights::hash_combine(h, std::bit_cast<uint32_t>(f));
+  for (uint32_t u : {vir.levels, vir.lod, static_cast<uint32_t>(vir.centre_rate),
+                     static_cast<uint32_t>(vir.coherence_culling), static_cast<uint32_t>(vir.conservative),
+                     static_cast<uint32_t>(uses_lattice(vir)), static_cast<uint32_t>(vir.generator)})
+    h = lights::hash_combine(h, u);
+  SetInputs in;
+  in.keys = {h, h};
   for (const TriangleDraw& d : draws) {
     const size_t s = d.skinned_vertices >= 0 ? 1 : 0;
-    split[s].push_back(d);
-    triangles[s] += d.index_count / 3;
-    keys[s] = lights::hash_combine(keys[s], d.mesh);
+    in.draws[s].push_back(d);
+    in.triangles[s] += d.index_count / 3;
+    in.keys[s] = lights::hash_combine(in.keys[s], d.mesh);
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) keys[s] = lights::hash_combine(keys[s], std::bit_cast<uint32_t>(d.model[c][r]));
+      for (int r = 0; r < 4; ++r) in.keys[s] = lights::hash_combine(in.keys[s], std::bit_cast<uint32_t>(d.model[c][r]));
   }
+  return in;
+}
+
+// Each set made again where its inputs changed (or, for the skinned set, a
+// pose did), else skipped with the reason; then the counters and points
+// every set's reader uses this frame: the versions just generated, or the
+// kept buffers in the state the last frame left them in.
+std::vector<VirPoints::SetRead> VirPoints::add_generations(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
+                                                const TriangleSources& scene, const SetInputs& in) {
+  const VirSettings& vir = frame.vir;
   // Skinned vertices written this frame (the skin pass ran): new poses.
   bool posed = false;
   for (const fg::BufferHandle& h : scene.skinned) posed = posed || h.version > 0;
-
   std::array<std::optional<std::pair<fg::BufferHandle, fg::BufferHandle>>, 2> generated;
   for (size_t s = 0; s < 2; ++s) {
     PointSet& set = *sets_[s];
-    const char* name = s == 1 ? "vir_points_dynamic" : "vir_points_static";
-    if (split[s].empty()) {
+    if (in.draws[s].empty()) {
       set.stats.exists = false;
       continue;
     }
-    ensure_buffers(set, vir, triangles[s], first_frame_points(vir, frame.resolution, triangles[s], s == 1));
-    const bool stale = !set.valid || set.key != keys[s] || (s == 1 && posed) || !vir.cache_points;
+    ensure_buffers(set, vir, in.triangles[s], first_frame_points(vir, frame.resolution, in.triangles[s], s == 1));
+    const bool stale = !set.valid || set.key != in.keys[s] || (s == 1 && posed) || !vir.cache_points;
     if (!stale) {
-      graph.skip_pass(name, s == 1 ? "no pose, light or view change: last generation's points hold"
-                                   : "static meshes and light unchanged: cached points");
+      graph.skip_pass(s == 1 ? "vir_points_dynamic" : "vir_points_static",
+                      s == 1 ? "no pose, light or view change: last generation's points hold"
+                             : "static meshes and light unchanged: cached points");
       continue;
     }
-    set.key = keys[s];
-    generated[s] = add_generation(graph, set, frame, slot, scene, split[s], s == 1);
+    set.key = in.keys[s];
+    generated[s] = add_generation(graph, set, frame, slot, scene, in.draws[s], s == 1);
   }
-
-  // The maps: cleared to +inf (lit), then every point into every view.
-  const auto view_count = static_cast<uint32_t>(frame.views.size());
-  const uint32_t resolution = frame.resolution;
-  // Views per traversal of the points, by method: the accumulation methods'
-  // scratch holds one traversal's views.
-  const uint32_t group = views_per_traversal(vir, view_count);
-  const bool gs = vir.splat == SplatMethod::GeometryShader;
-  const bool accumulate = vir.accumulate && !gs && group < view_count;
-  if (accumulate && (scratch_layers_ != group || scratch_resolution_ != resolution)) {
-    vkDeviceWaitIdle(device_.device);
-    if (scratch_.image) destroy_image(device_, scratch_);
-    ImageCreateInfo info;
-    info.format = VK_FORMAT_R32_UINT;
-    info.extent = {resolution, resolution};
-    info.layers = group;
-    info.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
-    scratch_ = create_image(device_, info);
-    name_object(device_, scratch_.image, "vir_accumulation_scratch");
-    scratch_layers_ = group;
-    scratch_resolution_ = resolution;
-    scratch_fresh_ = true;
-  }
-
-  // The sets' counters and points: this frame's versions where generated
-  // now, else imported in the state the last frame left them.
+  // After every generation, so that the graph's resources keep their order.
   std::vector<SetRead> reads;
   for (size_t s = 0; s < 2; ++s) {
     PointSet& set = *sets_[s];
-    if (split[s].empty() || !set.valid) continue;
+    if (in.draws[s].empty() || !set.valid) continue;
     SetRead r;
     r.set = &set;
     r.offset = glm::vec3(set.origin - frame.camera_position);
@@ -257,72 +230,54 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
     }
     reads.push_back(r);
   }
+  return reads;
+}
+
+// The accumulation methods' K-layer scratch, made again when K or R change.
+void VirPoints::ensure_scratch(uint32_t layers, uint32_t resolution) {
+  if (scratch_layers_ == layers && scratch_resolution_ == resolution) return;
+  vkDeviceWaitIdle(device_.device);
+  if (scratch_.image) destroy_image(device_, scratch_);
+  ImageCreateInfo info;
+  info.format = VK_FORMAT_R32_UINT;
+  info.extent = {resolution, resolution};
+  info.layers = layers;
+  info.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+  scratch_ = create_image(device_, info);
+  name_object(device_, scratch_.image, "vir_accumulation_scratch");
+  scratch_layers_ = layers;
+  scratch_resolution_ = resolution;
+  scratch_fresh_ = true;
+}
+
+VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
+                                         const TriangleSources& scene, std::span<const TriangleDraw> draws,
+                                         const Buffer& views, bool drawn_into_after) {
+  const VirSettings& vir = frame.vir;
+  if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
+  for (auto& set : sets_) read_counters(*set, slot);
+  stats_.static_set = sets_[0]->stats;  // what the hybrid's next plan sees (HybridRaster::spill_past_binding)
+  stats_.dynamic_set = sets_[1]->stats;
+
+  const std::vector<SetRead> reads = add_generations(graph, frame, slot, scene, set_inputs(frame, draws));
+  // Views per traversal of the points, by method: the accumulation methods'
+  // scratch holds one traversal's views.
+  const auto view_count = static_cast<uint32_t>(frame.views.size());
+  const uint32_t group = views_per_traversal(vir, view_count);
+  const bool accumulate = vir.accumulate && vir.splat != SplatMethod::GeometryShader && group < view_count;
+  if (accumulate) ensure_scratch(group, frame.resolution);
+
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   shader::SplatPush base{};
   // With the worst-case rate every point is dense enough for every view, so
   // footprints are one texel and their per-view cost is skipped; the centre
   // rate leaves the corners to the footprint.
   const bool footprints = vir.footprint && vir.centre_rate;
-  base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(resolution), footprints ? 1.0f : 0.0f);
+  base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(frame.resolution), footprints ? 1.0f : 0.0f);
   base.offset.w = vir.density;
   base.source = glm::vec4(0.0f);  // slot 0: the set's first level is the splatted one
-  fg::ImageDesc maps_desc{resolution, resolution, view_count, fg::Format::R32UI};
-  maps_desc.array_view = true;
-
-  // The static set's own maps, kept while they hold (static_maps.h): the
-  // frame's maps start as their copy and only the dynamic points are splatted.
-  // Not with the accumulation methods: each traversal's scratch overwrites
-  // its layers of the maps, so they must see every point at once.
-  const bool keep_static_maps = vir.cache_points && vir.cache_static_maps && !accumulate && !reads.empty() &&
-                                reads.front().set == sets_[0].get();
-  fg::ImageHandle maps;
-  if (keep_static_maps) {
-    static_maps_->ensure(view_count, resolution);
-    shader::SplatPush static_push = base;
-    static_push.offset = glm::vec4(reads.front().offset, base.offset.w);
-    const uint64_t key = static_maps_key(sets_[0]->key, sets_[0]->generations, frame.views, static_push);
-    fg::ImageHandle kept = static_maps_->import(graph);
-    if (static_maps_->holds(key)) {
-      graph.skip_pass("vir_clear_static_maps", "static points and views unchanged: cached maps");
-      graph.skip_pass("vir_splat_static", "static points and views unchanged: cached maps");
-    } else {
-      kept = add_clear(graph, "vir_clear_static_maps", kept);
-      kept = add_splat(graph, "vir_splat_static", {reads.front()}, kept, frame, base, views, arena, true);
-      static_maps_->splatting(key);
-    }
-    const std::vector<SetRead> moving(reads.begin() + 1, reads.end());
-    if (moving.empty() && !drawn_into_after) {
-      maps = kept;  // nothing else to splat or draw: the resolve reads the kept maps themselves
-    } else if (auto buffered = moving.empty() ? std::nullopt
-                                              : add_buffer_splat(graph, moving, kept, maps_desc, frame, base, views,
-                                                                 slot, arena)) {
-      maps = *buffered;
-    } else {
-      struct Copy { fg::ImageHandle from, to; };
-      const Copy& copy = graph.add_pass<Copy>(
-          "vir_copy_static_maps",
-          [&](PassBuilder& b, Copy& d) {
-            d.from = b.read(kept, Use::TransferSrc);
-            d.to = b.write(graph.create_image("splat_maps", maps_desc), Use::TransferDst);
-          },
-          [view_count, resolution](const Copy& d, PassContext& pass_ctx) {
-            const fg_vulkan::VkPass ctx(pass_ctx);
-            VkImageCopy region{};
-            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, view_count};
-            region.dstSubresource = region.srcSubresource;
-            region.extent = {resolution, resolution, 1};
-            vkCmdCopyImage(ctx.cmd(), ctx.image(d.from).image,
-                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ctx.image(d.to).image,
-                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-          });
-      maps = moving.empty() ? copy.to : add_splat(graph, "vir_splat", moving, copy.to, frame, base, views, arena, false);
-    }
-  } else if (auto buffered = add_buffer_splat(graph, reads, std::nullopt, maps_desc, frame, base, views, slot, arena)) {
-    maps = *buffered;
-  } else {
-    maps = add_clear(graph, "vir_clear_maps", graph.create_image("splat_maps", maps_desc));
-    maps = add_splat(graph, "vir_splat", reads, maps, frame, base, views, arena, false);
-  }
+  const fg::ImageHandle maps = add_maps(graph, frame, reads, base, views, slot, arena, accumulate, drawn_into_after);
 
   stats_.lod = vir.lod;
   stats_.static_map_splats = static_maps_->splats();
@@ -332,6 +287,72 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   Outputs outputs{maps, {}};
   if (vir.sampling_view != 0) outputs.counts = add_counts(graph, reads, views, base, arena);
   return outputs;
+}
+
+// The maps: cleared to +inf (lit), then every point into every view. The
+// static set's own maps are kept while they hold (static_maps.h): the frame's
+// maps start as their copy and only the dynamic points are splatted. Not with
+// the accumulation methods: each traversal's scratch overwrites its layers of
+// the maps, so they must see every point at once.
+fg::ImageHandle VirPoints::add_maps(fg::FrameGraph& graph, const VirFrame& frame, const std::vector<SetRead>& reads,
+                                    const shader::SplatPush& base, const Buffer& views, uint32_t slot,
+                                    DescriptorArena* arena, bool accumulate, bool drawn_into_after) {
+  const VirSettings& vir = frame.vir;
+  const auto view_count = static_cast<uint32_t>(frame.views.size());
+  const uint32_t resolution = frame.resolution;
+  fg::ImageDesc maps_desc{resolution, resolution, view_count, fg::Format::R32UI};
+  maps_desc.array_view = true;
+  const bool keep_static_maps = vir.cache_points && vir.cache_static_maps && !accumulate && !reads.empty() &&
+                                reads.front().set == sets_[0].get();
+  if (!keep_static_maps) {
+    if (auto buffered = add_buffer_splat(graph, reads, std::nullopt, maps_desc, frame, base, views, slot, arena))
+      return *buffered;
+    const fg::ImageHandle cleared = add_clear(graph, "vir_clear_maps", graph.create_image("splat_maps", maps_desc));
+    return add_splat(graph, "vir_splat", reads, cleared, frame, base, views, arena, false);
+  }
+  static_maps_->ensure(view_count, resolution);
+  shader::SplatPush static_push = base;
+  static_push.offset = glm::vec4(reads.front().offset, base.offset.w);
+  const uint64_t key = static_maps_key(sets_[0]->key, sets_[0]->generations, frame.views, static_push);
+  fg::ImageHandle kept = static_maps_->import(graph);
+  if (static_maps_->holds(key)) {
+    graph.skip_pass("vir_clear_static_maps", "static points and views unchanged: cached maps");
+    graph.skip_pass("vir_splat_static", "static points and views unchanged: cached maps");
+  } else {
+    kept = add_clear(graph, "vir_clear_static_maps", kept);
+    kept = add_splat(graph, "vir_splat_static", {reads.front()}, kept, frame, base, views, arena, true);
+    static_maps_->splatting(key);
+  }
+  const std::vector<SetRead> moving(reads.begin() + 1, reads.end());
+  if (moving.empty() && !drawn_into_after) return kept;  // nothing else to splat or draw: the resolve reads them
+  if (!moving.empty())
+    if (auto buffered = add_buffer_splat(graph, moving, kept, maps_desc, frame, base, views, slot, arena))
+      return *buffered;
+  const fg::ImageHandle copy = add_copy_static_maps(graph, kept, maps_desc);
+  return moving.empty() ? copy : add_splat(graph, "vir_splat", moving, copy, frame, base, views, arena, false);
+}
+
+// The frame's maps start as a copy of the kept static maps.
+fg::ImageHandle VirPoints::add_copy_static_maps(fg::FrameGraph& graph, fg::ImageHandle kept,
+                                                const fg::ImageDesc& maps_desc) {
+  struct Copy { fg::ImageHandle from, to; };
+  const uint32_t view_count = maps_desc.layers, resolution = maps_desc.width;
+  const Copy& copy = graph.add_pass<Copy>(
+      "vir_copy_static_maps",
+      [&](PassBuilder& b, Copy& d) {
+        d.from = b.read(kept, Use::TransferSrc);
+        d.to = b.write(graph.create_image("splat_maps", maps_desc), Use::TransferDst);
+      },
+      [view_count, resolution](const Copy& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        VkImageCopy region{};
+        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, view_count};
+        region.dstSubresource = region.srcSubresource;
+        region.extent = {resolution, resolution, 1};
+        vkCmdCopyImage(ctx.cmd(), ctx.image(d.from).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ctx.image(d.to).image,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+      });
+  return copy.to;
 }
 
 

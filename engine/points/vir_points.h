@@ -179,6 +179,20 @@ class VirPoints {
   void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles, uint64_t expected_points);
   // Binding `binding` to level `level` of the set's points (levels are ranges of one buffer).
   DescriptorWrite level_descriptor(uint32_t binding, const PointSet& set, uint32_t level) const;
+  // The draws of each set (static, skinned) and what its points depend on.
+  struct SetInputs {
+    std::array<std::vector<TriangleDraw>, 2> draws;
+    std::array<uint64_t, 2> keys{};
+    std::array<uint64_t, 2> triangles{};
+  };
+  SetInputs set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws) const;
+  std::vector<SetRead> add_generations(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
+                                       const TriangleSources& scene, const SetInputs& in);
+  void ensure_scratch(uint32_t layers, uint32_t resolution);
+  fg::ImageHandle add_maps(fg::FrameGraph& graph, const VirFrame& frame, const std::vector<SetRead>& reads,
+                           const shader::SplatPush& base, const Buffer& views, uint32_t slot, DescriptorArena* arena,
+                           bool accumulate, bool drawn_into_after);
+  fg::ImageHandle add_copy_static_maps(fg::FrameGraph& graph, fg::ImageHandle kept, const fg::ImageDesc& maps_desc);
   // One generation of a set (point_generation.cpp): vir_points_<set>
   // (generate), vir_split_<set>, vir_tiles_<set>, vir_cull_<set>, each a
   // pass that rewrites the set's buffers, so the graph orders them, derives

@@ -297,16 +297,16 @@ void AreaShadows::write_slot(uint32_t slot_index, const FramePacket& packet, uin
 }
 
 
-fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
-                                        fg::ImageHandle depth, const SceneInputs& scene, uint32_t width,
-                                        uint32_t height, const DrawScene& draw,
-                                        std::span<const points::TriangleDraw> triangles, bool readback_maps) {
-  PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_passes: no light-sample views");
+AreaShadows::Maps AreaShadows::add_maps(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                        const SceneInputs& scene, uint32_t width, uint32_t height,
+                                        const DrawScene& draw, std::span<const points::TriangleDraw> triangles,
+                                        bool readback_maps) {
+  PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_maps: no light-sample views");
   PENUMBRA_ASSERT(packet.area.technique != ShadowTechnique::MvrLayered || layered_ != VK_NULL_HANDLE,
-                  "AreaShadows::add_passes: mvr_layered without geometry shaders (check_settings says so)");
+                  "AreaShadows::add_maps: mvr_layered without geometry shaders (check_settings says so)");
   PENUMBRA_ASSERT(packet.area.technique != ShadowTechnique::MvrMultiview ||
                       packet.area.views.size() <= device_.limits.maxMultiviewViewCount,
-                  "AreaShadows::add_passes: more views than one multiview pass holds (check_settings says so)");
+                  "AreaShadows::add_maps: more views than one multiview pass holds (check_settings says so)");
   // The slot's previous frame has finished: its descriptors and views can go.
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   release_layer_views(slots_.at(slot));
@@ -316,8 +316,9 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
                                glm::dvec3(packet.world.camera_position)};
   const HybridPlan* plan = vir ? &hybrid_->plan(frame, triangles, packet.draws.size(), &vir_->stats()) : nullptr;
   write_slot(slot, packet, width, height, plan ? plan->raster_rect : glm::vec4(0.0f));
+  Maps out;
+  out.vir = vir;
   points::VirPoints::Outputs vir_outputs;
-  HybridRaster::Maps hybrid_maps;
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   if (vir) {
     // The hybrid's raster meshes are drawn after the points (the atomic form
@@ -327,13 +328,14 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
     const bool atomic_raster = plan->raster_meshes > 0 && !plan->depth_maps && !test_hooks.raster_into_kept_maps;
     vir_outputs = vir_->add_passes(graph, frame, slot, {scene.vertices, scene.indices, scene.skinned},
                                    plan->point_draws, slots_.at(slot).views, atomic_raster);
-    hybrid_maps = hybrid_->add_pass(graph, vir_outputs.maps, scene, draw, slots_.at(slot).views, arena,
-                                    static_cast<uint32_t>(area.views.size()), area.settings.resolution,
-                                    &slots_.at(slot).layer_views);
+    out.maps = hybrid_->add_pass(graph, vir_outputs.maps, scene, draw, slots_.at(slot).views, arena,
+                                 static_cast<uint32_t>(area.views.size()), area.settings.resolution,
+                                 &slots_.at(slot).layer_views);
+  } else {
+    out.maps.points = add_shadow_map_pass(graph, packet, slot, scene, draw);
   }
-  const fg::ImageHandle maps = vir ? hybrid_maps.points : add_shadow_map_pass(graph, packet, slot, scene, draw);
   // What reads the maps whole sees one array with the raster meshes in it.
-  const fg::ImageHandle whole_maps = vir ? hybrid_->merged(graph, hybrid_maps, arena, nearest_) : maps;
+  const fg::ImageHandle whole_maps = vir ? hybrid_->merged(graph, out.maps, arena, nearest_) : out.maps.points;
   debug_sources_ = {};
   debug_sources_.maps = whole_maps;
   debug_sources_.splatted = vir;
@@ -342,11 +344,14 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
   for (const shader::ShadowView& view : packet.area.views) debug_sources_.planes.emplace_back(view.range.x, view.range.y);
   slots_.at(slot).sampling_view_read = false;
   if (vir_outputs.counts.valid()) add_sampling_view(graph, packet, slot, scene, draw, vir_outputs.counts);
-
   slots_.at(slot).maps_read = readback_maps;
   if (readback_maps) add_maps_readback(graph, slot, whole_maps, vir);
+  return out;
+}
 
-  if (vir) return add_vir_resolve(graph, packet, slot, depth, hybrid_maps, width, height);
+fg::ImageHandle AreaShadows::add_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                                         fg::ImageHandle depth, const Maps& maps, uint32_t width, uint32_t height) {
+  if (maps.vir) return add_vir_resolve(graph, packet, slot, depth, maps.maps, width, height);
   struct Resolve { fg::ImageHandle depth, maps, visibility; };
   const bool pcss = packet.area.technique == ShadowTechnique::Pcss;
   const bool pcf = packet.area.settings.pcf;
@@ -357,11 +362,13 @@ fg::ImageHandle AreaShadows::add_passes(fg::FrameGraph& graph, const FramePacket
            : resolve_mvr_;
   const Slot* uniforms = &slots_.at(slot);
   const size_t view_count = packet.area.views.size();
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  const fg::ImageHandle shadow_maps = maps.maps.points;
   const Resolve& resolve = graph.add_pass<Resolve>(
       "shadow_resolve",
       [&](PassBuilder& b, Resolve& d) {
         d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
-        d.maps = b.read(maps, Use::SampledRead, Stage::Compute);
+        d.maps = b.read(shadow_maps, Use::SampledRead, Stage::Compute);
         d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
                                Stage::Compute);
       },

@@ -58,13 +58,23 @@ class AreaShadows {
   // Error when V x R x R does not fit the device (array layers, 2D size).
   Status check_settings(const ShadowSettings& settings) const;
 
-  // Adds the technique's shadow-map pass and the resolve (MVR's for Off);
-  // returns the visibility image.
-  // `triangles` are the draws as VIR's point generation reads them.
-  fg::ImageHandle add_passes(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, fg::ImageHandle depth,
-                             const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw,
-                             std::span<const points::TriangleDraw> triangles, bool readback_maps = false);
-  // The images of the frame add_passes last built that a debug view can
+  // The technique's maps this frame: VIR's splatted maps (and the hybrid's
+  // raster depth maps, when it has them), or the rasterized V (PCSS: 1) maps.
+  struct Maps {
+    HybridRaster::Maps maps;  // .points: the map array every technique has
+    bool vir = false;
+  };
+  // Adds the technique's map passes (MVR's for Off, culled when nothing
+  // resolves them): the shadow_maps system's work. `triangles` are the draws
+  // as VIR's point generation reads them; `width` x `height` the frame's.
+  Maps add_maps(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const SceneInputs& scene,
+                uint32_t width, uint32_t height, const DrawScene& draw, std::span<const points::TriangleDraw> triangles,
+                bool readback_maps = false);
+  // Adds the resolve of `maps` into a visibility image of the camera's
+  // pixels (the shadow_resolve system's work); after add_maps in the same frame.
+  fg::ImageHandle add_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, fg::ImageHandle depth,
+                              const Maps& maps, uint32_t width, uint32_t height);
+  // The images of the frame add_maps last built that a debug view can
   // show (render/debug_view.h); the visibility is the caller's.
   const DebugSources& debug_sources() const { return debug_sources_; }
   // The maps of the last frame in `slot` that read them back, once it has
@@ -166,6 +176,13 @@ class AreaShadows {
   };
   const std::vector<glm::vec2>& disk(Disk& cache, uint32_t count, uint64_t seed);
   Disk blocker_disk_, filter_disk_;
+};
+
+// The maps as a component of the frame entity (render/render_systems.h):
+// shadow_maps writes them, shadow_resolve and the debug views read them.
+struct AreaShadowMaps {
+  AreaShadows::Maps maps;
+  bool made = false;  // false: no area light this frame
 };
 
 }  // namespace penumbra::render

@@ -175,8 +175,8 @@ ImageHandle Renderer::add_depth_prepass(fg::FrameGraph& graph, const FramePacket
   return depth_pass.depth;
 }
 
-ImageHandle Renderer::add_area_shadows(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
-                                       ImageHandle depth, uint32_t width, uint32_t height, bool readback_maps) {
+AreaShadowMaps Renderer::add_shadow_maps(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                                         uint32_t width, uint32_t height, bool readback_maps) {
   const DrawScene draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout,
                                          std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances,
                                          const DrawSubset& subset) {
@@ -200,7 +200,12 @@ ImageHandle Renderer::add_area_shadows(fg::FrameGraph& graph, const FramePacket&
     }
   }
   area_->test_hooks.raster_into_kept_maps = debug.raster_into_kept_maps;
-  return area_->add_passes(graph, packet, frame_slot_, depth, scene, width, height, draw, triangles, readback_maps);
+  return {area_->add_maps(graph, packet, frame_slot_, scene, width, height, draw, triangles, readback_maps), true};
+}
+
+ImageHandle Renderer::add_shadow_resolve(fg::FrameGraph& graph, const FramePacket& packet, ImageHandle depth,
+                                         const AreaShadowMaps& maps, uint32_t width, uint32_t height) {
+  return area_->add_resolve(graph, packet, frame_slot_, depth, maps.maps, width, height);
 }
 
 // The directional light's hard shadow map exists in the graph whether or not

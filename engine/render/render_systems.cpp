@@ -65,17 +65,29 @@ void directional_shadow(Registry& registry, CommandBuffer&, const FrameContext&)
       });
 }
 
+// The technique's maps (VIR's points and splat, or MVR's or PCSS's raster).
 // With the technique Off the passes are still added, so that the plan lists
-// them as culled: nothing reads their visibility.
-void area_shadows(Registry& registry, CommandBuffer&, const FrameContext&) {
-  for_frame<const FramePacket, const SceneBuffers, const CameraDepth, ShadowVisibility>(
-      registry, [](const RenderContext& ctx, const FramePacket& packet, const SceneBuffers& scene,
-                   const CameraDepth& depth, ShadowVisibility& out) {
-        out.visibility = {};
+// them as culled: nothing resolves them.
+void shadow_maps(Registry& registry, CommandBuffer&, const FrameContext&) {
+  for_frame<const FramePacket, const SceneBuffers, AreaShadowMaps>(
+      registry, [](const RenderContext& ctx, const FramePacket& packet, const SceneBuffers& scene, AreaShadowMaps& out) {
+        out = {};
         if (!packet.area_light) return;
-        const fg::ImageHandle visibility =
-            ctx.renderer->add_area_shadows(*ctx.graph, packet, scene.inputs, depth.depth, ctx.output.width,
-                                           ctx.output.height, ctx.output.readback_shadow_maps);
+        out = ctx.renderer->add_shadow_maps(*ctx.graph, packet, scene.inputs, ctx.output.width, ctx.output.height,
+                                            ctx.output.readback_shadow_maps);
+      });
+}
+
+// The maps resolved into the camera's pixels (visibility); nothing reads it
+// with the technique Off, and the graph culls the area shadow's passes.
+void shadow_resolve(Registry& registry, CommandBuffer&, const FrameContext&) {
+  for_frame<const FramePacket, const CameraDepth, const AreaShadowMaps, ShadowVisibility>(
+      registry, [](const RenderContext& ctx, const FramePacket& packet, const CameraDepth& depth,
+                   const AreaShadowMaps& maps, ShadowVisibility& out) {
+        out.visibility = {};
+        if (!maps.made) return;
+        const fg::ImageHandle visibility = ctx.renderer->add_shadow_resolve(*ctx.graph, packet, depth.depth, maps,
+                                                                            ctx.output.width, ctx.output.height);
         if (packet.area.technique != ShadowTechnique::Off) out.visibility = visibility;
       });
 }
@@ -185,6 +197,7 @@ void add_render_components(ecs::Registry& registry, ecs::Entity frame) {
   registry.add(frame, SceneBuffers{});
   registry.add(frame, CameraDepth{});
   registry.add(frame, HardShadowMap{});
+  registry.add(frame, AreaShadowMaps{});
   registry.add(frame, ShadowVisibility{});
   registry.add(frame, FrameColor{});
 }
@@ -201,13 +214,15 @@ void register_render_phase(ecs::Schedule& schedule) {
                                     components<CameraDepth>(), &depth_prepass, {"upload_scene"}));
   schedule.add_system(render_system("directional_shadow", components<FramePacket, SceneBuffers>(),
                                     components<HardShadowMap>(), &directional_shadow, {"upload_scene"}));
-  schedule.add_system(render_system("area_shadows", components<FramePacket, SceneBuffers, CameraDepth>(),
-                                    components<ShadowVisibility>(), &area_shadows, {"depth_prepass"}));
+  schedule.add_system(render_system("shadow_maps", components<FramePacket, SceneBuffers>(),
+                                    components<AreaShadowMaps>(), &shadow_maps, {"upload_scene"}));
+  schedule.add_system(render_system("shadow_resolve", components<FramePacket, CameraDepth, AreaShadowMaps>(),
+                                    components<ShadowVisibility>(), &shadow_resolve, {"depth_prepass", "shadow_maps"}));
   schedule.add_system(render_system(
       "shade", components<FramePacket, SceneBuffers, CameraDepth, HardShadowMap, ShadowVisibility>(),
-      components<FrameColor>(), &shade, {"directional_shadow", "area_shadows"}));
+      components<FrameColor>(), &shade, {"directional_shadow", "shadow_resolve"}));
   schedule.add_system(render_system("visibility_readback", components<ShadowVisibility>(), {}, &visibility_readback,
-                                    {"area_shadows"}));
+                                    {"shadow_resolve"}));
   schedule.add_system(
       render_system("debug_view", components<ShadowVisibility>(), components<FrameColor>(), &debug_view, {"shade"}));
   schedule.add_system(render_system("present_blit", {}, components<FrameColor>(), &present_blit, {"debug_view"}));

@@ -10,7 +10,8 @@
 //   upload_scene        FramePacket               -> SceneBuffers      (uniforms written, mesh buffers imported)
 //   depth_prepass       SceneBuffers              -> CameraDepth
 //   directional_shadow  SceneBuffers              -> HardShadowMap     (the built-in scene's light)
-//   area_shadows        SceneBuffers, CameraDepth -> ShadowVisibility  (MVR, PCSS or VIR, and the resolve)
+//   shadow_maps         SceneBuffers              -> AreaShadowMaps    (VIR's points and splat, MVR's or PCSS's maps)
+//   shadow_resolve      CameraDepth, AreaShadowMaps -> ShadowVisibility (the technique's resolve)
 //   shade               depth, shadow             -> FrameColor
 //   visibility_readback ShadowVisibility          -> (host buffer)     (only when asked for)
 //   debug_view          ShadowVisibility          -> FrameColor        (only while a debug view is shown)

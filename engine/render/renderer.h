@@ -32,6 +32,7 @@
 namespace penumbra::render {
 
 class AreaShadows;
+struct AreaShadowMaps;  // AreaShadows::Maps, render/area_shadows.h
 
 // The overlay pass: `overlay` draws over `target` as a colour attachment
 // (loading what is there); returns the version it leaves.
@@ -86,9 +87,12 @@ class Renderer {
                           std::span<const fg::BufferHandle> skinned_vertices = {});
   fg::ImageHandle add_depth_prepass(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
                                     uint32_t width, uint32_t height);
-  // The area light's technique and resolve (AreaShadows::add_passes); the visibility image.
-  fg::ImageHandle add_area_shadows(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
-                                   fg::ImageHandle depth, uint32_t width, uint32_t height, bool readback_maps);
+  // The area light's technique's maps (AreaShadows::add_maps).
+  AreaShadowMaps add_shadow_maps(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
+                                 uint32_t width, uint32_t height, bool readback_maps);
+  // Their resolve into the camera's pixels (AreaShadows::add_resolve); the visibility image.
+  fg::ImageHandle add_shadow_resolve(fg::FrameGraph& graph, const FramePacket& packet, fg::ImageHandle depth,
+                                     const AreaShadowMaps& maps, uint32_t width, uint32_t height);
   // The built-in scene's directional light: its hard shadow map.
   fg::ImageHandle add_directional_shadow(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene);
   // `hard_shadow` and `visibility` are read when valid; the colour image.

@@ -219,8 +219,8 @@ TEST_F(AreaShadowTest, ShadowsOffCullTheShadowPasses) {
   const std::string plan = loop->plan_text();
   EXPECT_EQ(plan.find("] shadow_resolve (declared"), std::string::npos) << plan;
   EXPECT_EQ(plan.find("] mvr_shadow_maps (declared"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("shadow_resolve (declared 3, system area_shadows): nothing reads 'visibility' v1"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("mvr_shadow_maps (declared 2, system area_shadows): 'shadow_maps' v1 is read only by culled passes"),
+  EXPECT_NE(plan.find("shadow_resolve (declared 3, system shadow_resolve): nothing reads 'visibility' v1"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("mvr_shadow_maps (declared 2, system shadow_maps): 'shadow_maps' v1 is read only by culled passes"),
             std::string::npos)
       << plan;
   loop->set_shadows(true);

@@ -66,9 +66,9 @@ TEST_F(RenderSystemsTest, EveryPassNamesTheSystemThatAddedIt) {
   for (const fg::CulledPass& pass : loop->graph().skipped()) EXPECT_FALSE(pass.owner.empty()) << pass.name;
   const std::string plan = loop->plan_text();
   EXPECT_NE(plan.find("depth_prepass (declared 1, system depth_prepass)"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("system area_shadows)"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("system shadow_maps)"), std::string::npos) << plan;
   const std::string schedule = loop->schedule_text();
-  EXPECT_NE(schedule.find("area_shadows (stage 3, serial)"), std::string::npos) << schedule;
+  EXPECT_NE(schedule.find("shadow_maps (stage 2, serial)"), std::string::npos) << schedule;
   EXPECT_NE(schedule.find("         shadow_resolve\n"), std::string::npos) << schedule;
   EXPECT_NE(schedule.find("         vir_points_static (skipped: "), std::string::npos)
       << "frame 2 keeps the static points, and the system that skipped them says so:\n" << schedule;

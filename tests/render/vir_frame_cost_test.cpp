@@ -108,7 +108,7 @@ TEST_F(VirFrameCostTest, KeptStaticMapsAreAFreshSplatsBitsAndFollowTheLightAndSt
     const bool moved = frame == 0 || frame == 3 || frame == 5;
     EXPECT_EQ(splatted_static(*kept), moved) << "frame " << frame << ":\n" << kept->plan_text();
     if (!moved) {
-      EXPECT_NE(kept->plan_text().find("vir_splat_static (system area_shadows): static points and views unchanged"), std::string::npos)
+      EXPECT_NE(kept->plan_text().find("vir_splat_static (system shadow_maps): static points and views unchanged"), std::string::npos)
           << "listed as skipped, frame " << frame;
       EXPECT_NE(kept->plan_text().find("] vir_splat (declared"), std::string::npos) << "the characters are splatted";
       EXPECT_NE(kept->plan_text().find("] vir_copy_static_maps (declared"), std::string::npos);

@@ -376,7 +376,7 @@ TEST_F(VirTest, StaticPointsAreCachedUntilTheLightMoves) {
   maps_of(*loop);
   const std::string plan = loop->plan_text();
   EXPECT_EQ(plan.find("] vir_points_static (declared"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("vir_points_static (system area_shadows): static meshes and light unchanged"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("vir_points_static (system shadow_maps): static meshes and light unchanged"), std::string::npos) << plan;
   EXPECT_NE(plan.find("] vir_points_dynamic (declared"), std::string::npos) << "the characters walk";
   loop->registry().get<AreaLight>(loop->scene().light).shape.center.x += 0.5f;
   maps_of(*loop);

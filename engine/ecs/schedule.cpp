@@ -134,9 +134,11 @@ void Schedule::run(Registry& registry, const FrameContext& frame) {
   }
   last_order_.clear();
   last_phase_ms_.fill(0.0);
+  std::vector<uint32_t> shuffled;
   for (const PhasePlan& phase : p.phases) {
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<uint32_t> order = shuffle_state_ ? shuffled_order(phase, systems_, *shuffle_state_) : phase.order;
+    if (shuffle_state_) shuffled = shuffled_order(phase, systems_, *shuffle_state_);
+    const std::vector<uint32_t>& order = shuffle_state_ ? shuffled : phase.order;  // no copy per frame unshuffled
     last_order_.insert(last_order_.end(), order.begin(), order.end());
     run_phase(registry, phase, order, frame);
     // Phase boundary. Declaration order, not execution order, so that entity

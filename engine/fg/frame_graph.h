@@ -96,7 +96,6 @@ class FrameGraph {
   // phase sets it around each of its systems); plans, traces and the
   // schedule's printout name it beside each pass. Empty: no owner.
   void set_pass_owner(std::string_view owner) { state_.owner = std::string(owner); }
-  const std::string& pass_owner() const { return state_.owner; }
   // Order `before` ahead of `after` (both must exist). Ordering only: it
   // keeps nothing alive.
   void add_dependency(std::string_view before, std::string_view after);

@@ -156,8 +156,6 @@ class VkPass {
   VkCommandBuffer cmd() const { return cmd_; }
   const Image& image(fg::ImageHandle handle) const { return image_of(pass_.image(handle).handle); }
   const Buffer& buffer(fg::BufferHandle handle) const { return buffer_of(pass_.buffer(handle).handle); }
-  VulkanBackend& backend() const { return pass_.backend<VulkanBackend>(); }
-  fg::PassContext& graph_context() const { return pass_; }
 
  private:
   fg::PassContext& pass_;

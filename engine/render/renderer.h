@@ -103,7 +103,6 @@ class Renderer {
   // The debug view's image in place of `shaded` (set_debug_view), or `shaded` itself.
   fg::ImageHandle add_debug_view(fg::FrameGraph& graph, fg::ImageHandle visibility, fg::ImageHandle shaded,
                                  uint32_t width, uint32_t height);
-  bool shows_debug_view() const { return debug_view_ != DebugView::Shaded; }
   // Blits `color` into the acquired swapchain image; returns the swapchain's handle.
   fg::ImageHandle add_present_blit(fg::FrameGraph& graph, fg::ImageHandle color, const Image& target, uint32_t width,
                                    uint32_t height);

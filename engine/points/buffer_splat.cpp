@@ -78,16 +78,11 @@ bool BufferSplat::fits(uint32_t views, uint32_t resolution) const {
   return per_chunk > 0 && views <= uint64_t{per_chunk} * PENUMBRA_SPLAT_BUFFER_CHUNKS;
 }
 
-fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
-                                        std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc,
-                                        uint32_t group, const shader::SplatPush& base, const Buffer& views,
-                                        DescriptorArena* arena, bool read_first) {
-  const VkPipeline pipeline = pipelines_.pick(read_first);
-  const uint64_t layer_bytes = uint64_t{maps_desc.width} * maps_desc.height * sizeof(uint32_t);
-  const uint32_t per_chunk = layers_per_chunk(maps_desc.width);
-  const Buffer& owned = buffer_for(slot, layer_bytes * maps_desc.layers, layer_bytes * per_chunk);
-  const fg::BufferHandle created =
-      graph.import_buffer("splat_buffer", {owned.size}, physical_handle(owned), fg::ResourceState::undefined());
+namespace {
+
+// The buffer's first contents: the kept static maps (`start`) or empty.
+fg::BufferHandle add_fill(fg::FrameGraph& graph, fg::BufferHandle created, std::optional<fg::ImageHandle> start,
+                          const fg::ImageDesc& maps_desc) {
   struct Fill { fg::ImageHandle from; fg::BufferHandle to; };
   const Fill& fill = graph.add_pass<Fill>(
       start ? "vir_copy_static_maps" : "vir_clear_maps",
@@ -107,13 +102,29 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         vkCmdCopyImageToBuffer(cmd, ctx.image(d.from).image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                buffer.buffer, 1, &region);
       });
+  return fill.to;
+}
+
+}  // namespace
+
+fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
+                                        std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc,
+                                        uint32_t group, const shader::SplatPush& base, const Buffer& views,
+                                        DescriptorArena* arena, bool read_first) {
+  const VkPipeline pipeline = pipelines_.pick(read_first);
+  const uint64_t layer_bytes = uint64_t{maps_desc.width} * maps_desc.height * sizeof(uint32_t);
+  const uint32_t per_chunk = layers_per_chunk(maps_desc.width);
+  const Buffer& owned = buffer_for(slot, layer_bytes * maps_desc.layers, layer_bytes * per_chunk);
+  const fg::BufferHandle created =
+      graph.import_buffer("splat_buffer", {owned.size}, physical_handle(owned), fg::ResourceState::undefined());
+  const fg::BufferHandle filled = add_fill(graph, created, start, maps_desc);
 
   struct Splat { std::vector<SplatSource> sources; fg::BufferHandle maps; };
   const Splat& splat = graph.add_pass<Splat>(
       "vir_splat",
       [&](PassBuilder& b, Splat& d) {
         for (const SplatSource& s : sources) d.sources.push_back(read_point_set(b, s, Stage::Compute));
-        d.maps = b.write(fill.to, Use::StorageWrite, Stage::Compute);
+        d.maps = b.write(filled, Use::StorageWrite, Stage::Compute);
       },
       [this, pipeline, view_buffer = &views, arena, base, group, per_chunk, maps_desc, layer_bytes](
           const Splat& d, PassContext& pass_ctx) {

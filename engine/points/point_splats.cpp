@@ -47,6 +47,36 @@ fg::ImageHandle VirPoints::add_clear(fg::FrameGraph& graph, const char* name, fg
   return clear.maps;
 }
 
+namespace {
+
+// The accumulation methods' scratch, emptied before a traversal splats into it.
+void clear_scratch(VkCommandBuffer cmd, const Image& scratch) {
+  VkClearColorValue empty{};
+  empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
+  const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
+  vkCmdClearColorImage(cmd, scratch.image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &all);
+  compute_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
+// A traversal's `count` scratch layers into the maps' layers from `first`.
+void copy_scratch_layers(VkCommandBuffer cmd, const Image& scratch, const Image& maps, uint32_t first, uint32_t count,
+                         uint32_t resolution) {
+  compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkImageCopy region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, count};
+  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, first, count};
+  region.extent = {resolution, resolution, 1};
+  vkCmdCopyImage(cmd, scratch.image, VK_IMAGE_LAYOUT_GENERAL, maps.image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+  compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
+}  // namespace
+
 fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, const std::vector<SetRead>& reads,
                                      fg::ImageHandle into, const VirFrame& frame, const shader::SplatPush& base,
                                      const Buffer& views, DescriptorArena* arena, bool keep) {
@@ -91,16 +121,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
         const VkImageView target = scratch ? scratch->view : maps.view;
         for (uint32_t first = 0; first < view_count; first += group) {
           const uint32_t count = std::min(group, view_count - first);
-          if (scratch) {  // the accumulation methods: a cleared scratch per traversal
-            VkClearColorValue empty{};
-            empty.uint32[0] = PENUMBRA_EMPTY_DEPTH;
-            const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
-            vkCmdClearColorImage(cmd, scratch->image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &all);
-            compute_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                            VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
-                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-          }
+          if (scratch) clear_scratch(cmd, *scratch);  // the accumulation methods: a cleared scratch per traversal
           const auto level = static_cast<uint32_t>(base.source.x);
           for (const SetRead& r : d.sets) {
             const std::array<DescriptorWrite, 4> writes = {
@@ -121,18 +142,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
               vkCmdDispatchIndirect(cmd, r.set->counters.buffer,
                                     (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
           }
-          if (scratch) {
-            compute_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-            VkImageCopy region{};
-            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, count};
-            region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, first, count};
-            region.extent = {scratch_resolution_, scratch_resolution_, 1};
-            vkCmdCopyImage(cmd, scratch->image, VK_IMAGE_LAYOUT_GENERAL, maps.image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
-            compute_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                            VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-          }
+          if (scratch) copy_scratch_layers(cmd, *scratch, maps, first, count, scratch_resolution_);
         }
       });
   return splat.maps;

@@ -91,103 +91,106 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
 }
 
 
+void AreaShadows::record_vir_resolve(const VirResolveResources& d, const VirResolveFrame& frame,
+                                     const fg_vulkan::VkPass& ctx, VkPipeline pipeline, VirResolveDispatch dispatch) {
+  VkCommandBuffer cmd = ctx.cmd();
+  const Slot& uniforms = slots_.at(frame.slot);
+  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(frame.slot);
+  const VkImageView maps_view = ctx.image(d.maps).view;
+  // Binding 5 is the PCSS blocker search's; VIR reads it only for the
+  // raster depth maps (resolve_vir_raster.comp), and binds its maps there
+  // otherwise (resolve_vir.comp never reads it).
+  const VkImageView raster_view = d.raster_depth.valid() ? ctx.image(d.raster_depth).view : maps_view;
+  const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  // Every form binds the same eight: the edge count and list (6, 7) are the
+  // trace's too, which resets the count for the fill (at stride 1 it touches
+  // neither and they alias the count, a 16-byte buffer).
+  const Buffer& count = ctx.buffer(d.count);
+  const Buffer& edges = d.edges.valid() ? ctx.buffer(d.edges) : count;
+  const std::array<DescriptorWrite, 8> writes = {
+      image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view, read, nearest_),
+      image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
+      views_descriptor(device_, uniforms.views, frame.view_count),
+      buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms.resolve),
+      image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.visibility).view, VK_IMAGE_LAYOUT_GENERAL),
+      image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, raster_view, read, nearest_),
+      buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count),
+      buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, edges)};
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+  bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, vir_resolve_layout_, 0, vir_resolve_descriptors_,
+                   writes, arena);
+  VirResolvePush push;
+  push.blend_spread = frame.blend_spread;
+  push.same_surface = frame.same_surface;
+  vkCmdPushConstants(cmd, vir_resolve_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+  if (dispatch == VirResolveDispatch::Edges) {
+    vkCmdDispatchIndirect(cmd, count.buffer, 0);
+    return;
+  }
+  // The grid's pixels and the cells are both every stride-th pixel.
+  const uint32_t columns = (frame.width + frame.stride - 1) / frame.stride;
+  const uint32_t rows = (frame.height + frame.stride - 1) / frame.stride;
+  vkCmdDispatch(cmd, (columns + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE,
+                (rows + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE, 1);
+}
+
 fg::ImageHandle AreaShadows::add_vir_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
                                              fg::ImageHandle depth, const HybridRaster::Maps& maps,
                                              uint32_t width, uint32_t height) {
   const VirSettings& vir = packet.area.settings.vir;
-  VirResolvePush push;
-  push.blend_spread = vir.resolve_blend_spread;
-  push.same_surface = vir.resolve_same_surface;
-  const uint32_t stride = points::resolve_stride(vir, height);
-  const bool raster_depth = maps.raster_depth.valid();
-  const VirResolvePipelines& forms = vir_resolve_pipelines(stride, raster_depth);
-  const bool fill_in = stride > 1;
-  const Slot* uniforms = &slots_.at(slot);
-  const size_t view_count = packet.area.views.size();
-  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
-  // Every form binds the same eight: the edge count and list (6, 7) are the
-  // trace's too, which resets the count for the fill (at stride 1 it touches
-  // neither and they alias the count, a 16-byte buffer).
-  struct Resolve { fg::ImageHandle depth, maps, raster_depth, visibility; fg::BufferHandle count, edges; };
-  enum class Dispatch { Grid, Cells, Edges };
-  auto record = [this, uniforms, view_count, arena, push, stride, width, height](
-                    const Resolve& d, const fg_vulkan::VkPass& ctx, VkPipeline pipeline, Dispatch dispatch) {
-    VkCommandBuffer cmd = ctx.cmd();
-    const VkImageView maps_view = ctx.image(d.maps).view;
-    // Binding 5 is the PCSS blocker search's; VIR reads it only for the
-    // raster depth maps (resolve_vir_raster.comp), and binds its maps there
-    // otherwise (resolve_vir.comp never reads it).
-    const VkImageView raster_view = d.raster_depth.valid() ? ctx.image(d.raster_depth).view : maps_view;
-    const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    const Buffer& count = ctx.buffer(d.count);
-    const Buffer& edges = d.edges.valid() ? ctx.buffer(d.edges) : count;
-    const std::array<DescriptorWrite, 8> writes = {
-        image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view, read,
-                         nearest_),
-        image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
-        views_descriptor(device_, uniforms->views, view_count),
-        buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniforms->resolve),
-        image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.visibility).view,
-                         VK_IMAGE_LAYOUT_GENERAL),
-        image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, raster_view, read, nearest_),
-        buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count),
-        buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, edges)};
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, vir_resolve_layout_, 0, vir_resolve_descriptors_,
-                     writes, arena);
-    vkCmdPushConstants(cmd, vir_resolve_layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-    if (dispatch == Dispatch::Edges) {
-      vkCmdDispatchIndirect(cmd, count.buffer, 0);
-      return;
-    }
-    // The grid's pixels and the cells are both every stride-th pixel.
-    const uint32_t columns = (width + stride - 1) / stride, rows = (height + stride - 1) / stride;
-    vkCmdDispatch(cmd, (columns + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE,
-                  (rows + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE, 1);
+  VirResolveFrame frame;
+  frame.slot = slot;
+  frame.view_count = packet.area.views.size();
+  frame.blend_spread = vir.resolve_blend_spread;
+  frame.same_surface = vir.resolve_same_surface;
+  frame.stride = points::resolve_stride(vir, height);
+  frame.width = width;
+  frame.height = height;
+  const VirResolvePipelines& forms = vir_resolve_pipelines(frame.stride, maps.raster_depth.valid());
+  using Resolve = VirResolveResources;
+  // Every form reads the camera's depth and the maps.
+  auto read_maps = [&](PassBuilder& b, Resolve& d) {
+    d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
+    d.maps = b.read(maps.points, Use::SampledRead, Stage::Compute);
+    if (maps.raster_depth.valid()) d.raster_depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
   };
+  auto recorder = [this, frame](VkPipeline pipeline, VirResolveDispatch dispatch) {
+    return [this, frame, pipeline, dispatch](const Resolve& d, PassContext& pass_ctx) {
+      record_vir_resolve(d, frame, fg_vulkan::VkPass(pass_ctx), pipeline, dispatch);
+    };
+  };
+  const bool fill_in = frame.stride > 1;
   const Resolve& trace = graph.add_pass<Resolve>(
       fill_in ? "shadow_resolve_trace" : "shadow_resolve",
       [&](PassBuilder& b, Resolve& d) {
-        d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
-        d.maps = b.read(maps.points, Use::SampledRead, Stage::Compute);
-        if (maps.raster_depth.valid()) d.raster_depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
+        read_maps(b, d);
         d.visibility = b.write(b.create_image("visibility", {width, height, 1, fg::Format::R32F}), Use::StorageWrite,
                                Stage::Compute);
         d.count = b.write(b.create_buffer("vir_resolve_edge_count", {sizeof(glm::uvec4)}), Use::StorageWrite,
                           Stage::Compute);
       },
-      [record, pipeline = forms.trace](const Resolve& d, PassContext& pass_ctx) { record(d, fg_vulkan::VkPass(pass_ctx), pipeline, Dispatch::Grid); });
+      recorder(forms.trace, VirResolveDispatch::Grid));
   if (!fill_in) return trace.visibility;
   const Resolve& fill = graph.add_pass<Resolve>(
       "shadow_resolve",
       [&](PassBuilder& b, Resolve& d) {
-        d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
-        d.maps = b.read(maps.points, Use::SampledRead, Stage::Compute);
-        if (maps.raster_depth.valid()) d.raster_depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
+        read_maps(b, d);
         d.visibility = b.write(trace.visibility, Use::StorageWrite, Stage::Compute);
         d.count = b.write(trace.count, Use::StorageWrite, Stage::Compute);
         d.edges = b.write(b.create_buffer("vir_resolve_edges", {uint64_t{width} * height * sizeof(uint32_t)}),
                           Use::StorageWrite, Stage::Compute);
       },
-      [record, pipeline = forms.fill](const Resolve& d, PassContext& pass_ctx) {
-        const fg_vulkan::VkPass ctx(pass_ctx);
-        record(d, ctx, pipeline, Dispatch::Cells);
-      });
+      recorder(forms.fill, VirResolveDispatch::Cells));
   const Resolve& edges = graph.add_pass<Resolve>(
       "shadow_resolve_edges",
       [&](PassBuilder& b, Resolve& d) {
-        d.depth = b.read(depth, Use::SampledRead, Stage::Compute);
-        d.maps = b.read(maps.points, Use::SampledRead, Stage::Compute);
-        if (maps.raster_depth.valid()) d.raster_depth = b.read(maps.raster_depth, Use::SampledRead, Stage::Compute);
+        read_maps(b, d);
         d.visibility = b.write(fill.visibility, Use::StorageWrite, Stage::Compute);
         b.read(fill.count, Use::IndirectBuffer, Stage::DrawIndirect);
         d.count = b.read(fill.count, Use::StorageRead, Stage::Compute);
         d.edges = b.read(fill.edges, Use::StorageRead, Stage::Compute);
       },
-      [record, pipeline = forms.edges](const Resolve& d, PassContext& pass_ctx) {
-        const fg_vulkan::VkPass ctx(pass_ctx);
-        record(d, ctx, pipeline, Dispatch::Edges);
-      });
+      recorder(forms.edges, VirResolveDispatch::Edges));
   return edges.visibility;
 }
 

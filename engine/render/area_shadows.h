@@ -42,6 +42,10 @@
 #include "render/scene_inputs.h"
 #include "points/vir_points.h"
 
+namespace penumbra::fg_vulkan {
+class VkPass;
+}
+
 namespace penumbra::render {
 
 class AreaShadows {
@@ -153,6 +157,15 @@ class AreaShadows {
   std::map<std::pair<uint32_t, bool>, VirResolvePipelines> resolve_vir_;  // by stride, raster depth maps
   const VirResolvePipelines& vir_resolve_pipelines(uint32_t stride, bool raster_depth);
   // VIR's resolve passes (above); returns the visibility image.
+  struct VirResolveResources { fg::ImageHandle depth, maps, raster_depth, visibility; fg::BufferHandle count, edges; };
+  struct VirResolveFrame {  // what the three forms' recording needs beside the pass's resources
+    uint32_t slot = 0, stride = 1, width = 0, height = 0;
+    size_t view_count = 0;
+    float blend_spread = 0.0f, same_surface = 0.0f;
+  };
+  enum class VirResolveDispatch { Grid, Cells, Edges };  // the traced grid, its cells, the listed edges
+  void record_vir_resolve(const VirResolveResources& d, const VirResolveFrame& frame, const fg_vulkan::VkPass& ctx,
+                          VkPipeline pipeline, VirResolveDispatch dispatch);
   fg::ImageHandle add_vir_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
                                   fg::ImageHandle depth, const HybridRaster::Maps& maps, uint32_t width,
                                   uint32_t height);

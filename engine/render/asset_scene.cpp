@@ -8,6 +8,7 @@
 
 #include "anim/animation_systems.h"
 #include "anim/skinning.h"
+#include "render/shadow_settings_schema.h"
 #include "render/skinning_system.h"
 #include "render/view_math.h"
 
@@ -250,8 +251,30 @@ std::string_view shadow_technique_name(ShadowTechnique technique) {
   return "?";
 }
 
-SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
-                                    const Bounds& scene_bounds) {
+// A file's area light starts from these and takes its "penumbra_shadow_*"
+// keys through the settings table; a key the table refuses fails the scene
+// with the file, the node's key and the limit. The group may be written with
+// an underscore ("vir_density") for tools that keep dots out of names.
+namespace {
+Result<ShadowSettings> file_light_settings(const scene::Asset& asset, const scene::AreaLight& source) {
+  ShadowSettings settings;
+  settings.technique = ShadowTechnique::Vir;
+  settings.slope_bias = 1.5f;
+  for (const scene::AreaLight::ShadowSetting& key : source.shadow_settings) {
+    std::string name = key.name;
+    if (find_shadow_setting(name) == nullptr && name.starts_with("vir_")) name = "vir." + name.substr(4);
+    if (Status set = set_shadow_setting(settings, name, key.value); !set) {
+      std::string why = set.error().message;  // "views: 0 is outside 1..256": the key names the setting
+      if (why.starts_with(name + ": ")) why.erase(0, name.size() + 2);
+      return Error{asset.source_name + ": " + key.where + ": " + why};
+    }
+  }
+  return settings;
+}
+}  // namespace
+
+Result<SceneAreaLight> area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
+                                            const Bounds& scene_bounds) {
   SceneAreaLight result;
   for (size_t n = 0; n < asset.nodes.size(); ++n) {
     const scene::Node& node = asset.nodes[n];
@@ -264,20 +287,9 @@ SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector
     result.light.shape = {glm::vec3(m[3]), glm::normalize(glm::quat_cast(rotation)), source.width * glm::length(x),
                           source.height * glm::length(y)};
     result.light.color = source.color;
-    ShadowSettings& settings = result.settings;
-    settings.views = source.shadow_views;
-    settings.resolution = source.shadow_resolution;
-    settings.depth_bias = source.shadow_constant_bias;
-    settings.slope_bias = source.shadow_slope_bias;
-    settings.normal_offset_texels = source.shadow_normal_offset;
-    auto technique = parse_shadow_technique(source.shadow_technique);
-    if (technique) {
-      settings.technique = technique.value();
-    } else {
-      settings.technique = ShadowTechnique::Pcss;
-      result.notes.push_back(asset.source_name + ": area light \"" + source.name + "\": " + technique.error().message +
-                             "; using pcss");
-    }
+    auto settings = file_light_settings(asset, source);
+    if (!settings) return settings.error();
+    result.settings = settings.value();
     result.from_file = true;
     return result;
   }

@@ -66,15 +66,16 @@ Camera camera_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>&
 // The scene's area light: the asset's first one (Penumbra's extras schema,
 // docs/CONTENT.md) placed by its node, or, when it has none, a default light
 // above the scene's centre, facing down, a tenth of the scene's size across.
-// Shadow technique "vir" (issue #5) plays as PCSS until VIR exists.
+// The file's "penumbra_shadow_*" keys set the shadow settings
+// (render/shadow_settings_schema.h); an error names the file, key and limit.
 struct SceneAreaLight {
   AreaLight light;
   ShadowSettings settings;
   bool from_file = false;
   std::vector<std::string> notes;  // what was substituted, for the log
 };
-SceneAreaLight area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
-                                    const Bounds& scene_bounds);
+Result<SceneAreaLight> area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
+                                            const Bounds& scene_bounds);
 
 // Triangles of every primitive the instance draws, in its current pose, minus
 // `origin`: the CPU twin of the skinning pass (anim::world_positions_of_primitive),

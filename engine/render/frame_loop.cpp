@@ -76,7 +76,9 @@ Status FrameLoop::load_asset_scene() {
   scene_.asset = instance;
   scene_.camera = registry_.create();
   registry_.add(scene_.camera, camera_for_asset(*asset_, world, bounds, aspect));
-  SceneAreaLight light = area_light_for_asset(*asset_, world, bounds);
+  auto area_light = area_light_for_asset(*asset_, world, bounds);
+  if (!area_light) return area_light.error();
+  SceneAreaLight& light = area_light.value();
   const bool overridden = options_.shadow_settings || options_.shadow_technique;
   if (!overridden)
     for (const std::string& note : light.notes) PENUMBRA_INFO("%s", note.c_str());

@@ -155,11 +155,11 @@ struct PunctualLight {
 //   "penumbra_width": 2.0, "penumbra_height": 1.0  rectangle size in metres (>= 0)
 //   "penumbra_color": [1, 1, 1]                   linear RGB
 //   "penumbra_intensity": 10.0                    radiant power scale (>= 0)
-//   "penumbra_shadow_technique": "vir"            "vir" | "mvr" | "pcss" | "none"
-//   "penumbra_shadow_views": 32                   light samples V (1..256)
-//   "penumbra_shadow_resolution": 1024            depth-buffer size R (16..4096)
-//   "penumbra_shadow_constant_bias": 0.001, "penumbra_shadow_slope_bias": 1.5,
-//   "penumbra_shadow_normal_offset": 1.0          in texels
+//   "penumbra_shadow_<setting>": value           any shadow setting (render/shadow_settings_schema.h:
+//                                                 views, resolution, technique, vir.density, ...)
+// The importer checks only that a setting's value is a number, a bool or a
+// string; its name and range are checked when the scene is set up
+// (render::area_light_for_asset), by the same table the CLIs use.
 // The rectangle lies in the node's local XY plane, centred on its origin,
 // emitting along local -Z (like KHR_lights_punctual spot lights). Every key
 // but the marker is optional, defaults below. docs/CONTENT.md is the guide.
@@ -168,12 +168,12 @@ struct AreaLight {
   float width = 1.0f, height = 1.0f;
   glm::vec3 color{1.0f};
   float intensity = 10.0f;
-  std::string shadow_technique = "vir";
-  uint32_t shadow_views = 32;
-  uint32_t shadow_resolution = 1024;
-  float shadow_constant_bias = 0.001f;
-  float shadow_slope_bias = 1.5f;
-  float shadow_normal_offset = 1.0f;
+  // The "penumbra_shadow_*" keys, by name: the name after the
+  // prefix, the value as text, and where it was ("nodes[2].extras.penumbra_shadow_views").
+  struct ShadowSetting {
+    std::string name, value, where;
+  };
+  std::vector<ShadowSetting> shadow_settings;
 };
 
 struct Asset {

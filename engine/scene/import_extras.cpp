@@ -1,6 +1,7 @@
 // Materials, cameras, KHR_lights_punctual lights, and Penumbra's area lights
 // from node extras (schema in asset.h).
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "scene/import_passes.h"
@@ -27,6 +28,21 @@ glm::vec3 colour(const ImportContext& ctx, const std::vector<double>& c, const s
   return {finite(ctx, c[0], where), finite(ctx, c[1], where), finite(ctx, c[2], where)};
 }
 
+constexpr std::string_view kShadowPrefix = "penumbra_shadow_";
+
+// A shadow setting's value as the settings table reads it: a whole number
+// exactly, other numbers in their shortest form, true/false, or the string.
+std::string setting_text(const ImportContext& ctx, const tinygltf::Value& v, const std::string& where) {
+  if (v.IsBool()) return v.Get<bool>() ? "true" : "false";
+  if (v.IsString()) return v.Get<std::string>();
+  if (!v.IsNumber()) ctx.fail(where, "must be a number, true/false or a name");
+  const double d = v.GetNumberAsDouble();
+  if (!std::isfinite(d)) ctx.fail(where, "is not finite");
+  char text[32];
+  const auto [end, error] = std::to_chars(text, text + sizeof(text), d);
+  return std::string(text, error == std::errc() ? end : text);
+}
+
 void read_area_light(const ImportContext& ctx, const tinygltf::Value& extras, AreaLight& light, const std::string& where) {
   constexpr double kBig = 1e30;
   for (const std::string& key : extras.Keys()) {
@@ -37,23 +53,14 @@ void read_area_light(const ImportContext& ctx, const tinygltf::Value& extras, Ar
     else if (key == "penumbra_width") light.width = number_in(ctx, v, w, 0.0, kBig);
     else if (key == "penumbra_height") light.height = number_in(ctx, v, w, 0.0, kBig);
     else if (key == "penumbra_intensity") light.intensity = number_in(ctx, v, w, 0.0, kBig);
-    else if (key == "penumbra_shadow_views") light.shadow_views = uint32_t(number_in(ctx, v, w, 1, 256));
-    else if (key == "penumbra_shadow_resolution") light.shadow_resolution = uint32_t(number_in(ctx, v, w, 16, 4096));
-    else if (key == "penumbra_shadow_constant_bias") light.shadow_constant_bias = number_in(ctx, v, w, -kBig, kBig);
-    else if (key == "penumbra_shadow_slope_bias") light.shadow_slope_bias = number_in(ctx, v, w, -kBig, kBig);
-    else if (key == "penumbra_shadow_normal_offset") light.shadow_normal_offset = number_in(ctx, v, w, -kBig, kBig);
     else if (key == "penumbra_color") {
       if (!v.IsArray() || v.ArrayLen() != 3) ctx.fail(w, "needs 3 numbers");
       for (int c = 0; c < 3; ++c) light.color[c] = number_in(ctx, v.Get(c), w, 0.0, kBig);
-    } else if (key == "penumbra_shadow_technique") {
-      const std::string t = v.IsString() ? v.Get<std::string>() : std::string();
-      if (t != "vir" && t != "mvr" && t != "pcss" && t != "none") ctx.fail(w, "must be \"vir\", \"mvr\", \"pcss\" or \"none\"");
-      light.shadow_technique = t;
+    } else if (key.starts_with(kShadowPrefix)) {
+      light.shadow_settings.push_back({key.substr(kShadowPrefix.size()), setting_text(ctx, v, w), w});
     } else {
       ctx.warn(w, "unknown Penumbra key; ignored");
     }
-    if ((key == "penumbra_shadow_views" || key == "penumbra_shadow_resolution") && v.GetNumberAsDouble() != std::floor(v.GetNumberAsDouble()))
-      ctx.fail(w, "must be an integer");
   }
 }
 

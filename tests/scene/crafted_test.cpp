@@ -142,10 +142,16 @@ TEST(GltfCrafted, AreaLightIsReadFromNodeExtras) {
   EXPECT_FLOAT_EQ(l.width, 2.0f);
   EXPECT_FLOAT_EQ(l.height, 1.0f);
   EXPECT_EQ(l.color, glm::vec3(1, 0.5f, 0.25f));
-  EXPECT_EQ(l.shadow_technique, "pcss");
-  EXPECT_EQ(l.shadow_views, 64u);
-  const std::string bad = R"({"asset":{"version":"2.0"},"nodes":[{"extras":{"penumbra_area_light":1,"penumbra_shadow_views":0}}]})";
-  EXPECT_EQ(rejected(load_text(bad)), "test.gltf: nodes[0].extras.penumbra_shadow_views: 0.000000 is outside 1.000000..256.000000");
+  // The shadow settings as text, by key; their names and ranges are the
+  // settings table's (AssetSceneTest.TheFilesShadowSettingsGoThroughTheTable).
+  ASSERT_EQ(l.shadow_settings.size(), 2u);
+  EXPECT_EQ(l.shadow_settings[0].name, "technique");
+  EXPECT_EQ(l.shadow_settings[0].value, "pcss");
+  EXPECT_EQ(l.shadow_settings[1].name, "views");
+  EXPECT_EQ(l.shadow_settings[1].value, "64");
+  EXPECT_EQ(l.shadow_settings[1].where, "nodes[0].extras.penumbra_shadow_views");
+  const std::string bad = R"({"asset":{"version":"2.0"},"nodes":[{"extras":{"penumbra_area_light":1,"penumbra_shadow_views":[1]}}]})";
+  EXPECT_EQ(rejected(load_text(bad)), "test.gltf: nodes[0].extras.penumbra_shadow_views: must be a number, true/false or a name");
 }
 
 TEST(GltfCrafted, NormalizedShortsFollowTheSpecFormula) {

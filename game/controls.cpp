@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "anim/animation_systems.h"
 #include "render/components.h"
+#include "render/shadow_settings_schema.h"
 #include "shared/point_types.h"
 
 namespace penumbra::game {
@@ -32,6 +34,15 @@ float axis(const InputState& input, Key negative, Key positive) {
 glm::quat light_orientation(const LightControls& light) {
   return glm::angleAxis(glm::radians(light.yaw_degrees), glm::vec3(0.0f, 1.0f, 0.0f)) *
          glm::angleAxis(glm::radians(light.pitch_degrees), glm::vec3(1.0f, 0.0f, 0.0f));
+}
+
+// The settings the controls show, as `settings` has them.
+void show_settings(DemoControls& controls, const render::ShadowSettings& settings) {
+  controls.technique = settings.technique;
+  controls.views = settings.views;
+  controls.resolution = settings.resolution;
+  controls.lod = settings.vir.lod;
+  controls.hybrid = settings.vir.hybrid;
 }
 
 render::ShadowSettings settings_with(const render::ShadowSettings& current, const DemoControls& controls) {
@@ -192,21 +203,28 @@ Status apply_controls(DemoControls& controls, const std::optional<DemoControls>&
   controls.lod = controls.lod % PENUMBRA_MAX_POINT_LEVELS;
   controls.shadow_map_layer = std::min(controls.shadow_map_layer, std::max(1u, controls.views) - 1);
   loop.set_debug_view(controls.debug_view, controls.shadow_map_layer);
-  const render::ShadowSettings wanted = settings_with(*settings, controls);
-  if (wanted.technique == settings->technique && wanted.views == settings->views &&
+  render::ShadowSettings wanted = settings_with(*settings, controls);
+  const std::vector<std::string> assignments = std::exchange(controls.shadow_assignments, {});
+  for (const std::string& assignment : assignments)
+    if (Status set = render::apply_shadow_assignment(wanted, assignment); !set) return set;
+  if (!assignments.empty()) show_settings(controls, wanted);  // an assignment may set what the controls show
+  if (assignments.empty() && wanted.technique == settings->technique && wanted.views == settings->views &&
       wanted.resolution == settings->resolution && wanted.vir.lod == settings->vir.lod &&
       wanted.vir.hybrid == settings->vir.hybrid && wanted.vir.sampling_view == settings->vir.sampling_view) {
     return Ok{};
   }
-  if (Status set = loop.set_shadow_settings(wanted); !set) {
-    controls.technique = settings->technique;
-    controls.views = settings->views;
-    controls.resolution = settings->resolution;
-    controls.lod = settings->vir.lod;
-    controls.hybrid = settings->vir.hybrid;
-    return set;
-  }
-  return Ok{};
+  // Applied or refused by this frame's apply_shadow_settings_requests
+  // (take_refused_settings shows a refusal).
+  return loop.request_shadow_settings(wanted);
+}
+
+std::optional<std::string> take_refused_settings(DemoControls& controls, render::FrameLoop& loop) {
+  auto refusal = loop.take_shadow_settings_refusal();
+  if (!refusal) return std::nullopt;
+  // The controls show what is rendered.
+  if (const auto* settings = loop.registry().try_get<render::ShadowSettings>(loop.scene().light))
+    show_settings(controls, *settings);
+  return refusal->reason;
 }
 
 }  // namespace penumbra::game

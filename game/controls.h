@@ -62,9 +62,12 @@ void press_key(DemoControls& controls, Key key, bool shift);
 DemoControls controls_from_loop(render::FrameLoop& loop);
 
 // Applies the controls to the loop: what differs from `applied` (the
-// controls last applied; nullopt: everything). Shadow settings the device
-// cannot do are refused with an error and the controls fall back to the
-// loop's current settings.
+// controls last applied; nullopt: everything). Changed shadow settings go as
+// a request that the frame's apply_shadow_settings_requests system applies
+// or refuses; a light placed at non-finite numbers is refused here.
 Status apply_controls(DemoControls& controls, const std::optional<DemoControls>& applied, render::FrameLoop& loop);
+// After the frame: the reason its settings request was refused, if it was,
+// with the controls set back to the loop's current settings.
+std::optional<std::string> take_refused_settings(DemoControls& controls, render::FrameLoop& loop);
 
 }  // namespace penumbra::game

@@ -31,6 +31,7 @@ render::FrameLoopOptions loop_options(const DemoOptions& options, uint32_t frame
   loop.shadow_resolution = options.resolution;
   loop.vir_hybrid = options.vir_hybrid;
   loop.vir_costs = options.vir_costs;
+  loop.shadow_assignments = options.shadow_assignments;
   if (!options.sampling_view_path.empty()) loop.vir_sampling_view = options.sampling_view_mode;
   return loop;
 }

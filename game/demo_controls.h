@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -53,6 +54,10 @@ struct DemoControls {
   uint32_t trace_frames_requested = 0;  // capture a trace of the next N frames
   bool quit_requested = false;
   std::optional<glm::uvec2> resize_request;  // a script's "resize W H": the window, or headless the frame
+  // Any shadow setting as "name=value" (render/shadow_settings_schema.h:
+  // a script's "set", the overlay's settings panel), requested with the rest
+  // on the next apply_controls.
+  std::vector<std::string> shadow_assignments;
 };
 
 }  // namespace penumbra::game

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "points/hybrid_costs.h"
+#include "render/shadow_settings_schema.h"
 #include "shared/shadow_types.h"
 
 namespace penumbra::game {
@@ -39,6 +40,11 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
   std::string vir_costs;
   app.add_option("--vir-costs", vir_costs,
                  "VIR: the hybrid's cost constants from this file (penumbra-bench --fit-costs; default: lavapipe's)");
+  app.add_option("--shadow-set", options.shadow_assignments,
+                 "Any shadow setting as name=value, after --technique/--views/--res (repeatable; "
+                 "--list-shadow-settings lists them)");
+  bool list_settings = false;
+  app.add_flag("--list-shadow-settings", list_settings, "Print every shadow setting with its range and default, and exit");
   app.add_flag("--headless", options.headless, "Render offscreen even when a display exists");
   app.add_option("--frames", options.frames, "Frames to render (headless default 60; windowed: until closed)")
       ->check(CLI::PositiveNumber);
@@ -85,6 +91,18 @@ std::optional<int> parse_options(int argc, char** argv, DemoOptions& options) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  if (list_settings) {
+    std::printf("Shadow settings (--shadow-set name=value, the script's set, penumbra_shadow_<name> in a scene file):\n%s",
+                render::describe_shadow_settings().c_str());
+    return 0;
+  }
+  // Refused now, before a device is made, naming the option.
+  render::ShadowSettings scratch;
+  for (const std::string& assignment : options.shadow_assignments)
+    if (Status valid = render::apply_shadow_assignment(scratch, assignment); !valid) {
+      std::fprintf(stderr, "--shadow-set %s: %s\n", assignment.c_str(), valid.error().message.c_str());
+      return 2;
+    }
   if (options.sync_validation) options.validate = true;
   if (!vir_costs.empty()) {
     auto costs = points::load_hybrid_costs(vir_costs);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fg_vulkan/vulkan_backend.h"
 #include "points/raster_or_points.h"
@@ -43,6 +44,7 @@ struct DemoOptions {
   // 7-10 ms a frame cheaper (docs/BENCHMARKS.md, "The demo's frame rate").
   bool vir_hybrid = false;
   std::optional<points::HybridCosts> vir_costs;  // --vir-costs FILE, loaded (points/hybrid_costs.h)
+  std::vector<std::string> shadow_assignments;   // --shadow-set name=value (render/shadow_settings_schema.h)
 };
 
 // Parses argv; returns the exit code to end with when parsing ended the

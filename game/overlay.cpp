@@ -154,7 +154,7 @@ void Overlay::build(const OverlayModel& model, DemoControls& controls) {
   window_rects_.clear();
   if (controls.overlay_visible) {  // hidden: an empty frame, so record() draws nothing
     window_rects_.push_back(draw_stats_window(model, layout));
-    window_rects_.push_back(draw_controls_window(controls, trace_frames_, layout));
+    window_rects_.push_back(draw_controls_window(controls, model.shadow_settings ? &*model.shadow_settings : nullptr, trace_frames_, layout));
   }
   ImGui::Render();
   wants_mouse_ = io.WantCaptureMouse;

@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -79,6 +80,7 @@ struct OverlayModel {
   double transient_mb = 0.0;             // the frame graph's pooled transients (10^6 bytes)
   uint32_t validation_errors = 0;
   std::string reload_error;              // shown in red when not empty
+  std::optional<render::ShadowSettings> shadow_settings;  // the light's, for the settings panel
 };
 
 // Where make_overlay_model reads from.

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <span>
+#include <string>
 
+#include "render/shadow_settings_schema.h"
 #include "shared/point_types.h"
 
 namespace penumbra::game {
@@ -175,6 +177,45 @@ void shadow_controls(DemoControls& controls) {
   ImGui::EndDisabled();
 }
 
+// Every setting of the settings table (render/shadow_settings_schema.h),
+// closed at first: an edit goes out as a "name=value" assignment, requested
+// and checked like any other (a refusal shows in the stats window). Numbers
+// are sent on Enter, so a half-typed one is not refused.
+void all_shadow_settings(const render::ShadowSettings& current, DemoControls& controls) {
+  if (!ImGui::CollapsingHeader("all shadow settings")) return;
+  for (const render::ShadowSettingField& field : render::shadow_setting_fields()) {
+    const std::string name(field.name);
+    const double value = field.get(current);
+    std::string text;
+    switch (field.kind) {
+      case render::SettingKind::Bool: {
+        bool on = value != 0.0;
+        if (ImGui::Checkbox(name.c_str(), &on)) text = on ? "true" : "false";
+        break;
+      }
+      case render::SettingKind::Choice: {
+        const auto index = static_cast<size_t>(value);
+        if (!ImGui::BeginCombo(name.c_str(), std::string(field.choices[index]).c_str())) break;
+        for (size_t i = 0; i < field.choices.size(); ++i)
+          if (ImGui::Selectable(std::string(field.choices[i]).c_str(), i == index)) text = field.choices[i];
+        ImGui::EndCombo();
+        break;
+      }
+      case render::SettingKind::Integer:
+      case render::SettingKind::Real: {
+        double edited = value;
+        if (ImGui::InputDouble(name.c_str(), &edited, 0.0, 0.0,
+                               field.kind == render::SettingKind::Integer ? "%.0f" : "%.6g",
+                               ImGuiInputTextFlags_EnterReturnsTrue))
+          text = std::to_string(edited);
+        break;
+      }
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(field.help).c_str());
+    if (!text.empty()) controls.shadow_assignments.push_back(name + "=" + text);
+  }
+}
+
 void light_controls(LightControls& light) {
   if (!section("area light")) return;
   ImGui::DragFloat3("position", &light.center.x, 0.05f);
@@ -225,12 +266,14 @@ OverlayRect draw_stats_window(const OverlayModel& model, const WindowLayout& lay
   return rect;
 }
 
-OverlayRect draw_controls_window(DemoControls& controls, uint32_t& trace_frames, const WindowLayout& layout) {
+OverlayRect draw_controls_window(DemoControls& controls, const render::ShadowSettings* settings,
+                                 uint32_t& trace_frames, const WindowLayout& layout) {
   place_next_window(ImVec2(layout.display_width - kMargin, kMargin), ImVec2(1.0f, 0.0f), kControlsSize, layout);
   const bool expanded = ImGui::Begin("controls");
   const OverlayRect rect = current_window_rect();
   if (expanded) {
     shadow_controls(controls);
+    if (settings) all_shadow_settings(*settings, controls);
     light_controls(controls.light);
     animation_controls(controls);
     debug_view_controls(controls);

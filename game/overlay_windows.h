@@ -22,6 +22,9 @@ OverlayRect draw_stats_window(const OverlayModel& model, const WindowLayout& lay
 // The controls: shadow technique, V, R, LoD, the light, animation, debug
 // view, screenshot and trace requests. Top right. `trace_frames` is the N of
 // "trace next N frames", kept by the caller across frames.
-OverlayRect draw_controls_window(DemoControls& controls, uint32_t& trace_frames, const WindowLayout& layout);
+// `settings`: the light's current shadow settings, for the "all shadow
+// settings" panel; null: the scene has none.
+OverlayRect draw_controls_window(DemoControls& controls, const render::ShadowSettings* settings,
+                                 uint32_t& trace_frames, const WindowLayout& layout);
 
 }  // namespace penumbra::game

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "render/asset_scene.h"
+#include "render/shadow_settings_schema.h"
 
 namespace penumbra::game {
 namespace {
@@ -20,7 +21,7 @@ struct EventName {
 constexpr EventName kEvents[] = {
     {"camera", Type::Camera},       {"press", Type::Press},  {"hold", Type::Hold},
     {"look", Type::Look},           {"light", Type::Light},  {"technique", Type::Technique},
-    {"views", Type::Views},         {"res", Type::Resolution}, {"lod", Type::Lod}, {"resize", Type::Resize},
+    {"views", Type::Views},         {"res", Type::Resolution}, {"lod", Type::Lod}, {"set", Type::Set}, {"resize", Type::Resize},
     {"screenshot", Type::Screenshot}, {"quit", Type::Quit}};
 
 std::string_view event_name(Type type) {
@@ -112,6 +113,16 @@ Result<Script> parse_script(const std::string& text, const std::string& source) 
                                               " to 16384");
         }
         event.number = static_cast<uint32_t>(number);
+        break;
+      }
+      case Type::Set: {
+        std::string value;
+        if (!(in >> word >> value)) return line_error(source, line, "set needs a shadow setting and a value");
+        // Checked against the table now, so a typo stops the script before it plays.
+        render::ShadowSettings scratch;
+        if (Status valid = render::set_shadow_setting(scratch, word, value); !valid)
+          return line_error(source, line, valid.error().message);
+        event.path = word + "=" + value;
         break;
       }
       case Type::Resize: {
@@ -241,6 +252,12 @@ std::string script_text(const Script& script) {
       case Type::Resolution:
       case Type::Lod: std::snprintf(line, sizeof line, "%.4f %s %u\n", e.time_s, name.c_str(), e.number); break;
       case Type::Resize: std::snprintf(line, sizeof line, "%.4f resize %g %g\n", e.time_s, e.values[0], e.values[1]); break;
+      case Type::Set: {
+        const size_t eq = e.path.find('=');
+        std::snprintf(line, sizeof line, "%.4f set %s %s\n", e.time_s, e.path.substr(0, eq).c_str(),
+                      e.path.substr(eq + 1).c_str());
+        break;
+      }
       case Type::Screenshot: std::snprintf(line, sizeof line, "%.4f screenshot %s\n", e.time_s, e.path.c_str()); break;
       case Type::Quit: std::snprintf(line, sizeof line, "%.4f quit\n", e.time_s); break;
     }
@@ -274,6 +291,7 @@ void ScriptPlayer::advance(double time_s, DemoControls& controls, InputState& in
       case Type::Views: controls.views = e.number; break;
       case Type::Resolution: controls.resolution = e.number; break;
       case Type::Lod: controls.lod = e.number; break;
+      case Type::Set: controls.shadow_assignments.push_back(e.path); break;
       case Type::Resize: controls.resize_request = glm::uvec2(e.values[0], e.values[1]); break;
       case Type::Screenshot:
         controls.screenshot_requested = true;

@@ -11,6 +11,7 @@
 //   1.5        light       0 6 1           # the light's centre
 //   2.0        technique   mvr             # off, vir, mvr, mvr_layered, mvr_multiview, pcss
 //   2.0        views 8  |  res 512  |  lod 1
+//   2.5        set         vir.density 2   # any shadow setting (penumbra --list-shadow-settings)
 //   3.0        screenshot  shot.png
 //   4.0        quit
 #include <cstdint>
@@ -23,7 +24,7 @@
 namespace penumbra::game {
 
 struct ScriptEvent {
-  enum class Type : uint8_t { Camera, Press, Hold, Look, Light, Technique, Views, Resolution, Lod, Resize, Screenshot, Quit };
+  enum class Type : uint8_t { Camera, Press, Hold, Look, Light, Technique, Views, Resolution, Lod, Set, Resize, Screenshot, Quit };
   double time_s = 0.0;
   Type type = Type::Quit;
   Key key = Key::Escape;
@@ -31,7 +32,7 @@ struct ScriptEvent {
   float values[5] = {};  // camera: x y z yaw pitch; hold: seconds; look: dx dy; light: x y z; resize: width height
   uint32_t number = 0;   // views, res, lod
   render::ShadowTechnique technique = render::ShadowTechnique::Off;
-  std::string path;      // screenshot
+  std::string path;      // screenshot; set: "name=value"
   int line = 0;          // where it came from, for messages
 };
 

@@ -74,9 +74,12 @@ OverlayModel DemoSession::overlay_model() {
   if (vir && frames_ % kPointStatsEveryFrames == 0) point_stats_ = loop_->point_stats();
   std::string errors = reload_error_;
   if (!settings_error_.empty()) errors += (errors.empty() ? "" : "\n") + settings_error_;
-  return make_overlay_model({loop_->graph().last_timings(), loop_->graph().pool(), frame_history_.ms(),
-                             vir ? &point_stats_ : nullptr, device_.validation_error_count(), errors,
-                             vir ? &loop_->renderer().area_shadows().hybrid_plan() : nullptr});
+  OverlayModel model = make_overlay_model({loop_->graph().last_timings(), loop_->graph().pool(), frame_history_.ms(),
+                                           vir ? &point_stats_ : nullptr, device_.validation_error_count(), errors,
+                                           vir ? &loop_->renderer().area_shadows().hybrid_plan() : nullptr});
+  if (const auto* settings = loop_->registry().try_get<render::ShadowSettings>(loop_->scene().light))
+    model.shadow_settings = *settings;
+  return model;
 }
 
 void DemoSession::begin_frame(const InputState* window_input, float dt_s) {
@@ -112,6 +115,13 @@ void DemoSession::begin_frame(const InputState* window_input, float dt_s) {
 
 Status DemoSession::end_frame(const fg::FrameTimings& timings) {
   ++frames_;
+  // A settings request this frame refused (the system logged it): shown, and
+  // the controls back on what is rendered.
+  if (std::optional<std::string> refused = take_refused_settings(controls_, *loop_)) {
+    settings_error_ = *refused;
+    settings_error_until_s_ = clock_s() + kSettingsErrorShown_s;
+    applied_ = controls_;
+  }
   if (trace_frames_left_ > 0) {
     trace_.add_frame(timings);
     if (--trace_frames_left_ == 0) {

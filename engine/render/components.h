@@ -1,13 +1,17 @@
 #pragma once
-// Scene components of the first frame. Plain structs, stored densely by the
-// ECS; systems in render/systems.h transform them.
+// The scene's components: plain structs, stored densely by the ECS. The CPU
+// systems of render/systems.h transform them; the Render-phase systems of
+// render/render_systems.h turn the frame packet into frame-graph passes.
 #include <algorithm>
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/result.h"
 #include "lights/area_light.h"
 #include "points/vir_settings.h"
 #include "render/mesh_shapes.h"
@@ -115,6 +119,24 @@ struct ShadowSettings {
 inline uint32_t effective_view_count(const ShadowSettings& settings) {
   return settings.technique == ShadowTechnique::Pcss ? 1u : std::max(settings.views, 1u);
 }
+
+// The game's request for new shadow settings, on the light. The
+// apply_shadow_settings_requests system (Input phase) checks it against the
+// settings table's ranges (render/shadow_settings_schema.h) and the device
+// (ShadowSettingsCheck), then applies it or refuses it naming the limit
+// (ShadowSettingsRefusal); the request is gone either way.
+struct ShadowSettingsRequest {
+  ShadowSettings wanted;
+};
+struct ShadowSettingsRefusal {
+  std::string reason;  // "views: 300 is outside 1..256"
+  ShadowSettings wanted;
+};
+// What the device allows, as the renderer checks it (AreaShadows::check_settings),
+// put on the light by the frame loop.
+struct ShadowSettingsCheck {
+  std::function<Status(const ShadowSettings&)> fits;
+};
 
 // Written by the light-sampling system: this frame's sample positions.
 struct LightSamples {

@@ -6,6 +6,7 @@
 #include "render/asset_scene.h"
 #include "render/components.h"
 #include "render/render_systems.h"
+#include "render/shadow_settings_schema.h"
 #include "render/skinning_system.h"
 #include "render/systems.h"
 #include "render/view_math.h"
@@ -89,10 +90,15 @@ Status FrameLoop::load_asset_scene() {
   if (options_.vir_sampling_view) light.settings.vir.sampling_view = *options_.vir_sampling_view;
   if (options_.vir_hybrid) light.settings.vir.hybrid = *options_.vir_hybrid;
   if (options_.vir_costs) light.settings.vir.costs = *options_.vir_costs;
-  if (Status fits = renderer_->check_shadow_settings(light.settings); !fits) return fits;
+  for (const std::string& assignment : options_.shadow_assignments)
+    if (Status set = apply_shadow_assignment(light.settings, assignment); !set) return set;
+  if (Status fits = check_shadow_settings(light.settings); !fits) return fits;
   scene_.light = registry_.create();
   registry_.add(scene_.light, light.light);
   registry_.add(scene_.light, light.settings);
+  registry_.add(scene_.light, ShadowSettingsCheck{[renderer = renderer_.get()](const ShadowSettings& settings) {
+                  return renderer->check_shadow_settings(settings);
+                }});
   registry_.add(scene_.light, LightSamples{});
   scene_.frame = registry_.create();
   registry_.add(scene_.frame, FramePacket{});
@@ -120,12 +126,31 @@ void FrameLoop::set_shadows(bool enabled) {
   }
 }
 
+Status FrameLoop::check_shadow_settings(const ShadowSettings& settings) const {
+  if (Status in_range = check_shadow_setting_ranges(settings); !in_range) return in_range;
+  return renderer_->check_shadow_settings(settings);
+}
+
 Status FrameLoop::set_shadow_settings(const ShadowSettings& settings) {
   auto* current = registry_.try_get<ShadowSettings>(scene_.light);
   if (current == nullptr) return Error{"this scene's light has no area-light shadow settings"};
-  if (Status fits = renderer_->check_shadow_settings(settings); !fits) return fits;
+  if (Status fits = check_shadow_settings(settings); !fits) return fits;
   *current = settings;
   return Ok{};
+}
+
+Status FrameLoop::request_shadow_settings(const ShadowSettings& settings) {
+  if (!registry_.try_get<ShadowSettings>(scene_.light)) return Error{"this scene's light has no area-light shadow settings"};
+  registry_.add_or_replace(scene_.light, ShadowSettingsRequest{settings});
+  return Ok{};
+}
+
+std::optional<ShadowSettingsRefusal> FrameLoop::take_shadow_settings_refusal() {
+  auto* refusal = registry_.try_get<ShadowSettingsRefusal>(scene_.light);
+  if (!refusal) return std::nullopt;
+  ShadowSettingsRefusal taken = std::move(*refusal);
+  registry_.remove<ShadowSettingsRefusal>(scene_.light);
+  return taken;
 }
 
 void FrameLoop::set_size(uint32_t width, uint32_t height) {

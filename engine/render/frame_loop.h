@@ -47,6 +47,9 @@ struct FrameLoopOptions {
   std::optional<uint32_t> vir_sampling_view;  // VirSettings::sampling_view
   std::optional<bool> vir_hybrid;             // VirSettings::hybrid
   std::optional<points::HybridCosts> vir_costs;  // VirSettings::costs (points/hybrid_costs.h: a device's fitted file)
+  // "name=value" assignments through the settings table
+  // (render/shadow_settings_schema.h), after everything above.
+  std::vector<std::string> shadow_assignments;
   // Threads for the schedule's parallel systems (ecs::Schedule::set_threads).
   uint32_t schedule_threads = 1;
   bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
@@ -85,8 +88,15 @@ class FrameLoop {
 
   // Off and back on (the area light's technique returns to what it was).
   void set_shadows(bool enabled);
-  // The area light's shadow settings (glTF scenes); error when they exceed the device.
+  // The area light's shadow settings (glTF scenes), now; an error names the
+  // range (render/shadow_settings_schema.h) or device limit they break.
   Status set_shadow_settings(const ShadowSettings& settings);
+  Status check_shadow_settings(const ShadowSettings& settings) const;
+  // The game's way: a request the next frame's apply_shadow_settings_requests
+  // system applies or refuses; the refusal, naming the limit, is taken here
+  // once that frame has run. Error only when the light has no settings.
+  Status request_shadow_settings(const ShadowSettings& settings);
+  std::optional<ShadowSettingsRefusal> take_shadow_settings_refusal();
   void set_size(uint32_t width, uint32_t height);
   void set_readback_shadow_maps(bool enabled) { options_.readback_shadow_maps = enabled; }
   // Every following frame ends with an "overlay" pass calling `overlay`

@@ -260,7 +260,8 @@ std::string describe_shadow_settings() {
   for (const ShadowSettingField& field : shadow_setting_fields()) {
     std::string line = "  " + std::string(field.name);
     line.resize(std::max<size_t>(line.size() + 1, 30), ' ');
-    line += std::string(kKinds[static_cast<size_t>(field.kind)]) + " " + range_text(field) + ", default " +
+    const std::string range = field.kind == SettingKind::Bool ? "" : " " + range_text(field);
+    line += std::string(kKinds[static_cast<size_t>(field.kind)]) + range + ", default " +
             shadow_setting_text(defaults, field) + ": " + std::string(field.help);
     if (!field.alias.empty()) line += " (also " + std::string(field.alias) + ")";
     text += line + "\n";

@@ -6,8 +6,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "anim/animation_systems.h"
+#include "core/log.h"
 #include "render/asset_scene.h"
 #include "render/components.h"
+#include "render/shadow_settings_schema.h"
 #include "lights/light_view.h"
 #include "render/view_math.h"
 
@@ -154,7 +156,31 @@ void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ec
   });
 }
 
+void apply_shadow_settings_requests(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext&) {
+  registry.view<const ShadowSettingsRequest, ShadowSettings>().each(
+      [&](ecs::Entity light, const ShadowSettingsRequest& request, ShadowSettings& settings) {
+        Status fits = check_shadow_setting_ranges(request.wanted);
+        if (const auto* check = registry.try_get<const ShadowSettingsCheck>(light); fits && check && check->fits)
+          fits = check->fits(request.wanted);
+        commands.remove<ShadowSettingsRequest>(light);
+        if (fits) {
+          settings = request.wanted;
+          return;
+        }
+        PENUMBRA_WARN("shadow settings refused: %s", fits.error().message.c_str());
+        if (auto* refusal = registry.try_get<ShadowSettingsRefusal>(light))
+          *refusal = {fits.error().message, request.wanted};
+        else
+          commands.add(light, ShadowSettingsRefusal{fits.error().message, request.wanted});
+      });
+}
+
 void register_render_systems(ecs::Schedule& schedule) {
+  schedule.add_system({.name = "apply_shadow_settings_requests",
+                       .phase = ecs::Phase::Input,
+                       .reads = ecs::components<ShadowSettingsRequest, ShadowSettingsCheck>(),
+                       .writes = ecs::components<ShadowSettings, ShadowSettingsRefusal>(),
+                       .run = &apply_shadow_settings_requests});
   schedule.add_system({.name = "spin_entities",
                        .phase = ecs::Phase::Simulate,
                        .reads = ecs::components<Spin>(),

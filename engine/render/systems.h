@@ -1,12 +1,16 @@
 #pragma once
-// The first frame's CPU systems, registered on a schedule by
-// register_render_systems(): spin (Simulate) → world matrices (Hierarchy) →
-// extract the frame packet (Extract). The Render phase (adding frame-graph
-// passes) runs from the Renderer, which owns the GPU objects.
+// The scene's CPU systems, registered on a schedule by
+// register_render_systems(): settings requests (Input) → spin (Simulate) →
+// world matrices (Hierarchy) → light samples (LightSampling) → the frame
+// packet (Extract). The Render phase's systems, which add the frame-graph
+// passes, are render/render_systems.h's.
 #include "ecs/ecs.h"
 
 namespace penumbra::render {
 
+// Input: each light's ShadowSettingsRequest applied or refused (components.h).
+void apply_shadow_settings_requests(ecs::Registry& registry, ecs::CommandBuffer& commands,
+                                    const ecs::FrameContext& frame);
 void spin_entities(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 void update_world_matrices(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 // LightSampling: each area light's V sample positions (PCSS: its centre).

@@ -225,7 +225,10 @@ TEST_F(OverlayTest, BuildingWithoutInputLeavesTheControlsAlone) {
   controls.debug_view = DebugView::ShadowMap;  // shows the layer slider too
   controls.shadow_map_layer = 3;
   const DemoControls before = controls;
-  for (int frame = 0; frame < 3; ++frame) overlay->build(OverlayModel{}, controls);
+  OverlayModel model;
+  model.shadow_settings = render::ShadowSettings{};  // the settings panel's widgets too
+  for (int frame = 0; frame < 3; ++frame) overlay->build(model, controls);
+  EXPECT_TRUE(controls.shadow_assignments.empty());
   EXPECT_EQ(controls.technique, before.technique);
   EXPECT_EQ(controls.views, before.views);
   EXPECT_EQ(controls.resolution, before.resolution);

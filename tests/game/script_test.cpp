@@ -37,6 +37,26 @@ TEST(Script, ParsesEveryEventAndSortsByTime) {
   EXPECT_EQ(e[10].type, ScriptEvent::Type::Quit);
 }
 
+// "set" takes any shadow setting of the settings table; the player queues it
+// for apply_controls, and the script's text gives it back.
+TEST(Script, SetQueuesAShadowSettingAndRoundTrips) {
+  const auto script = parse_script("0.5 set vir.density 2\n0.5 set culling_typo_free 1\n", "tour.txt");
+  ASSERT_FALSE(script) << "an unknown setting stops the script";
+  const auto good = parse_script("0.5 set vir.density 2\n0.6 set technique pcss\n", "tour.txt");
+  ASSERT_TRUE(good) << good.error().message;
+  ASSERT_EQ(good.value().events.size(), 2u);
+  EXPECT_EQ(good.value().events[0].type, ScriptEvent::Type::Set);
+  EXPECT_EQ(good.value().events[0].path, "vir.density=2");
+  ScriptPlayer player(good.value());
+  DemoControls controls;
+  InputState input;
+  player.advance(0.55, controls, input);
+  EXPECT_EQ(controls.shadow_assignments, std::vector<std::string>{"vir.density=2"});
+  const auto again = parse_script(script_text(good.value()), "again.txt");
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(again.value().events[1].path, "technique=pcss");
+}
+
 TEST(Script, ErrorsNameTheFileAndLine) {
   const struct {
     const char* text;
@@ -51,6 +71,9 @@ TEST(Script, ErrorsNameTheFileAndLine) {
       {"0 views 0\n", "tour.txt:1: views needs a count from 1 to 16384"},
       {"0 quit now\n", "tour.txt:1: unexpected 'now' after the quit event"},
       {"0 technique lasers\n", "tour.txt:1: "},
+      {"0 set vir.density\n", "tour.txt:1: set needs a shadow setting and a value"},
+      {"0 set vir.densty 2\n", "tour.txt:1: unknown shadow setting \"vir.densty\""},
+      {"0 set vir.density 99\n", "tour.txt:1: vir.density: 99 is outside 0.05..16"},
   };
   for (const auto& c : cases) {
     const auto script = parse_script(c.text, "tour.txt");

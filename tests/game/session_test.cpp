@@ -84,10 +84,24 @@ TEST_F(DemoSessionTest, RequestsPastTheLimitsAreRefusedAndThePreviousStateStays)
   ASSERT_TRUE(frame(s));
   s.controls().views = PENUMBRA_MAX_LIGHT_VIEWS + 1;
   ASSERT_TRUE(frame(s));
-  EXPECT_NE(s.settings_error().find("at most " + std::to_string(PENUMBRA_MAX_LIGHT_VIEWS)), std::string::npos)
-      << s.settings_error();
+  EXPECT_EQ(s.settings_error(), "views: " + std::to_string(PENUMBRA_MAX_LIGHT_VIEWS + 1) + " is outside 1.." +
+                                   std::to_string(PENUMBRA_MAX_LIGHT_VIEWS))
+      << "the settings table's range, checked by the request's system";
   EXPECT_EQ(s.controls().views, 4u) << "the controls show what is rendered";
   EXPECT_EQ(s.loop().packet().area.views.size(), 4u);
+
+  // Any setting by name (a script's "set", the overlay's panel): applied, or
+  // refused by the device's limit through the same request.
+  const auto& settings = s.loop().registry().get<render::ShadowSettings>(s.loop().scene().light);
+  s.controls().shadow_assignments = {"vir.density=2", "views=8"};
+  ASSERT_TRUE(frame(s));
+  EXPECT_EQ(settings.vir.density, 2.0f);
+  EXPECT_EQ(s.controls().views, 8u) << "an assignment of what the controls show shows in them";
+  EXPECT_EQ(s.loop().packet().area.views.size(), 8u);
+  s.controls().shadow_assignments = {"vir.point_capacity=4294967295"};
+  ASSERT_TRUE(frame(s));
+  EXPECT_EQ(s.settings_error().rfind("vir: 4294967295 points per level: ", 0), 0u) << s.settings_error();
+  EXPECT_EQ(settings.vir.point_capacity, render::VirSettings{}.point_capacity);
 
   const glm::vec3 centre = s.loop().packet().area.shape.center;
   s.controls().light.center.y = std::numeric_limits<float>::quiet_NaN();

@@ -16,6 +16,7 @@
 #include "gpu/device.h"
 #include "render/asset_scene.h"
 #include "render/frame_loop.h"
+#include "render/shadow_settings_schema.h"
 #include "render/sky.h"
 #include "splat_native/native_splat.h"
 
@@ -63,32 +64,10 @@ Result<render::ShadowSettings> settings_for(const BenchConfig& config) {
     if (!costs) return costs.error();
     vir.costs = costs.value();
   }
-  for (const std::string& assignment : config.vir_set) {
-    const size_t eq = assignment.find('=');
-    if (eq == std::string::npos) return Error{"penumbra-bench: --vir-set " + assignment + ": expected name=value"};
-    const std::string name = assignment.substr(0, eq);
-    const double value = std::strtod(assignment.c_str() + eq + 1, nullptr);
-    if (name == "density") vir.density = static_cast<float>(value);
-    else if (name == "conservative") vir.conservative = value != 0.0;
-    else if (name == "centre_rate") vir.centre_rate = value != 0.0;
-    else if (name == "culling") vir.coherence_culling = value != 0.0;
-    else if (name == "cull_cell") vir.cull_cell = static_cast<float>(value);
-    else if (name == "levels") vir.levels = static_cast<uint32_t>(value);
-    else if (name == "lattice") vir.lattice = value != 0.0;
-    else if (name == "fast_pass") vir.fast_pass = value != 0.0;
-    else if (name == "generation_passes") vir.generation_passes = value != 0.0;
-    else if (name == "hybrid") vir.hybrid = value != 0.0;
-    else if (name == "outline_levels") vir.outline_levels = value != 0.0;
-    else if (name == "raster_depth") vir.raster_depth_maps = value != 0.0;
-    else if (name == "outline_texels") vir.outline_texels = static_cast<float>(value);
-    else if (name == "resolve_stride") vir.resolve_stride = static_cast<uint32_t>(value);
-    else if (name == "lod") vir.lod = static_cast<uint32_t>(value);
-    else if (name == "slope_bias") vir.slope_bias_texels = static_cast<float>(value);
-    else if (name == "normal_offset") vir.normal_offset_texels = static_cast<float>(value);
-    else if (name == "depth_bias") vir.depth_bias = static_cast<float>(value);
-    else if (name == "read_first") vir.splat_read = value != 0.0 ? render::SplatRead::ReadFirst : render::SplatRead::AtomicOnly;
-    else return Error{"penumbra-bench: --vir-set: unknown setting " + name};
-  }
+  // VIR's settings by their names in the settings table (render/shadow_settings_schema.h), "vir." implied.
+  for (const std::string& assignment : config.vir_set)
+    if (Status set = render::apply_shadow_assignment(settings, assignment, "vir."); !set)
+      return Error{"penumbra-bench: --vir-set " + assignment + ": " + set.error().message};
   return settings;
 }
 

@@ -134,8 +134,8 @@ Result<SweepOptions> parse_sweep_options(int argc, const char* const* argv, cons
       ->delimiter(',');
   app.add_option("--vir", options.vir_generators, "VIR point generators: compute, raster")->delimiter(',');
   app.add_option("--vir-set", options.vir_set,
-                 "VIR tuning name=value (repeatable): density, conservative, centre_rate, culling, cull_cell, levels, lattice, fast_pass, generation_passes, hybrid, outline_levels, outline_texels, raster_depth, resolve_stride, lod, "
-                 "slope_bias, normal_offset, depth_bias, read_first (1/0: the splat reads before its atomic min; unset: by device)");
+                 "VIR tuning name=value (repeatable): any vir.* setting of the settings table without its \"vir.\" "
+                 "(density=2, culling=0, hybrid=1, splat_read=atomic_only, ...; penumbra --list-shadow-settings lists them)");
   app.add_option("--vir-costs", options.vir_costs,
                  "VIR: the hybrid's cost constants from this file (written by --fit-costs; default: lavapipe's)");
   app.add_option("--fit-costs", options.fit_costs,

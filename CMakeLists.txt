@@ -37,6 +37,7 @@ find_package(CLI11 REQUIRED)
 find_package(meshoptimizer REQUIRED)  # the raster outlines of VIR's hybrid (render/mesh_outline.cpp)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)              # oneTBB: the schedule runs independent systems in parallel (ecs/schedule.cpp)
+find_package(spirv_cross_core CONFIG REQUIRED)  # descriptor layouts from the shaders (gpu/shader_reflection.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # Debian's OpenSubdiv CMake config names a static libosdCPU.a that the package

@@ -17,6 +17,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev libembree-dev libosd-dev libimgui-dev
   nlohmann-json3-dev libcli11-dev libstb-dev libmeshoptimizer-dev libtbb-dev
+  libspirv-cross-c-shared-dev   # SPIRV-Cross: descriptor layouts reflected from the shaders (gpu/shader_reflection.h)
   python3                       # tools/bench/scripts (the VIR ratio check in CI)
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth

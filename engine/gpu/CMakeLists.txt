@@ -18,10 +18,11 @@ penumbra_module(gpu
     pipeline.cpp
     readback.cpp
     shader.cpp
+    shader_reflection.cpp
     swapchain.cpp
     vk_check.cpp
   DEPS penumbra::core Vulkan::Vulkan glfw
-  PRIVATE_DEPS PkgConfig::STB ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS PkgConfig::STB spirv-cross-core ${CMAKE_DL_LIBS})
 # load_shader finds build/shaders by default; $PENUMBRA_SHADER_DIR overrides.
 target_compile_definitions(penumbra_gpu PUBLIC PENUMBRA_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")
 # VK_CHECK messages print paths relative to the source tree.

@@ -19,7 +19,7 @@ std::string shader_directory() {
   return PENUMBRA_SHADER_DIR;
 }
 
-Result<VkShaderModule> load_shader(const Device& device, const std::string& name) {
+Result<std::vector<uint32_t>> load_spirv(const std::string& name) {
   const std::string path = shader_directory() + "/" + name + ".spv";
   std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file)
@@ -31,10 +31,15 @@ Result<VkShaderModule> load_shader(const Device& device, const std::string& name
   file.seekg(0);
   if (size < 20 || size % 4 != 0 || !file.read(reinterpret_cast<char*>(words.data()), size) || words[0] != kSpirvMagic)
     return Error{"shader '" + name + "': " + path + " is not a SPIR-V module"};
+  return words;
+}
 
+Result<VkShaderModule> load_shader(const Device& device, const std::string& name) {
+  auto words = load_spirv(name);
+  if (!words) return words.error();
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = static_cast<size_t>(size);
-  info.pCode = words.data();
+  info.codeSize = words.value().size() * sizeof(uint32_t);
+  info.pCode = words.value().data();
   VkShaderModule module = VK_NULL_HANDLE;
   VK_CHECK_RESULT(vkCreateShaderModule(device.device, &info, nullptr, &module));
   return module;

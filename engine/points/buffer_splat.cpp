@@ -8,6 +8,7 @@
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "gpu/shader_reflection.h"
 #include "points/set_reads.h"
 
 namespace penumbra::points {
@@ -35,11 +36,12 @@ VkBufferImageCopy whole_maps(const fg::ImageDesc& maps) {
 Result<std::unique_ptr<BufferSplat>> BufferSplat::create(Device& device, uint32_t frames_in_flight) {
   std::unique_ptr<BufferSplat> splat(new BufferSplat(device));
   splat->buffers_.resize(frames_in_flight);
-  // 0 views, 1 counters, 2 points, 3.. one binding per chunk of the maps (vir_splat_buffer.comp says why not an array).
-  std::vector<DescriptorBinding> bindings;
-  for (uint32_t b = 0; b < 3 + PENUMBRA_SPLAT_BUFFER_CHUNKS; ++b)
-    bindings.push_back({b, b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages, 1});
-  splat->descriptors_ = create_descriptor_layout(device, bindings);
+  // 0 views, 1 counters, 2 points, 3.. one binding per chunk of the maps
+  // (vir_splat_buffer.comp says why not an array), as the shader declares them.
+  const std::string shaders[] = {"vir_splat_buffer.comp"};
+  auto descriptors = create_reflected_layout(device, shaders);
+  if (!descriptors) return descriptors.error();
+  splat->descriptors_ = descriptors.value();
   const VkPushConstantRange push{kStages, 0, sizeof(shader::SplatPush)};
   splat->layout_ = create_pipeline_layout(device, std::span(&splat->descriptors_.layout, 1), std::span(&push, 1));
   auto pipelines = create_splat_pipelines(device, splat->layout_, "vir_splat_buffer.comp");
@@ -132,7 +134,7 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         VkCommandBuffer cmd = ctx.cmd();
         const Buffer& maps = ctx.buffer(d.maps);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-        const auto level = static_cast<uint32_t>(base.source.x);
+        const uint32_t level = base.source.x;
         // Bindings 3..: every chunk bound (the unused ones alias the last layer), so none is left undefined.
         std::array<DescriptorWrite, 3 + PENUMBRA_SPLAT_BUFFER_CHUNKS> writes{};
         const uint64_t chunk_bytes = layer_bytes * per_chunk;
@@ -150,10 +152,10 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
             bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, descriptors_, writes, arena);
             shader::SplatPush push = base;
             push.offset = glm::vec4(s.offset, base.offset.w);
-            push.views.x = static_cast<float>(first);
-            push.views.y = static_cast<float>(count);
-            push.source.z = static_cast<float>(first);
-            push.source.w = static_cast<float>(per_chunk);
+            push.views.x = first;
+            push.views.y = count;
+            push.source.z = first;
+            push.source.w = per_chunk;
             vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof(push), &push);
             vkCmdDispatchIndirect(cmd, s.counter_buffer->buffer,
                                   (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));

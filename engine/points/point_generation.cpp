@@ -243,8 +243,7 @@ void VirPoints::record_draws(VkCommandBuffer cmd, std::vector<DescriptorWrite>& 
       writes[8] = buffer_descriptor(device_, 8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, indices, window->index_offset_bytes,
                                     window->index_range);
       bind_descriptors(device_, cmd, bind_point, point_layout_, 0, point_descriptors_, writes, arena);
-      push.range = glm::vec4(as_float(window->first_index), as_float(piece.triangles * 3),
-                             as_float(static_cast<uint32_t>(window->vertex_offset)), 0.0f);
+      push.range = glm::uvec4(window->first_index, piece.triangles * 3, static_cast<uint32_t>(window->vertex_offset), 0u);
       vkCmdPushConstants(cmd, point_layout_, kVirStages, 0, sizeof(push), &push);
       if (raster) {
         // The dissertation's form: geometry shader, rasterizer, fragments

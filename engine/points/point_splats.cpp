@@ -122,7 +122,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
         for (uint32_t first = 0; first < view_count; first += group) {
           const uint32_t count = std::min(group, view_count - first);
           if (scratch) clear_scratch(cmd, *scratch);  // the accumulation methods: a cleared scratch per traversal
-          const auto level = static_cast<uint32_t>(base.source.x);
+          const uint32_t level = base.source.x;
           for (const SetRead& r : d.sets) {
             const std::array<DescriptorWrite, 4> writes = {
                 buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer),
@@ -132,12 +132,12 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
             bind_descriptors(device_, cmd, bind_point, splat_layout_, 0, splat_descriptors_, writes, arena);
             shader::SplatPush push = base;
             push.offset = glm::vec4(r.offset, base.offset.w);
-            push.views.x = static_cast<float>(first);
-            push.views.y = static_cast<float>(count);
-            push.source.z = scratch ? 0.0f : static_cast<float>(first);
+            push.views.x = first;
+            push.views.y = count;
+            push.source.z = scratch ? 0u : first;
             vkCmdPushConstants(cmd, splat_layout_, kVirStages, 0, sizeof(push), &push);
             if (gs)
-              graphics_->splat(cmd, r.set->counters.buffer, level, static_cast<uint32_t>(base.views.z));
+              graphics_->splat(cmd, r.set->counters.buffer, level, base.views.z);
             else
               vkCmdDispatchIndirect(cmd, r.set->counters.buffer,
                                     (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
@@ -163,7 +163,7 @@ std::optional<fg::ImageHandle> VirPoints::add_buffer_splat(fg::FrameGraph& graph
     return std::nullopt;
   }
   std::vector<SplatSource> sources;
-  const auto level = static_cast<uint32_t>(base.source.x);
+  const uint32_t level = base.source.x;
   for (const SetRead& r : reads)
     sources.push_back({r.counters, r.points, &r.set->counters, level_descriptor(2, *r.set, level), r.offset});
   const uint32_t group = views_per_traversal(frame.vir, maps_desc.layers);
@@ -173,7 +173,7 @@ std::optional<fg::ImageHandle> VirPoints::add_buffer_splat(fg::FrameGraph& graph
 
 fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
                                       const shader::SplatPush& base, DescriptorArena* arena) {
-  const auto resolution = static_cast<uint32_t>(base.views.z);
+  const uint32_t resolution = base.views.z;
   struct Clear { fg::ImageHandle counts; };
   const Clear& clear = graph.add_pass<Clear>(
       "vir_clear_counts",
@@ -201,7 +201,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
         const fg_vulkan::VkPass ctx(pass_ctx);
         VkCommandBuffer cmd = ctx.cmd();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, count_);
-        const auto level = static_cast<uint32_t>(base.source.x);
+        const uint32_t level = base.source.x;
         for (const SetRead& r : d.sets) {
           const std::array<DescriptorWrite, 4> writes = {
               buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer),
@@ -213,7 +213,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
                            arena);
           shader::SplatPush push = base;
           push.offset = glm::vec4(r.offset, 0.0f);
-          push.views.x = 0.0f;  // view 0
+          push.views.x = 0u;  // view 0
           vkCmdPushConstants(cmd, splat_layout_, kVirStages, 0, sizeof(push), &push);
           vkCmdDispatchIndirect(cmd, r.set->counters.buffer, (PENUMBRA_COUNTER_SPLAT_DISPATCH + 4 * level) * sizeof(uint32_t));
         }

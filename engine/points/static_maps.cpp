@@ -24,8 +24,8 @@ uint64_t static_maps_key(uint64_t set_key, uint64_t set_generations, std::span<c
   };
   add_floats(views.data(), views.size_bytes());
   add_floats(&push.offset, sizeof(push.offset));  // set origin minus camera, and the density
-  add_floats(&push.views.z, 2 * sizeof(float));   // resolution, footprints
-  add_floats(&push.source.x, sizeof(float));      // level
+  add_floats(&push.views.z, 2 * sizeof(uint32_t));  // resolution, footprints
+  add_floats(&push.source.x, sizeof(uint32_t));     // level
   return h;
 }
 

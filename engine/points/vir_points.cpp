@@ -16,6 +16,7 @@
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "gpu/shader_reflection.h"
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
@@ -89,20 +90,24 @@ Status VirPoints::create_pipelines() {
   // Graphics stages too: the raster generator and the geometry-shader splat
   // (VirGraphics) share these layouts.
   const VkShaderStageFlags compute = kVirStages;
-  std::vector<DescriptorBinding> bindings;
-  // 0-8 as vir_common.glsl names them; 9-11 levels 1-3 of the points (2 is
-  // level 0); 12 the split queues, 13 the fast pass's deferred triangles (vir_split.glsl).
-  for (uint32_t b = 0; b <= 13; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1});
-  point_descriptors_ = create_descriptor_layout(device_, bindings);
+  // As the shaders declare them (gpu/shader_reflection.h): the points' 0-8 as
+  // vir_common.glsl names them, 9-11 levels 1-3 of the points (2 is level 0),
+  // 12 the split queues, 13 the fast pass's deferred triangles
+  // (vir_split.glsl); the splat's 0 views, 1 counters, 2 points, 3 the maps.
+  const std::string point_shaders[] = {"vir_generate.comp", "vir_generate_full.comp", "vir_split.comp",
+                                       "vir_split_args.comp", "vir_tiles.comp",        "vir_cull.comp",
+                                       "vir_args.comp",       "vir_raster.vert",       "vir_raster.geom",
+                                       "vir_raster.frag"};
+  const std::string splat_shaders[] = {"vir_splat.comp", "vir_count.comp", "splat_gs.vert", "splat_gs.geom",
+                                       "splat_gs.frag"};
+  auto point_descriptors = create_reflected_layout(device_, point_shaders);
+  if (!point_descriptors) return point_descriptors.error();
+  point_descriptors_ = point_descriptors.value();
+  auto splat_descriptors = create_reflected_layout(device_, splat_shaders);
+  if (!splat_descriptors) return splat_descriptors.error();
   const VkPushConstantRange point_push{compute, 0, sizeof(shader::VirDrawPush)};
   point_layout_ = create_pipeline_layout(device_, std::span(&point_descriptors_.layout, 1), std::span(&point_push, 1));
-  const std::array<DescriptorBinding, 4> splat_bindings = {{
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, compute, 1},  // the views (vir_splat_main.glsl)
-      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
-      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
-      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
-  }};
-  splat_descriptors_ = create_descriptor_layout(device_, splat_bindings);
+  splat_descriptors_ = splat_descriptors.value();
   const VkPushConstantRange splat_push{compute, 0, sizeof(shader::SplatPush)};
   splat_layout_ = create_pipeline_layout(device_, std::span(&splat_descriptors_.layout, 1), std::span(&splat_push, 1));
 
@@ -274,9 +279,9 @@ VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& 
   // footprints are one texel and their per-view cost is skipped; the centre
   // rate leaves the corners to the footprint.
   const bool footprints = vir.footprint && vir.centre_rate;
-  base.views = glm::vec4(0.0f, 0.0f, static_cast<float>(frame.resolution), footprints ? 1.0f : 0.0f);
+  base.views = glm::uvec4(0u, 0u, frame.resolution, footprints ? 1u : 0u);
   base.offset.w = vir.density;
-  base.source = glm::vec4(0.0f);  // slot 0: the set's first level is the splatted one
+  base.source = glm::uvec4(0u);  // slot 0: the set's first level is the splatted one
   const fg::ImageHandle maps = add_maps(graph, frame, reads, base, views, slot, arena, accumulate, drawn_into_after);
 
   stats_.lod = vir.lod;

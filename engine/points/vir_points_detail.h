@@ -40,7 +40,6 @@ inline uint32_t views_per_traversal(const VirSettings& vir, uint32_t view_count)
 constexpr uint32_t kHashProbes = 32;
 constexpr uint32_t kMaxFootprint = 4;
 
-inline float as_float(uint32_t bits) { return std::bit_cast<float>(bits); }
 
 // x rounded down to a power of 2^(1/8): the rate's inputs change in 9 % steps,
 // so views refitted to moving bounds do not invalidate cached points each frame,

@@ -66,14 +66,14 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
         if (multiview) {
           // One render pass, each draw broadcast to views 0..V-1 by the driver.
           begin_depth_rendering(cmd, maps.view, resolution, views, (1u << views) - 1u);
-          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), 1, subset);
+          draw(cmd, draw_layout_, skinned, glm::uvec4(0u), 1, subset);
           vkCmdEndRendering(cmd);
           return;
         }
         if (layered) {
           // One render pass over every layer; instance v of each draw goes to layer v.
           begin_depth_rendering(cmd, maps.view, resolution, views);
-          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f), views, subset);
+          draw(cmd, draw_layout_, skinned, glm::uvec4(0u), views, subset);
           vkCmdEndRendering(cmd);
           return;
         }
@@ -83,7 +83,7 @@ fg::ImageHandle AreaShadows::add_shadow_map_pass(fg::FrameGraph& graph, const Fr
           // live for one frame; they are cheap beside the pass.)
           slot_views->push_back(create_layer_view(device_, maps, v));
           begin_depth_rendering(cmd, slot_views->back(), resolution, 1);
-          draw(cmd, draw_layout_, skinned, glm::vec4(0.0f, static_cast<float>(v), 0.0f, 0.0f), 1, subset);
+          draw(cmd, draw_layout_, skinned, glm::uvec4(0u, v, 0u, 0u), 1, subset);
           vkCmdEndRendering(cmd);
         }
       });

@@ -65,7 +65,7 @@ void AreaShadows::add_sampling_view(fg::FrameGraph& graph, const FramePacket& pa
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
                          std::span(&write, 1), arena);
         begin_depth_rendering(cmd, ctx.image(d.depth).view, resolution, 1);
-        draw(cmd, draw_layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1, {});
+        draw(cmd, draw_layout_, skinned_buffers(d.scene, ctx), glm::uvec4(0u), 1, {});
         vkCmdEndRendering(cmd);
       });
   struct Colour { fg::ImageHandle counts, depth, view; };

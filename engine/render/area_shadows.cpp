@@ -9,6 +9,7 @@
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "gpu/shader_reflection.h"
 #include "gpu/vk_check.h"
 #include "lights/poisson_disk.h"
 #include "render/depth_rendering.h"
@@ -106,33 +107,29 @@ Status AreaShadows::create_pipelines() {
   }
 
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
-  const std::array<DescriptorBinding, 6> bindings = {{
-      {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
-      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
-      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, compute, 1},  // the views (resolve_common.glsl)
-      {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1},
-      {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
-      {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
-  }};
-  resolve_descriptors_ = create_descriptor_layout(device_, bindings);
+  // The layouts as the shaders declare them (gpu/shader_reflection.h):
+  // MVR's and PCSS's resolve share one (0-5, resolve_common.glsl; 5 is
+  // PCSS's blocker search), VIR's three forms another (0-7).
+  const std::string resolves[] = {"resolve_mvr.comp", "resolve_pcss.comp"};
+  const std::string vir_resolves[] = {"resolve_vir.comp", "resolve_vir_raster.comp"};
+  const std::string sampling[] = {"vir_sampling_view.comp"};
+  auto resolve_descriptors = create_reflected_layout(device_, resolves);
+  auto vir_resolve_descriptors = create_reflected_layout(device_, vir_resolves);
+  auto sampling_descriptors = create_reflected_layout(device_, sampling);
+  for (auto* d : {&resolve_descriptors, &vir_resolve_descriptors, &sampling_descriptors})
+    if (!d->ok()) return d->error();
+  resolve_descriptors_ = resolve_descriptors.value();
   resolve_layout_ = create_pipeline_layout(device_, std::span(&resolve_descriptors_.layout, 1), {});
   resolve_mvr_ = create_compute_pipeline(device_, resolve_layout_, resolve_mvr.value());
   name_object(device_, resolve_mvr_, "shadow_resolve_mvr");
   {
-    std::array<DescriptorBinding, 8> vir_bindings{};
-    std::copy(bindings.begin(), bindings.end(), vir_bindings.begin());
-    vir_bindings[6] = {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1};
-    vir_bindings[7] = {7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute, 1};
-    vir_resolve_descriptors_ = create_descriptor_layout(device_, vir_bindings);
+    vir_resolve_descriptors_ = vir_resolve_descriptors.value();
     const VkPushConstantRange push{compute, 0, sizeof(VirResolvePush)};
     vir_resolve_layout_ =
         create_pipeline_layout(device_, std::span(&vir_resolve_descriptors_.layout, 1), std::span(&push, 1));
   }
   {
-    const std::array<DescriptorBinding, 3> sampling = {{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
-                                                         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
-                                                         {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1}}};
-    sampling_descriptors_ = create_descriptor_layout(device_, sampling);
+    sampling_descriptors_ = sampling_descriptors.value();
     const VkPushConstantRange mode{compute, 0, sizeof(uint32_t)};
     sampling_layout_ = create_pipeline_layout(device_, std::span(&sampling_descriptors_.layout, 1), std::span(&mode, 1));
     auto shader = load_shader(device_, "vir_sampling_view.comp");

@@ -6,6 +6,7 @@
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "gpu/shader_reflection.h"
 #include "gpu/vk_check.h"
 
 namespace penumbra::render {
@@ -33,8 +34,6 @@ Result<DebugViewPass> DebugViewPass::create(Device& device) {
   DebugViewPass pass;
   pass.device_ = &device;
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
-  const std::array<DescriptorBinding, 2> bindings = {{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
-                                                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1}}};
   const VkPushConstantRange push{compute, 0, sizeof(Push)};
   for (int source = 0; source < kSourceCount; ++source) {
     auto shader = load_shader(device, kShaders[source]);
@@ -42,7 +41,14 @@ Result<DebugViewPass> DebugViewPass::create(Device& device) {
       pass.destroy(device);
       return shader.error();
     }
-    pass.descriptors_[source] = create_descriptor_layout(device, bindings);
+    const std::string shaders[] = {kShaders[source]};
+    auto descriptors = create_reflected_layout(device, shaders);
+    if (!descriptors) {
+      vkDestroyShaderModule(device.device, shader.value(), nullptr);
+      pass.destroy(device);
+      return descriptors.error();
+    }
+    pass.descriptors_[source] = descriptors.value();
     pass.layouts_[source] = create_pipeline_layout(device, std::span(&pass.descriptors_[source].layout, 1),
                                                    std::span(&push, 1));
     pass.pipelines_[source] = create_compute_pipeline(device, pass.layouts_[source], shader.value());

@@ -90,7 +90,7 @@ ImageHandle add_overlay_pass(fg::FrameGraph& graph, ImageHandle target, const Ov
 
 
 void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
-                           std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances,
+                           std::span<const VkBuffer> skinned, glm::uvec4 draw_params, uint32_t instances,
                            const DrawSubset& subset) const {
   const VkDeviceSize offset = 0;
   // Model matrices relative to the camera (see FramePacket), formed in double.
@@ -169,7 +169,7 @@ ImageHandle Renderer::add_depth_prepass(fg::FrameGraph& graph, const FramePacket
         const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
                          std::span(&ubo, 1), arena);
-        draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
+        draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::uvec4(0u), 1);
         vkCmdEndRendering(cmd);
       });
   return depth_pass.depth;
@@ -237,7 +237,7 @@ ImageHandle Renderer::add_directional_shadow(fg::FrameGraph& graph, const FrameP
           bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
                            std::span(&ubo, 1), arena);
           draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx),
-                      glm::vec4(1.0f, 0.0f, 0.0f, 0.0f), 1);
+                      glm::uvec4(1u, 0u, 0u, 0u), 1);
         }
         vkCmdEndRendering(cmd);
       });
@@ -286,7 +286,7 @@ ImageHandle Renderer::add_shade(fg::FrameGraph& graph, const FramePacket& packet
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, visibility_sampler_));
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_, writes,
                          arena);
-        draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), 1);
+        draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::uvec4(0u), 1);
         vkCmdEndRendering(cmd);
       });
   return shade_pass.color;

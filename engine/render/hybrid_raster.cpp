@@ -10,6 +10,7 @@
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "gpu/shader_reflection.h"
 #include "lights/hash.h"
 #include "render/depth_rendering.h"
 #include "render/mesh_shapes.h"
@@ -113,11 +114,10 @@ Result<std::unique_ptr<HybridRaster>> HybridRaster::create(Device& device, VkPip
     hybrid->pipeline_ = create_graphics_pipeline(device, draw_layout, info);
     name_object(device, hybrid->pipeline_, "vir_raster_meshes");
   }
-  const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
-  const std::array<DescriptorBinding, 3> bindings = {{{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1},
-                                                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute, 1},
-                                                      {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute, 1}}};
-  hybrid->merge_descriptors_ = create_descriptor_layout(device, bindings);
+  const std::string merge_shaders[] = {"vir_merge_raster_depth.comp"};
+  auto merge_descriptors = create_reflected_layout(device, merge_shaders);
+  if (!merge_descriptors) return merge_descriptors.error();
+  hybrid->merge_descriptors_ = merge_descriptors.value();
   hybrid->merge_layout_ = create_pipeline_layout(device, std::span(&hybrid->merge_descriptors_.layout, 1));
   hybrid->merge_pipeline_ = create_compute_pipeline(device, hybrid->merge_layout_, merge.value());
   name_object(device, hybrid->merge_pipeline_, "vir_merge_raster_depth");
@@ -281,7 +281,7 @@ fg::ImageHandle HybridRaster::add_depth_pass(fg::FrameGraph& graph, const SceneI
         for (uint32_t v = 0; v < view_count; ++v) {
           layer_views->push_back(create_layer_view(device_, image, v));
           begin_depth_rendering(cmd, layer_views->back(), resolution, 1);
-          draw(cmd, layout_, skinned, glm::vec4(0.0f, static_cast<float>(v), 0.0f, 0.0f), 1,
+          draw(cmd, layout_, skinned, glm::uvec4(0u, v, 0u, 0u), 1,
                DrawSubset{only, true, &views});
           vkCmdEndRendering(cmd);
         }
@@ -317,7 +317,7 @@ fg::ImageHandle HybridRaster::add_atomic_pass(fg::FrameGraph& graph, fg::ImageHa
                              VK_IMAGE_LAYOUT_GENERAL)};
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, writes, arena);
         // Instance v of each outline draws view v, at the level the plan priced.
-        draw(cmd, layout_, skinned_buffers(d.scene, ctx), glm::vec4(0.0f), view_count, DrawSubset{only, true, &views});
+        draw(cmd, layout_, skinned_buffers(d.scene, ctx), glm::uvec4(0u), view_count, DrawSubset{only, true, &views});
         vkCmdEndRendering(cmd);
       });
   return pass.maps;

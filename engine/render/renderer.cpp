@@ -8,6 +8,7 @@
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "gpu/shader_reflection.h"
 #include "gpu/vk_check.h"
 #include "render/area_shadows.h"
 #include "render/mesh_outline.h"
@@ -71,14 +72,17 @@ Renderer::~Renderer() {
 }
 
 Status Renderer::create_pipelines() {
-  const std::array<DescriptorBinding, 5> bindings = {{
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 1},
-      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // hard shadow map
-      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT, 1},  // shadow views
-      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // area-light visibility
-      {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_FRAGMENT_BIT, 1},  // VIR's maps (render/hybrid_raster.h)
-  }};
-  descriptors_ = create_descriptor_layout(device_, bindings);
+  // The draw layout every mesh-drawing pipeline shares, as its shaders
+  // declare it (gpu/shader_reflection.h): 0 the frame's uniforms, 1 the
+  // hard shadow map, 2 the shadow views, 3 the area light's visibility, 4
+  // VIR's maps (render/hybrid_raster.h).
+  const std::string draw_shaders[] = {"depth.vert",           "shade.vert",           "shade_shadowed.frag",
+                                      "shade_unshadowed.frag", "shade_visibility.frag", "shadow_view.vert",
+                                      "shadow_layered.vert",  "shadow_layered.geom",  "shadow_multiview.vert",
+                                      "vir_raster_meshes.vert", "vir_raster_meshes.frag"};
+  auto descriptors = create_reflected_layout(device_, draw_shaders);
+  if (!descriptors) return descriptors.error();
+  descriptors_ = descriptors.value();
   const VkPushConstantRange push{kDrawPushStages, 0, sizeof(shader::DrawPushConstants)};
   pipelines_.layout = create_pipeline_layout(device_, std::span(&descriptors_.layout, 1), std::span(&push, 1));
 

@@ -152,7 +152,7 @@ class Renderer {
   Status create_pipelines();
   void upload_meshes(const std::vector<MeshData>& meshes);
   void draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const FramePacket& packet,
-                   std::span<const VkBuffer> skinned, glm::vec4 draw_params, uint32_t instances,
+                   std::span<const VkBuffer> skinned, glm::uvec4 draw_params, uint32_t instances,
                    const DrawSubset& subset = {}) const;
 
   Device& device_;

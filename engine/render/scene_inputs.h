@@ -44,6 +44,6 @@ struct DrawSubset {
 // Records the frame's draws (`subset` of them) with `layout`'s push constants
 // (DrawPushConstants, draw_params as given) and `instances` instances each.
 using DrawScene = std::function<void(VkCommandBuffer cmd, VkPipelineLayout layout, std::span<const VkBuffer> skinned,
-                                     glm::vec4 draw_params, uint32_t instances, const DrawSubset& subset)>;
+                                     glm::uvec4 draw_params, uint32_t instances, const DrawSubset& subset)>;
 
 }  // namespace penumbra::render

@@ -42,7 +42,7 @@ float texels_per_unit(vec3 p, vec3 n, ShadowView view, float depth) {
   float trace = dot(m1, m1) + dot(m2, m2);
   float det = m1.x * m2.y - m1.y * m2.x;
   float stretch = sqrt(0.5 * (trace + sqrt(max(trace * trace - 4.0 * det * det, 0.0))));
-  float texel = min(view.range.z, view.range.w) / push.views.z;  // world size per unit depth
+  float texel = min(view.range.z, view.range.w) / float(push.views.z);  // world size per unit depth
   return stretch / (depth * texel);
 }
 
@@ -71,7 +71,7 @@ bool splat_target(vec3 p, uint packed, ShadowView view, bool footprints, out Spl
   target.size = 1;
   target.corner = ivec2(0);
   target.depth_bits = 0u;
-  float r = push.views.z;
+  float r = float(push.views.z);
   vec2 xy;
   float ndc_depth;
   vec3 q = to_light_frame(p, view.frame_right.xyz, view.frame_up.xyz, view.axis.xyz);

@@ -24,12 +24,12 @@ layout(location = 1) flat out uint out_depth_bits;
 void main() {
   uvec4 point = in_point[0];
   vec3 p = uintBitsToFloat(point.xyz) + push.offset.xyz;
-  uint first_view = uint(push.views.x), view_count = min(uint(push.views.y), 32u);
+  uint first_view = push.views.x, view_count = min(push.views.y, 32u);
   int first_layer = int(push.source.z);
-  float r = push.views.z;
+  float r = float(push.views.z);
   for (uint v = first_view; v < first_view + view_count; ++v) {
     SplatTarget target;
-    if (!splat_target(p, point.w, views[v], push.views.w > 0.5, target)) continue;
+    if (!splat_target(p, point.w, views[v], push.views.w != 0u, target)) continue;
     out_block = ivec4(target.corner, target.size, first_layer + int(v - first_view));
     out_depth_bits = target.depth_bits;
     vec2 texel = vec2(clamp(target.corner, ivec2(0), ivec2(target.resolution - 1))) + 0.5;

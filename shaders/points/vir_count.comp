@@ -15,13 +15,13 @@ layout(set = 0, binding = 3, r32ui) uniform uimage2DArray counts;
 layout(push_constant, std430) uniform Push { SplatPush push; };
 
 void main() {
-  uint level = uint(push.source.x);
+  uint level = push.source.x;
   uint count = counters[PENUMBRA_COUNTER_SPLAT_DISPATCH + 4u * level + 3u];
   uint stride = gl_NumWorkGroups.x * PENUMBRA_SPLAT_GROUP_SIZE;
-  float r = push.views.z;
+  float r = float(push.views.z);
   for (uint index = gl_GlobalInvocationID.x; index < count; index += stride) {
     vec3 p = uintBitsToFloat(points[index].xyz) + push.offset.xyz;
-    vec4 clip = views[uint(push.views.x)].view_proj * vec4(p, 1.0);
+    vec4 clip = views[push.views.x].view_proj * vec4(p, 1.0);
     if (!(clip.w > 0.0)) continue;
     vec3 ndc = clip.xyz / clip.w;
     vec2 xy = (ndc.xy * 0.5 + 0.5) * r;

@@ -28,8 +28,8 @@ layout(push_constant, std430) uniform Push { VirDrawPush draw; };
 const uint kFastLatticeSamples = 16u;
 
 vec3 vertex(uint n) {
-  uint index = indices[floatBitsToUint(draw.range.x) + n];
-  uint base = (uint(int(floatBitsToUint(draw.range.z))) + index) * (PENUMBRA_VERTEX_STRIDE / 4u);
+  uint index = indices[draw.range.x + n];
+  uint base = (draw.range.z + index) * (PENUMBRA_VERTEX_STRIDE / 4u);
   return (draw.model * vec4(vertices[base], vertices[base + 1u], vertices[base + 2u], 1.0)).xyz;
 }
 
@@ -127,7 +127,7 @@ bool sample_small(vec3 p[3]) {
 
 void main() {
   uint triangle = gl_GlobalInvocationID.x;
-  uint triangles = floatBitsToUint(draw.range.y) / 3u;
+  uint triangles = draw.range.y / 3u;
   // One count per workgroup: how many it reads is known without asking each invocation.
   uint group_first = gl_WorkGroupID.x * PENUMBRA_VIR_GROUP_SIZE;
   if (gl_LocalInvocationID.x == 0u && group_first < triangles)

@@ -13,8 +13,8 @@ layout(push_constant, std430) uniform Push { VirDrawPush draw; };
 layout(location = 0) out vec3 out_position;  // relative to the set's origin
 
 void main() {
-  uint index = indices[floatBitsToUint(draw.range.x) + uint(gl_VertexIndex)];
-  uint base = (uint(int(floatBitsToUint(draw.range.z))) + index) * (PENUMBRA_VERTEX_STRIDE / 4u);
+  uint index = indices[draw.range.x + uint(gl_VertexIndex)];
+  uint base = (draw.range.z + index) * (PENUMBRA_VERTEX_STRIDE / 4u);
   out_position = (draw.model * vec4(vertices[base], vertices[base + 1u], vertices[base + 2u], 1.0)).xyz;
   gl_Position = vec4(0.0, 0.0, 0.0, 1.0);  // the geometry shader places the quad
 }

@@ -34,19 +34,19 @@ layout(set = 0, binding = 10, std430) coherent buffer Maps7 { uint depth[]; } ma
     case 4u: OP(maps4); break; case 5u: OP(maps5); break; case 6u: OP(maps6); break; default: OP(maps7); break; \
   }
 
-uint map_index(ivec3 texel, uint r) { return ((uint(texel.z) % uint(push.source.w)) * r + uint(texel.y)) * r + uint(texel.x); }
+uint map_index(ivec3 texel, uint r) { return ((uint(texel.z) % push.source.w) * r + uint(texel.y)) * r + uint(texel.x); }
 
 uint map_load(ivec3 texel) {
-  uint i = map_index(texel, uint(push.views.z)), value = 0u;
+  uint i = map_index(texel, push.views.z), value = 0u;
 #define MAP_READ(block) value = block.depth[i]
-  MAP_SWITCH(uint(texel.z) / uint(push.source.w), MAP_READ)
+  MAP_SWITCH(uint(texel.z) / push.source.w, MAP_READ)
   return value;
 }
 
 void map_min(ivec3 texel, uint bits) {
-  uint i = map_index(texel, uint(push.views.z));
+  uint i = map_index(texel, push.views.z);
 #define MAP_ATOMIC_MIN(block) atomicMin(block.depth[i], bits)
-  MAP_SWITCH(uint(texel.z) / uint(push.source.w), MAP_ATOMIC_MIN)
+  MAP_SWITCH(uint(texel.z) / push.source.w, MAP_ATOMIC_MIN)
 }
 #define MAP_LOAD(texel) map_load(texel)
 #define MAP_MIN(texel, bits) map_min(texel, bits)

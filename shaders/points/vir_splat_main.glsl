@@ -17,12 +17,12 @@ layout(set = 0, binding = 2, std430) readonly buffer Points { uvec4 points[]; };
 #include "splat_common.glsl"
 
 void main() {
-  uint level = uint(push.source.x);
+  uint level = push.source.x;
   uint count = counters[PENUMBRA_COUNTER_SPLAT_DISPATCH + 4u * level + 3u];
-  uint first_view = uint(push.views.x), view_count = uint(push.views.y);
+  uint first_view = push.views.x, view_count = push.views.y;
   int first_layer = int(push.source.z);
   uint stride = gl_NumWorkGroups.x * PENUMBRA_SPLAT_GROUP_SIZE;
-  bool footprints = push.views.w > 0.5;
+  bool footprints = push.views.w != 0u;
   vec3 frame_right = views[first_view].frame_right.xyz;  // the same in every view
   vec3 frame_up = views[first_view].frame_up.xyz;
   vec3 frame_axis = views[first_view].axis.xyz;
@@ -32,7 +32,7 @@ void main() {
     if (!footprints) {  // one texel per view: the common case, kept lean
       // The light frame all views share: q once per point, then per view a
       // third of the 4x4 product's arithmetic and loads.
-      float r = push.views.z;
+      float r = float(push.views.z);
       vec3 q = to_light_frame(p, frame_right, frame_up, frame_axis);
       for (uint v = first_view; v < first_view + view_count; ++v) {
         vec2 xy;

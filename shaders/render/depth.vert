@@ -10,7 +10,7 @@ layout(push_constant, std430) uniform Push { DrawPushConstants draw; };
 layout(location = 0) in vec3 in_position;
 
 void main() {
-  mat4 view_proj = draw.draw_params.x > 0.5 ? frame.light_view_proj : frame.camera_view_proj;
+  mat4 view_proj = draw.draw_params.x != 0u ? frame.light_view_proj : frame.camera_view_proj;
   // Bit-identical to shade.vert (the shading pass tests against this depth):
   // the same expression, and `precise` forbids either from fusing differently.
   precise vec4 world = draw.model * vec4(in_position, 1.0);

@@ -10,6 +10,6 @@ layout(push_constant, std430) uniform Push { DrawPushConstants draw; };
 layout(location = 0) in vec3 in_position;
 
 void main() {
-  uint view = uint(draw.draw_params.y);
+  uint view = draw.draw_params.y;
   gl_Position = views[view].view_proj * (draw.model * vec4(in_position, 1.0));
 }

@@ -1,6 +1,6 @@
 // Layouts of VIR point generation and splatting (docs/ARCHITECTURE.md,
 // "VIR points"), shared by C++ and GLSL. Only mat4 and vec4 members in the
-// structs (shared_types.h); counters are a flat uint array indexed by the
+// structs (shared_types.h), uvec4 for counts and indices; counters are a flat uint array indexed by the
 // PENUMBRA_COUNTER_* names below.
 #ifndef PENUMBRA_POINT_TYPES_H
 #define PENUMBRA_POINT_TYPES_H
@@ -40,23 +40,23 @@ PENUMBRA_STRUCT(VirParams) {
 // Per-draw push constants of the generation pass (96 bytes).
 PENUMBRA_STRUCT(VirDrawPush) {
   mat4 model;    // object to the set's origin-relative space
-  vec4 range;    // x: first index, y: index count (as float bits: uintBitsToFloat), z: vertex offset, w: draw id
+  uvec4 range;   // x: first index, y: index count, z: vertex offset (int bits), w: unused
   vec4 flags;    // x: 1 when the fast pass defers every triangle (VirSettings::fast_pass off)
 };
 
 // Push constants of the splat (64 bytes).
 PENUMBRA_STRUCT(SplatPush) {
   vec4 offset;  // xyz: set origin minus this frame's camera (added to every point); w: unused
-  vec4 views;   // x: first view, y: view count of this traversal, z: resolution, w: 1 for perspective footprints
-  vec4 source;  // x: level (its points are bound from index 0), y: unused, z: first layer of the target image,
-                // w: layers per binding of the storage-buffer maps (vir_splat_buffer.comp)
+  uvec4 views;   // x: first view, y: view count of this traversal, z: resolution, w: 1 for perspective footprints
+  uvec4 source;  // x: level (its points are bound from index 0), y: unused, z: first layer of the target image,
+                 // w: layers per binding of the storage-buffer maps (vir_splat_buffer.comp)
   vec4 unused;
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(VirParams) == 11 * 16, "VirParams: eleven vec4");
-static_assert(sizeof(VirDrawPush) == 96, "VirDrawPush: one mat4 and two vec4");
-static_assert(sizeof(SplatPush) == 64, "SplatPush: four vec4");
+static_assert(sizeof(VirDrawPush) == 96, "VirDrawPush: one mat4, a uvec4 and a vec4");
+static_assert(sizeof(SplatPush) == 64, "SplatPush: four 16-byte members");
 }  // namespace penumbra::shader
 #endif
 

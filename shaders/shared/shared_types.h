@@ -1,7 +1,8 @@
 // Struct layouts shared by C++ and GLSL. Include this from both sides so a
 // field added here cannot drift between the CPU writer and the GPU reader.
-// Only mat4 and vec4 members: their std140/std430 and C++ (glm) layouts agree
-// without padding rules to remember.
+// Only mat4, vec4 and uvec4 members: their std140/std430 and C++ (glm)
+// layouts agree without padding rules to remember. Counts and indices are
+// uvec4s, not floats.
 #ifndef PENUMBRA_SHARED_TYPES_H
 #define PENUMBRA_SHARED_TYPES_H
 
@@ -10,6 +11,7 @@
 namespace penumbra::shader {
 using mat4 = glm::mat4;
 using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
 #define PENUMBRA_STRUCT(name) struct name
 #else
 #define PENUMBRA_STRUCT(name) struct name
@@ -30,7 +32,7 @@ PENUMBRA_STRUCT(FrameUniforms) {
 PENUMBRA_STRUCT(DrawPushConstants) {
   mat4 model;
   vec4 base_color;
-  vec4 draw_params;  // x: which view-projection of FrameUniforms (0 camera, 1 light)
+  uvec4 draw_params;  // x: which view-projection of FrameUniforms (0 camera, 1 light), y: the shadow view
 };
 
 #ifdef __cplusplus

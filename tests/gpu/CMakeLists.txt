@@ -6,6 +6,7 @@ add_executable(gpu_tests
   device_test.cpp
   image_test.cpp
   test_pipelines.cpp
+  shader_reflection_test.cpp
   timer_test.cpp
   vk_check_test.cpp
   window_test.cpp)

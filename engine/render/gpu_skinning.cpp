@@ -7,6 +7,7 @@
 #include "gpu/debug_label.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
+#include "gpu/shader_reflection.h"
 
 namespace penumbra::render {
 namespace {
@@ -54,10 +55,10 @@ SkinnedMeshData make_skinned_mesh_data(const scene::Primitive& primitive, uint32
 
 Result<std::unique_ptr<GpuSkinning>> GpuSkinning::create(Device& device, uint32_t frames_in_flight) {
   std::unique_ptr<GpuSkinning> skinning(new GpuSkinning(device));
-  std::array<DescriptorBinding, 7> bindings{};
-  for (uint32_t i = 0; i < bindings.size(); ++i)
-    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT, 1};
-  skinning->descriptors_ = create_descriptor_layout(device, bindings);
+  const std::string shaders[] = {"skin.comp"};
+  auto descriptors = create_reflected_layout(device, shaders);
+  if (!descriptors) return descriptors.error();
+  skinning->descriptors_ = descriptors.value();
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(shader::SkinningPushConstants)};
   skinning->layout_ = create_pipeline_layout(device, std::span(&skinning->descriptors_.layout, 1), std::span(&push, 1));
   auto shader = load_shader(device, "skin.comp");
@@ -129,8 +130,10 @@ void GpuSkinning::ensure_upload_capacity(FrameUploads& uploads, size_t palette_b
   ensure(uploads.morph_weights, weight_bytes, "skin_morph_weights");
 }
 
-std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint32_t slot,
-                                                    std::span<const SkinJob> jobs) {
+std::vector<fg::BufferHandle> GpuSkinning::add_passes(fg::FrameGraph& graph, uint32_t slot,
+                                                      std::span<const SkinGroup> groups) {
+  std::vector<SkinJob> jobs;
+  for (const SkinGroup& group : groups) jobs.insert(jobs.end(), group.jobs.begin(), group.jobs.end());
   std::vector<fg::BufferHandle> outputs;
   for (size_t i = 0; i < meshes_.size(); ++i) {
     MeshBuffers& mesh = meshes_[i];
@@ -144,7 +147,6 @@ std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint3
   // (which makes them visible) into the slot's own buffers, so the graph
   // needs no barrier for them and they are not imported.
   const VkDeviceSize alignment = device_.limits.minStorageBufferOffsetAlignment;
-  struct Range { VkDeviceSize palette_offset, palette_bytes, weight_offset, weight_bytes; };
   std::vector<Range> ranges;
   VkDeviceSize palette_end = 0, weight_end = 0;
   for (const SkinJob& job : jobs) {
@@ -171,12 +173,25 @@ std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint3
   DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
   if (arena) reset_descriptor_arena(device_, *arena);
 
+  // One pass per group (a character), each reading its jobs' ranges of the one upload.
+  size_t first = 0;
+  for (const SkinGroup& group : groups) {
+    const std::vector<Range> group_ranges(ranges.begin() + static_cast<std::ptrdiff_t>(first),
+                                          ranges.begin() + static_cast<std::ptrdiff_t>(first + group.jobs.size()));
+    add_group_pass(graph, group, group_ranges, uploads, arena, outputs);
+    first += group.jobs.size();
+  }
+  return outputs;
+}
+
+void GpuSkinning::add_group_pass(fg::FrameGraph& graph, const SkinGroup& group, const std::vector<Range>& ranges,
+                                 const FrameUploads& uploads, DescriptorArena* arena,
+                                 std::vector<fg::BufferHandle>& outputs) {
   struct SkinPass { std::vector<std::pair<uint32_t, fg::BufferHandle>> targets; };
-  std::vector<SkinJob> job_list(jobs.begin(), jobs.end());
-  const SkinPass& pass = graph.add_pass<SkinPass>(
-      "skin",
+  graph.add_pass<SkinPass>(
+      group.pass_name,
       [&](fg::PassBuilder& b, SkinPass& d) {
-        for (const SkinJob& job : job_list) {
+        for (const SkinJob& job : group.jobs) {
           outputs[job.mesh] = b.write(outputs[job.mesh], fg::Use::StorageWrite, fg::Stage::Compute);
           d.targets.emplace_back(job.mesh, outputs[job.mesh]);
         }
@@ -204,8 +219,6 @@ std::vector<fg::BufferHandle> GpuSkinning::add_pass(fg::FrameGraph& graph, uint3
                         1, 1);
         }
       });
-  (void)pass;
-  return outputs;
 }
 
 

@@ -1,16 +1,18 @@
 #pragma once
-// The GPU skinning pass: for each skinned mesh whose pose changed this frame,
-// one compute dispatch (shaders/anim/skin.comp) applies morph targets and up
-// to 8 joint influences to the bind-pose vertices and writes the mesh's
-// skinned vertex buffer, which every later pass reads as its vertices.
+// The GPU skinning passes: for each skinned mesh whose pose changed this
+// frame, one compute dispatch (shaders/anim/skin.comp) applies morph targets
+// and up to 8 joint influences to the bind-pose vertices and writes the
+// mesh's skinned vertex buffer, which every later pass reads as its vertices.
+// One pass per character ("skin_<name>", render/skinning_system.h).
 //
-// The output buffers persist across frames and are imported into the frame
-// graph with the state the last frame left them in: a mesh whose pose did not
-// change gets no dispatch and its consumers read last frame's result; when no
-// mesh changed, no "skin" pass is added at all.
+// The output buffers persist across frames (the graph's persistent
+// resources): a mesh whose pose did not change gets no dispatch and its
+// consumers read last frame's result; a character with nothing to do gets
+// no pass.
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -49,6 +51,12 @@ struct SkinJob {
   std::span<const float> morph_weights;    // target_count weights
 };
 
+// One pass's worth of jobs: a character's meshes.
+struct SkinGroup {
+  std::string pass_name;  // "skin_walker"
+  std::vector<SkinJob> jobs;
+};
+
 class GpuSkinning {
  public:
   static Result<std::unique_ptr<GpuSkinning>> create(Device& device, uint32_t frames_in_flight);
@@ -60,10 +68,12 @@ class GpuSkinning {
   uint32_t add_mesh(const SkinnedMeshData& mesh);
   uint32_t mesh_count() const { return static_cast<uint32_t>(meshes_.size()); }
 
-  // Imports every mesh's skinned-vertex buffer into `graph` and, when `jobs`
-  // is not empty, adds the "skin" pass that rewrites the posed ones. Returns
-  // one handle per mesh (by id), the version later passes must read.
-  std::vector<fg::BufferHandle> add_pass(fg::FrameGraph& graph, uint32_t slot, std::span<const SkinJob> jobs);
+  // Imports every mesh's skinned-vertex buffer into `graph` and adds one
+  // pass per group (a character: render/skinning_system.h) that rewrites
+  // its posed meshes, all from one upload of the frame's palettes and
+  // weights. Returns one handle per mesh (by id), the version later passes
+  // must read. Call once per frame.
+  std::vector<fg::BufferHandle> add_passes(fg::FrameGraph& graph, uint32_t slot, std::span<const SkinGroup> groups);
 
   const Buffer& skinned_vertices(uint32_t mesh) const { return meshes_.at(mesh).output; }
 
@@ -78,6 +88,10 @@ class GpuSkinning {
   };
 
   explicit GpuSkinning(Device& device) : device_(device) {}
+  // Where a job's palette and morph weights lie in the frame's upload.
+  struct Range { VkDeviceSize palette_offset, palette_bytes, weight_offset, weight_bytes; };
+  void add_group_pass(fg::FrameGraph& graph, const SkinGroup& group, const std::vector<Range>& ranges,
+                      const FrameUploads& uploads, DescriptorArena* arena, std::vector<fg::BufferHandle>& outputs);
   void ensure_upload_capacity(FrameUploads& uploads, size_t palette_bytes, size_t weight_bytes);
 
   Device& device_;

@@ -28,9 +28,7 @@ void skin_meshes(Registry& registry, CommandBuffer&, const FrameContext&) {
   for_frame<SkinnedVertices>(registry, [&](const RenderContext& ctx, SkinnedVertices& out) {
     out.by_mesh.clear();
     if (ctx.skinning == nullptr) return;
-    out.by_mesh = add_skinning_for_changed_poses(registry, *ctx.skinning, *ctx.graph, ctx.slot);
-    if (ctx.skinning->mesh_count() > 0 && !ctx.graph->has_pass("skin"))
-      ctx.graph->skip_pass("skin", "no character's pose changed since its last dispatch (paused or still)");
+    out.by_mesh = add_character_skinning(registry, *ctx.skinning, *ctx.graph, ctx.slot);
   });
 }
 

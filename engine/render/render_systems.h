@@ -6,7 +6,7 @@
 // systems from their declared access as it does the CPU systems (and
 // Schedule::validate reports a conflict between two of them the same way).
 //
-//   skin_meshes         posed characters          -> SkinnedVertices   ("skin", or skipped with the reason)
+//   skin_meshes         posed characters          -> SkinnedVertices   (skin_<character> each, or skipped with the reason)
 //   upload_scene        FramePacket               -> SceneBuffers      (uniforms written, mesh buffers imported)
 //   depth_prepass       SceneBuffers              -> CameraDepth
 //   directional_shadow  SceneBuffers              -> HardShadowMap     (the built-in scene's light)

@@ -71,6 +71,7 @@ constexpr std::array<std::string_view, 3> kSplatReads = {"auto", "read_first", "
 
 constexpr double kSeedMax = 9007199254740992.0;  // 2^53: every integer up to it is exact as a double
 constexpr double kBytesMax = 9007199254740992.0;
+constexpr double kUnbounded = 1e30;  // any non-negative value means something
 
 std::vector<ShadowSettingField> make_fields() {
   using K = SettingKind;
@@ -81,10 +82,10 @@ std::vector<ShadowSettingField> make_fields() {
   return {
       choice<Top, &S::technique>("technique", kTechniques, "how the area light's shadow is made"),
       number<Top, &S::views>("views", K::Integer, 1, max_views, "light-sample views V (PCSS: one)"),
-      number<Top, &S::resolution>("resolution", K::Integer, 16, 8192, "each view's depth map is R x R"),
-      number<Top, &S::raster_constant_bias>("raster_constant_bias", K::Real, -1e4, 1e4,
+      number<Top, &S::resolution>("resolution", K::Integer, 16, 16384, "each view's depth map is R x R"),
+      number<Top, &S::raster_constant_bias>("raster_constant_bias", K::Real, -1e6, 1e6,
                                             "MVR/PCSS rasterizer depth bias, in depth units"),
-      number<Top, &S::slope_bias>("slope_bias", K::Real, -1e3, 1e3, "MVR/PCSS rasterizer slope-scaled depth bias"),
+      number<Top, &S::slope_bias>("slope_bias", K::Real, -1e6, 1e6, "MVR/PCSS rasterizer slope-scaled depth bias"),
       number<Top, &S::depth_bias>("depth_bias", K::Real, -1.0, 1.0, "MVR/PCSS receiver depth bias (NDC)",
                                   "constant_bias"),
       number<Top, &S::normal_offset_texels>("normal_offset", K::Real, -64, 64,
@@ -99,8 +100,8 @@ std::vector<ShadowSettingField> make_fields() {
       flag<Top, &S::mvr_outlines>("mvr_outlines", "MVR/PCSS rasterize each mesh's outline instead of its triangles"),
       choice<Vir, &V::generator>("vir.generator", kGenerators, "compute: sampled per triangle; raster: the dissertation's"),
       choice<Vir, &V::splat>("vir.splat", kSplats, "parallel: all views per traversal; serial; partial (K); gs"),
-      number<Vir, &V::views_per_traversal>("vir.views_per_traversal", K::Integer, 1, max_views,
-                                           "K, the views of one traversal for the partial splat"),
+      number<Vir, &V::views_per_traversal>("vir.views_per_traversal", K::Integer, 0, max_views,
+                                           "K, the views of one traversal for the partial splat (which needs 1 or more)"),
       flag<Vir, &V::accumulate>("vir.accumulate", "serial/partial splat through a K-layer scratch"),
       flag<Vir, &V::splat_buffer>("vir.splat_buffer", "compute splats into a storage buffer, copied to the maps"),
       choice<Vir, &V::splat_read>("vir.splat_read", kSplatReads, "read a texel before its atomic min"),
@@ -140,9 +141,9 @@ std::vector<ShadowSettingField> make_fields() {
                                          "receiver moves towards each sample by this many texels x tan(angle)"),
       number<Vir, &V::resolve_stride>("vir.resolve_stride", K::Integer, 0, 8,
                                       "resolve traces every n-th pixel (0: height / 180)"),
-      number<Vir, &V::resolve_blend_spread>("vir.resolve_blend_spread", K::Real, 0, 1,
+      number<Vir, &V::resolve_blend_spread>("vir.resolve_blend_spread", K::Real, 0, kUnbounded,
                                             "a pixel blends when its four traced neighbours differ by at most this"),
-      number<Vir, &V::resolve_same_surface>("vir.resolve_same_surface", K::Real, 0, 1,
+      number<Vir, &V::resolve_same_surface>("vir.resolve_same_surface", K::Real, 0, kUnbounded,
                                             "... and lie on one plane within this (relative)"),
   };
 }

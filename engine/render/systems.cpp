@@ -10,6 +10,7 @@
 #include "render/asset_scene.h"
 #include "render/components.h"
 #include "render/shadow_settings_schema.h"
+#include "render/skinning_system.h"
 #include "lights/light_view.h"
 #include "render/view_math.h"
 
@@ -44,8 +45,6 @@ void sample_area_lights(ecs::Registry& registry, ecs::CommandBuffer&, const ecs:
 
 namespace {
 
-// Every sample's view is fitted to the whole scene, so that any receiver the
-// camera sees is inside every map.
 void extract_area_light(const AreaLight& light, const ShadowSettings& settings, const LightSamples& samples,
                         FramePacket& packet) {
   AreaShadowPacket& area = packet.area;
@@ -53,21 +52,7 @@ void extract_area_light(const AreaLight& light, const ShadowSettings& settings, 
   area.settings = settings;
   area.shape = light.shape;
   area.samples = samples.positions;
-  area.views.clear();
-  const lights::Aabb receivers{packet.scene_bounds.min, packet.scene_bounds.max};
-  const float near_min = 1e-3f * std::max(glm::length(receivers.max - receivers.min), 1e-3f);
-  const glm::vec3 direction = light.shape.normal();
-  for (const glm::vec3& eye : samples.positions) {
-    const lights::LightView fit = lights::fit_light_view(eye, direction, receivers, near_min);
-    const float width_per_depth = fit.tan_half_max.x - fit.tan_half_min.x;
-    shader::ShadowView view;
-    view.view_proj = fit.view_proj;
-    view.eye = glm::vec4(eye, width_per_depth / static_cast<float>(settings.resolution));
-    view.axis = glm::vec4(direction, fit.near_plane);
-    view.range = glm::vec4(fit.near_plane, fit.far_plane, width_per_depth, fit.tan_half_max.y - fit.tan_half_min.y);
-    view.tangents = glm::vec4(fit.tan_half_min, fit.tan_half_max);
-    area.views.push_back(view);
-  }
+  area.views.clear();  // fit_light_views's
   packet.area_light = true;
   // Shading: the direction to the light is per fragment (w = 1: a position).
   packet.uniforms.light_direction = glm::vec4(light.shape.center, 1.0f);
@@ -94,10 +79,29 @@ void make_camera_relative(FramePacket& packet) {
   glm::vec4& light = packet.uniforms.light_direction;
   if (light.w > 0.5f) light = glm::vec4(glm::vec3(glm::dvec3(light) - c), 1.0f);
   packet.uniforms.light_view_proj = glm::mat4(glm::dmat4(packet.uniforms.light_view_proj) * from_relative);
-  for (shader::ShadowView& view : packet.area.views) {
-    view.view_proj = glm::mat4(glm::dmat4(view.view_proj) * from_relative);
-    view.eye = glm::vec4(glm::vec3(glm::dvec3(view.eye) - c), view.eye.w);
+}
+
+// One view per light sample, fitted to the whole scene so that any receiver
+// the camera sees is inside every map; camera-relative, as the GPU reads it.
+void fit_views(const FramePacket& packet, std::vector<shader::ShadowView>& views) {
+  const AreaShadowPacket& area = packet.area;
+  const lights::Aabb receivers{packet.scene_bounds.min, packet.scene_bounds.max};
+  const float near_min = 1e-3f * std::max(glm::length(receivers.max - receivers.min), 1e-3f);
+  const glm::vec3 direction = area.shape.normal();
+  const glm::dvec3 c(packet.world.camera_position);
+  const glm::dmat4 from_relative = glm::translate(glm::dmat4(1.0), c);
+  views.clear();
+  for (const glm::vec3& eye : area.samples) {
+    const lights::LightView fit = lights::fit_light_view(eye, direction, receivers, near_min);
+    const float width_per_depth = fit.tan_half_max.x - fit.tan_half_min.x;
+    shader::ShadowView view;
+    view.view_proj = glm::mat4(glm::dmat4(fit.view_proj) * from_relative);
+    view.eye = glm::vec4(glm::vec3(glm::dvec3(eye) - c), width_per_depth / static_cast<float>(area.settings.resolution));
+    view.axis = glm::vec4(direction, fit.near_plane);
+    view.range = glm::vec4(fit.near_plane, fit.far_plane, width_per_depth, fit.tan_half_max.y - fit.tan_half_min.y);
+    view.tangents = glm::vec4(fit.tan_half_min, fit.tan_half_max);
     factor_projection(view);
+    views.push_back(view);
   }
 }
 
@@ -175,6 +179,12 @@ void apply_shadow_settings_requests(ecs::Registry& registry, ecs::CommandBuffer&
       });
 }
 
+void fit_light_views(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext&) {
+  registry.view<FramePacket>().each([](ecs::Entity, FramePacket& packet) {
+    if (packet.area_light) fit_views(packet, packet.area.views);
+  });
+}
+
 void register_render_systems(ecs::Schedule& schedule) {
   schedule.add_system({.name = "apply_shadow_settings_requests",
                        .phase = ecs::Phase::Input,
@@ -202,6 +212,16 @@ void register_render_systems(ecs::Schedule& schedule) {
                                                    Camera, DirectionalLight, AreaLight, ShadowSettings, LightSamples>(),
                        .writes = ecs::components<FramePacket>(),
                        .run = &extract_frame_packet});
+  schedule.add_system({.name = "cull_hidden_characters",
+                       .phase = ecs::Phase::Extract,
+                       .writes = ecs::components<FramePacket, GpuSkinnedInstance>(),
+                       .after = {"extract_frame_packet"},
+                       .run = &cull_hidden_characters});
+  schedule.add_system({.name = "fit_light_views",
+                       .phase = ecs::Phase::Extract,
+                       .writes = ecs::components<FramePacket>(),
+                       .after = {"cull_hidden_characters"},
+                       .run = &fit_light_views});
 }
 
 }  // namespace penumbra::render

@@ -2,7 +2,7 @@
 // The scene's CPU systems, registered on a schedule by
 // register_render_systems(): settings requests (Input) → spin (Simulate) →
 // world matrices (Hierarchy) → light samples (LightSampling) → the frame
-// packet (Extract). The Render phase's systems, which add the frame-graph
+// packet, then the light views fitted to its bounds (Extract). The Render phase's systems, which add the frame-graph
 // passes, are render/render_systems.h's.
 #include "ecs/ecs.h"
 
@@ -16,6 +16,9 @@ void update_world_matrices(ecs::Registry& registry, ecs::CommandBuffer& commands
 // LightSampling: each area light's V sample positions (PCSS: its centre).
 void sample_area_lights(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
+// Extract, after the packet: one view per light sample, fitted to the
+// packet's scene bounds (lights::fit_light_view), camera-relative.
+void fit_light_views(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 
 void register_render_systems(ecs::Schedule& schedule);
 

@@ -219,8 +219,8 @@ TEST_F(AreaShadowTest, ShadowsOffCullTheShadowPasses) {
   const std::string plan = loop->plan_text();
   EXPECT_EQ(plan.find("] shadow_resolve (declared"), std::string::npos) << plan;
   EXPECT_EQ(plan.find("] mvr_shadow_maps (declared"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("shadow_resolve (declared 3, system shadow_resolve): nothing reads 'visibility' v1"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("mvr_shadow_maps (declared 2, system shadow_maps): 'shadow_maps' v1 is read only by culled passes"),
+  EXPECT_NE(plan.find("shadow_resolve (declared 4, system shadow_resolve): nothing reads 'visibility' v1"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("mvr_shadow_maps (declared 3, system shadow_maps): 'shadow_maps' v1 is read only by culled passes"),
             std::string::npos)
       << plan;
   loop->set_shadows(true);
@@ -249,8 +249,13 @@ TEST_F(AreaShadowTest, SettingsBeyondTheDeviceAreRefused) {
     EXPECT_TRUE(loop->set_shadow_settings(settings_for(t, PENUMBRA_MAX_LIGHT_VIEWS, 64)).ok());
     const Status beyond = loop->set_shadow_settings(settings_for(t, PENUMBRA_MAX_LIGHT_VIEWS + 1, 64));
     ASSERT_FALSE(beyond.ok());
-    EXPECT_NE(beyond.error().message.find("257 light-sample views, but the resolve reads at most 256"), std::string::npos)
-        << beyond.error().message;
+    EXPECT_EQ(beyond.error().message, "views: 257 is outside 1..256") << "the settings table refuses first";
+    // Past the table, the renderer's own check names the uniform buffer.
+    const Status device_check = loop->renderer().check_shadow_settings(settings_for(t, PENUMBRA_MAX_LIGHT_VIEWS + 1, 64));
+    ASSERT_FALSE(device_check.ok());
+    EXPECT_NE(device_check.error().message.find("257 light-sample views, but the resolve reads at most 256"),
+              std::string::npos)
+        << device_check.error().message;
   }
   // Maps past the device's memory (V x R^2, three sets for VIR): refused with the sizes, not a failed allocation.
   const uint64_t heap_mib = largest_device_local_heap(device()) >> 20;

@@ -14,7 +14,7 @@
 #include "anim/animation_systems.h"
 #include "gpu/testing/gpu_test_fixture.h"
 #include "render/frame_loop.h"
-#include "render/shadow_probe.h"
+#include "support/shadow_probe.h"
 #include "render/sky.h"
 
 namespace penumbra::render {
@@ -50,7 +50,7 @@ class AssetSceneTest : public GpuTest {
   }
 
   static bool plan_has_skin_pass(const FrameLoop& loop) {
-    return loop.plan_text().find("] skin (declared") != std::string::npos;
+    return loop.plan_text().find("] skin_") != std::string::npos;
   }
 
   // The first skinned draw in the frame packet (the walker comes first in the file).

@@ -14,7 +14,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "image_compare.h"
 #include "render/frame_loop.h"
-#include "render/shadow_probe.h"
+#include "support/shadow_probe.h"
 
 namespace penumbra::render {
 namespace {

@@ -91,7 +91,9 @@ TEST_F(GpuSkinningTest, MatchesCpuSkinningAndRunsOnlyWhenPosed) {
       const SkinJob job{id, mesh.palette, mesh.morph_weights};
       std::vector<SkinJob> jobs;
       if (posed) jobs.push_back(job);
-      skinning.value()->add_pass(graph, 0, jobs);
+      std::vector<SkinGroup> groups;
+      if (!jobs.empty()) groups.push_back({"skin", jobs});
+      skinning.value()->add_passes(graph, 0, groups);
       EXPECT_TRUE(graph.compile().ok());
       graph.execute(backend);
       backend.wait_all();

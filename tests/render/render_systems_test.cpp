@@ -65,7 +65,7 @@ TEST_F(RenderSystemsTest, EveryPassNamesTheSystemThatAddedIt) {
   for (const fg::CulledPass& pass : compiled.culled) EXPECT_FALSE(pass.owner.empty()) << pass.name;
   for (const fg::CulledPass& pass : loop->graph().skipped()) EXPECT_FALSE(pass.owner.empty()) << pass.name;
   const std::string plan = loop->plan_text();
-  EXPECT_NE(plan.find("depth_prepass (declared 1, system depth_prepass)"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("depth_prepass (declared 2, system depth_prepass)"), std::string::npos) << plan;
   EXPECT_NE(plan.find("system shadow_maps)"), std::string::npos) << plan;
   const std::string schedule = loop->schedule_text();
   EXPECT_NE(schedule.find("shadow_maps (stage 2, serial)"), std::string::npos) << schedule;
@@ -93,17 +93,41 @@ TEST_F(RenderSystemsTest, ThePlanAndImageAreTheSameAtEveryThreadCountAndShuffle)
   }
 }
 
-// A paused character costs no skinning dispatch; the plan says why.
-TEST_F(RenderSystemsTest, APausedCharacterIsSkippedWithTheReason) {
+// Skinning is per character: the demo scene's two characters each get a
+// pass; with the bystander's clips stopped it stands still and costs nothing
+// while the walker walks on; paused, the walker costs nothing either; turned
+// away from, neither it nor its shadow in view, it leaves the frame. The plan
+// says why each time.
+TEST_F(RenderSystemsTest, CharactersArePausedStillOrOffScreenAndTheySkipWithTheReason) {
   auto loop = make_loop(1, ShadowTechnique::Mvr);
   ASSERT_TRUE(loop);
   render(*loop, 1);
-  EXPECT_NE(loop->plan_text().find("] skin (declared 0, system skin_meshes)"), std::string::npos);
+  std::string plan = loop->plan_text();
+  EXPECT_NE(plan.find("] skin_walker (declared 0, system skin_meshes)"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("] skin_bystander (declared 1, system skin_meshes)"), std::string::npos) << plan;
+  auto& playback = loop->registry().get<anim::AnimationPlayback>(loop->scene().asset);
+  const scene::Asset& asset = *loop->registry().get<anim::AssetInstance>(loop->scene().asset).asset;
+  std::erase_if(playback.layers, [&](const anim::ClipPlayer& layer) {
+    return asset.animations[static_cast<size_t>(layer.animation)].name.starts_with("bystander/");
+  });
+  render(*loop, 3);
+  plan = loop->plan_text();
+  EXPECT_NE(plan.find("] skin_walker (declared 0, system skin_meshes)"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("  skin_bystander (system skin_meshes): pose unchanged"), std::string::npos) << plan;
   loop->registry().get<anim::AnimationPlayback>(loop->scene().asset).playing = false;
   render(*loop, 2);
-  const std::string plan = loop->plan_text();
-  EXPECT_EQ(plan.find("] skin ("), std::string::npos) << plan;
-  EXPECT_NE(plan.find("  skin (system skin_meshes): "), std::string::npos) << plan;
+  plan = loop->plan_text();
+  EXPECT_EQ(plan.find("] skin_walker ("), std::string::npos) << plan;
+  EXPECT_NE(plan.find("  skin_walker (system skin_meshes): pose unchanged"), std::string::npos) << plan;
+
+  loop->registry().get<anim::AnimationPlayback>(loop->scene().asset).playing = true;
+  const size_t draws_in_view = loop->packet().draws.size();
+  Camera& camera = loop->registry().get<Camera>(loop->scene().camera);
+  camera.target = camera.position + (camera.position - camera.target);  // look the other way
+  render(*loop, 1);
+  plan = loop->plan_text();
+  EXPECT_NE(plan.find("  skin_walker (system skin_meshes): off-screen"), std::string::npos) << plan;
+  EXPECT_LT(loop->packet().draws.size(), draws_in_view) << "the hidden characters' draws left the packet";
 }
 
 // The Render systems are ordered by their declared access as CPU systems

@@ -151,7 +151,9 @@ TEST_F(ShadowStress, ViewCountAtTheDeviceLimits) {
   const Status beyond = loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, views + 1, 256));
   ASSERT_FALSE(beyond.ok());
   std::printf("V = %u: %s\n", views + 1, beyond.error().message.c_str());
-  EXPECT_NE(beyond.error().message.find("at most " + std::to_string(views)), std::string::npos);
+  // The settings table's range (1..PENUMBRA_MAX_LIGHT_VIEWS) or, on a device
+  // whose uniform buffers or layers hold fewer, the device's "at most N".
+  EXPECT_NE(beyond.error().message.find(std::to_string(views)), std::string::npos) << beyond.error().message;
 
   ASSERT_TRUE(loop->set_shadow_settings(settings_for(ShadowTechnique::Mvr, views, 256)).ok());
   const auto start = std::chrono::steady_clock::now();

@@ -69,7 +69,8 @@ TEST_P(SkinningAgreementTest, CpuAndGpuAgree) {
   {
     fg_vulkan::VulkanBackend backend(device(), {.frames_in_flight = 1});
     fg::FrameGraph graph;
-    skinning.value()->add_pass(graph, 0, jobs);
+    const std::vector<SkinGroup> groups = {{"skin", jobs}};
+    skinning.value()->add_passes(graph, 0, groups);
     ASSERT_TRUE(graph.compile().ok());
     graph.execute(backend);
     backend.wait_all();

@@ -10,7 +10,9 @@
 #include "fg/plan_dump.h"
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/testing/gpu_test_fixture.h"
+#include "render/components.h"
 #include "render/skinning_system.h"
+#include "render/view_math.h"
 #include "scene/gltf_loader.h"
 
 namespace penumbra::render {
@@ -37,11 +39,11 @@ TEST_F(SkinningSystemTest, OnlyChangedPosesAreSkinnedAndTheResultMatchesTheHandV
     fg::FrameGraph graph;
     auto render = [&]() {
       graph.reset();
-      add_skinning_for_changed_poses(registry, *skinning.value(), graph, 0);
+      add_character_skinning(registry, *skinning.value(), graph, 0);
       EXPECT_TRUE(graph.compile().ok());
       graph.execute(backend);
       backend.wait_all();
-      return fg::plan_text(graph).find("skin (declared") != std::string::npos;
+      return fg::plan_text(graph).find("] skin_" + registry.get<GpuSkinnedInstance>(character).characters.at(0).name + " (declared") != std::string::npos;
     };
     EXPECT_TRUE(render()) << "the first frame uploads the rest pose";
     EXPECT_FALSE(render()) << "no pose change, no skin pass";
@@ -73,6 +75,57 @@ TEST_F(SkinningSystemTest, OnlyChangedPosesAreSkinnedAndTheResultMatchesTheHandV
     EXPECT_FALSE(render()) << "a paused character costs no skinning";
     graph.release_transients(backend);
   }
+}
+
+// The culling of hidden characters, on a packet made by hand: a 1 m box
+// standing on a 20 m ground under a light 10 m up. Its draws leave the packet
+// only when neither the box nor any shadow it can cast is in view.
+TEST(CullHiddenCharacters, ACharacterLeavesThePacketOnlyWhenNeitherItNorItsShadowCanBeSeen) {
+  auto cull = [](const glm::vec3& eye, const glm::vec3& target) {
+    ecs::Registry registry;
+    const ecs::Entity frame = registry.create();
+    FramePacket packet;
+    packet.scene_bounds = {glm::vec3(-10.0f, 0.0f, -10.0f), glm::vec3(10.0f, 2.0f, 10.0f)};
+    packet.area_light = true;
+    packet.area.shape.center = glm::vec3(0.0f, 10.0f, 0.0f);
+    // Facing down: local -Z to world -Y.
+    packet.area.shape.orientation = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+    packet.area.shape.width = packet.area.shape.height = 1.0f;
+    packet.world.camera_view_proj = camera_view_projection(eye, target, glm::radians(40.0f), 1.0f, 0.1f, 100.0f);
+    DrawItem body;
+    body.skinned_vertices = 0;
+    body.world_bounds = {glm::vec3(4.0f, 0.0f, 0.0f), glm::vec3(5.0f, 1.0f, 1.0f)};
+    DrawItem ground;
+    ground.world_bounds = packet.scene_bounds;
+    packet.draws = {body, ground};
+    registry.add(frame, std::move(packet));
+    const ecs::Entity character = registry.create();
+    GpuSkinnedInstance gpu;
+    gpu.primitives = {{0, 0, 0, 0}};
+    gpu.characters = {{"walker", {0}}};
+    registry.add(character, std::move(gpu));
+    ecs::CommandBuffer commands;
+    cull_hidden_characters(registry, commands, {});
+    return std::pair{registry.get<GpuSkinnedInstance>(character).characters[0].hidden,
+                     registry.get<FramePacket>(frame).draws.size()};
+  };
+  // Looking at it: drawn.
+  EXPECT_EQ(cull({4.5f, 1.5f, 8.0f}, {4.5f, 0.5f, 0.0f}), (std::pair{std::string(), size_t{2}}));
+  // Looking at the ground just beyond it, away from the light, where its
+  // shadow falls, the box itself out of view: drawn, for its shadow.
+  EXPECT_EQ(cull({8.0f, 2.0f, 0.5f}, {7.0f, 0.0f, 0.5f}).second, 2u);
+  {  // (that camera sees none of the box: every corner above its top plane)
+    const glm::mat4 vp = camera_view_projection({8.0f, 2.0f, 0.5f}, {7.0f, 0.0f, 0.5f}, glm::radians(40.0f), 1.0f,
+                                                0.1f, 100.0f);
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec4 p = vp * glm::vec4((c & 1) ? 5.0f : 4.0f, (c & 2) ? 1.0f : 0.0f, (c & 4) ? 1.0f : 0.0f, 1.0f);
+      EXPECT_TRUE(p.y > p.w || p.y < -p.w) << "corner " << c;
+    }
+  }
+  // Looking at the far corner of the ground, on the light's other side: gone.
+  const auto [hidden, draws] = cull({-6.0f, 3.0f, -6.0f}, {-8.0f, 0.0f, -8.0f});
+  EXPECT_EQ(hidden.rfind("off-screen", 0), 0u) << hidden;
+  EXPECT_EQ(draws, 1u) << "the ground stays";
 }
 
 }  // namespace

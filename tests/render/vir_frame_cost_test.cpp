@@ -275,7 +275,7 @@ TEST_F(VirFrameCostTest, BadResolveSettingsAreRefused) {
   s.vir.resolve_stride = 9;
   const Status refused = loop->set_shadow_settings(s);
   ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().message.find("resolve stride"), std::string::npos) << refused.error().message;
+  EXPECT_EQ(refused.error().message, "vir.resolve_stride: 9 is outside 0..8");
   s.vir.resolve_stride = 2;
   s.vir.resolve_blend_spread = -1.0f;
   EXPECT_FALSE(loop->set_shadow_settings(s).ok());

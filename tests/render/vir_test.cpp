@@ -466,7 +466,8 @@ TEST_F(VirTest, BadSettingsAreRefused) {
   s.vir.lod = PENUMBRA_MAX_POINT_LEVELS;
   const Status refused = loop->set_shadow_settings(s);
   ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().message.find("lod " + std::to_string(PENUMBRA_MAX_POINT_LEVELS)), std::string::npos) << refused.error().message;
+  EXPECT_EQ(refused.error().message, "vir.lod: " + std::to_string(PENUMBRA_MAX_POINT_LEVELS) + " is outside 0.." +
+                                         std::to_string(PENUMBRA_MAX_POINT_LEVELS - 1));
   s = vir_settings();
   s.vir.levels = 9;
   EXPECT_FALSE(loop->set_shadow_settings(s).ok());

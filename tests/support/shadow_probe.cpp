@@ -1,4 +1,4 @@
-#include "render/shadow_probe.h"
+#include "support/shadow_probe.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 add_library(penumbra_game STATIC
   options.cpp frame_stats.cpp demo_common.cpp headless.cpp windowed.cpp controls.cpp script.cpp session.cpp resident_memory.cpp)
 target_include_directories(penumbra_game PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(penumbra_game PUBLIC penumbra::render CLI11::CLI11 glfw)
+target_link_libraries(penumbra_game PUBLIC penumbra::frame CLI11::CLI11 glfw)
 penumbra_warnings(penumbra_game)
 # The demo plays the committed default scene unless --scene names another.
 target_compile_definitions(penumbra_game PUBLIC PENUMBRA_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/content/scene_10k.gltf")

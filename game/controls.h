@@ -10,7 +10,7 @@
 
 #include "core/result.h"
 #include "game/demo_controls.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 
 namespace penumbra::game {
 

@@ -9,7 +9,7 @@
 #include "game/frame_stats.h"
 #include "game/options.h"
 #include "gpu/device.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 
 namespace penumbra::game {
 

@@ -35,7 +35,7 @@
 #include "game/demo_controls.h"
 #include "gpu/device.h"
 #include "gpu/image.h"
-#include "render/hybrid_raster.h"
+#include "shadows/hybrid_raster.h"
 #include "render/overlay_hook.h"
 
 struct GLFWwindow;
@@ -73,7 +73,7 @@ struct OverlayModel {
   uint64_t static_points = 0, dynamic_points = 0, culled_points = 0;
   uint64_t overflow_points = 0;    // dropped for want of room (the next generation grows, unless...)
   bool overflow_at_limit = false;  // ... the buffers are as large as one binding holds
-  uint32_t raster_meshes = 0, point_meshes = 0;  // VIR's hybrid split (render/hybrid_raster.h)
+  uint32_t raster_meshes = 0, point_meshes = 0;  // VIR's hybrid split (shadows/hybrid_raster.h)
   uint32_t unbindable_meshes = 0;                // of the raster meshes, those too big for one binding
   uint32_t spilled_meshes = 0;                   // ... and those whose point set outgrew one binding
   uint64_t raster_triangles = 0, point_triangles = 0;

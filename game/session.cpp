@@ -76,7 +76,7 @@ OverlayModel DemoSession::overlay_model() {
   if (!settings_error_.empty()) errors += (errors.empty() ? "" : "\n") + settings_error_;
   OverlayModel model = make_overlay_model({loop_->graph().last_timings(), loop_->graph().pool(), frame_history_.ms(),
                                            vir ? &point_stats_ : nullptr, device_.validation_error_count(), errors,
-                                           vir ? &loop_->renderer().area_shadows().hybrid_plan() : nullptr});
+                                           vir ? &loop_->area_shadows().hybrid_plan() : nullptr});
   if (const auto* settings = loop_->registry().try_get<render::ShadowSettings>(loop_->scene().light))
     model.shadow_settings = *settings;
   return model;

@@ -18,7 +18,7 @@
 #include "game/options.h"
 #include "game/script.h"
 #include "gpu/device.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 
 namespace penumbra::game {
 

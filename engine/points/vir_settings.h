@@ -110,7 +110,7 @@ struct VirSettings {
   InitialCapacities initial_capacities;  // tests only
   // The most bytes of vertices one storage binding holds; 0: the device's
   // maxStorageBufferRange. A static mesh past it is rasterized into the
-  // maps instead of made points (render/hybrid_raster.cpp). Tests lower it.
+  // maps instead of made points (shadows/hybrid_raster.cpp). Tests lower it.
   uint64_t max_vertex_binding_bytes = 0;
   // With grow_capacity, a set's first generation has room for R^2 views'
   // worth of points (vir_points_detail.h, first_frame_points): a frame that

@@ -1,7 +1,7 @@
 #pragma once
 // The scene's components: plain structs, stored densely by the ECS. The CPU
 // systems of render/systems.h transform them; the Render-phase systems of
-// render/render_systems.h turn the frame packet into frame-graph passes.
+// frame/render_systems.h turn the frame packet into frame-graph passes.
 #include <algorithm>
 #include <cstdint>
 #include <functional>

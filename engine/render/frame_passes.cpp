@@ -1,5 +1,5 @@
 // The Renderer's passes, one method per Render-phase system
-// (render/render_systems.h). Each pass declares exactly what it touches; the
+// (frame/render_systems.h). Each pass declares exactly what it touches; the
 // graph derives the barriers and culls the shadow map when shading does not
 // sample it.
 #include <cstring>
@@ -9,7 +9,6 @@
 
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
-#include "render/area_shadows.h"
 #include "render/readback_pass.h"
 #include "render/renderer.h"
 #include "render/sky.h"
@@ -175,42 +174,33 @@ ImageHandle Renderer::add_depth_prepass(fg::FrameGraph& graph, const FramePacket
   return depth_pass.depth;
 }
 
-AreaShadowMaps Renderer::add_shadow_maps(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
-                                         uint32_t width, uint32_t height, bool readback_maps) {
-  const DrawScene draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout,
-                                         std::span<const VkBuffer> skinned, glm::vec4 params, uint32_t instances,
-                                         const DrawSubset& subset) {
+ShadowCasters Renderer::shadow_casters(const FramePacket& packet) const {
+  ShadowCasters casters;
+  casters.draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout, std::span<const VkBuffer> skinned,
+                                 glm::uvec4 params, uint32_t instances, const DrawSubset& subset) {
     if (debug.vir_raster_meshes_draw_nothing && !subset.only.empty()) return;  // only the hybrid draws a subset
     draw_meshes(cmd, layout, packet, skinned, params, instances, subset);
   };
-  std::vector<points::TriangleDraw> triangles;
-  if (packet.area.technique == ShadowTechnique::Vir) {
-    for (size_t i = 0; i < packet.draws.size(); ++i) {
-      const DrawItem& item = packet.draws[i];
-      if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
-      const MeshRange& mesh = meshes_.at(item.mesh);
-      points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, mesh.vertex_count,
-                             item.skinned_vertices, item.model, item.mesh};
-      t.draw_item = static_cast<uint32_t>(i);
-      t.outlines = mesh.outlines;
-      t.axis_areas = mesh.axis_areas;
-      t.centre = bounds_centre(item.world_bounds);
-      t.half_extent = bounds_half_extent(item.world_bounds);
-      triangles.push_back(t);
-    }
+  if (packet.area.technique != ShadowTechnique::Vir) return casters;
+  for (size_t i = 0; i < packet.draws.size(); ++i) {
+    const DrawItem& item = packet.draws[i];
+    if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
+    const MeshRange& mesh = meshes_.at(item.mesh);
+    points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, mesh.vertex_count,
+                           item.skinned_vertices, item.model, item.mesh};
+    t.draw_item = static_cast<uint32_t>(i);
+    t.outlines = mesh.outlines;
+    t.axis_areas = mesh.axis_areas;
+    t.centre = bounds_centre(item.world_bounds);
+    t.half_extent = bounds_half_extent(item.world_bounds);
+    casters.triangles.push_back(t);
   }
-  area_->test_hooks.raster_into_kept_maps = debug.raster_into_kept_maps;
-  return {area_->add_maps(graph, packet, frame_slot_, scene, width, height, draw, triangles, readback_maps), true};
-}
-
-ImageHandle Renderer::add_shadow_resolve(fg::FrameGraph& graph, const FramePacket& packet, ImageHandle depth,
-                                         const AreaShadowMaps& maps, uint32_t width, uint32_t height) {
-  return area_->add_resolve(graph, packet, frame_slot_, depth, maps.maps, width, height);
+  return casters;
 }
 
 // The directional light's hard shadow map exists in the graph whether or not
 // the light casts a shadow; when nothing samples it, the graph culls the pass
-// (and says so). Area lights make their own (AreaShadows).
+// (and says so). Area lights make their own (shadows/area_shadows.h).
 ImageHandle Renderer::add_directional_shadow(fg::FrameGraph& graph, const FramePacket& packet,
                                              const SceneInputs& scene) {
   struct ShadowPass { SceneInputs scene; ImageHandle shadow; };
@@ -300,11 +290,9 @@ void Renderer::add_visibility_readback(fg::FrameGraph& graph, ImageHandle visibi
 }
 
 // The debug view replaces the shaded image (the demo's F2 to F5).
-ImageHandle Renderer::add_debug_view(fg::FrameGraph& graph, ImageHandle visibility, ImageHandle shaded,
+ImageHandle Renderer::add_debug_view(fg::FrameGraph& graph, const DebugSources& sources, ImageHandle shaded,
                                      uint32_t width, uint32_t height) {
   if (debug_view_ == DebugView::Shaded) return shaded;
-  DebugSources sources = area_->debug_sources();
-  sources.visibility = visibility;
   return debug_view_pass_.add_pass(graph, debug_view_, debug_layer_, sources, shaded, width, height, frame_arena_);
 }
 

@@ -10,7 +10,6 @@
 #include "gpu/shader.h"
 #include "gpu/shader_reflection.h"
 #include "gpu/vk_check.h"
-#include "render/area_shadows.h"
 #include "render/mesh_outline.h"
 
 namespace penumbra::render {
@@ -32,9 +31,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::ve
                                                    uint32_t frames_in_flight) {
   std::unique_ptr<Renderer> renderer(new Renderer(device));
   if (Status status = renderer->create_pipelines(); !status) return status.error();
-  auto area = AreaShadows::create(device, renderer->pipelines_.layout, renderer->descriptors_, frames_in_flight);
-  if (!area) return area.error();
-  renderer->area_ = std::move(area).value();
   auto debug_view = DebugViewPass::create(device);
   if (!debug_view) return debug_view.error();
   renderer->debug_view_pass_ = std::move(debug_view).value();
@@ -52,7 +48,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::ve
 
 Renderer::~Renderer() {
   vkDeviceWaitIdle(device_.device);
-  area_.reset();
   debug_view_pass_.destroy(device_);
   for (VkPipeline p : {pipelines_.depth, pipelines_.shadow, pipelines_.shade_shadowed, pipelines_.shade_unshadowed,
                        pipelines_.shade_visibility})
@@ -75,7 +70,7 @@ Status Renderer::create_pipelines() {
   // The draw layout every mesh-drawing pipeline shares, as its shaders
   // declare it (gpu/shader_reflection.h): 0 the frame's uniforms, 1 the
   // hard shadow map, 2 the shadow views, 3 the area light's visibility, 4
-  // VIR's maps (render/hybrid_raster.h).
+  // VIR's maps (shadows/hybrid_raster.h).
   const std::string draw_shaders[] = {"depth.vert",           "shade.vert",           "shade_shadowed.frag",
                                       "shade_unshadowed.frag", "shade_visibility.frag", "shadow_view.vert",
                                       "shadow_layered.vert",  "shadow_layered.geom",  "shadow_multiview.vert",
@@ -219,7 +214,6 @@ std::vector<uint8_t> Renderer::readback_pixels(uint32_t slot, uint32_t width, ui
 
 namespace penumbra::render {
 
-Status Renderer::check_shadow_settings(const ShadowSettings& settings) const { return area_->check_settings(settings); }
 
 
 }  // namespace penumbra::render

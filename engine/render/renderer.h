@@ -1,9 +1,9 @@
 #pragma once
 // The GPU side of drawing the scene: meshes in device memory, the depth,
 // shadow and shading pipelines, and the passes the Render-phase systems
-// (render/render_systems.h) add to the frame graph:
+// (frame/render_systems.h) add to the frame graph:
 //
-//   (skin)         posed meshes              → skinned vertex buffers  (GpuSkinning, only when a pose changed)
+//   (skin_*)       posed characters          → skinned vertex buffers  (render/skinning_system.h)
 //   depth_prepass  meshes + camera          → depth
 //   shadow_map     meshes + light           → shadow_map   (culled when the shade pass does not read it)
 //   shade          depth (+ shadow_map)     → color
@@ -25,14 +25,20 @@
 #include "render/components.h"
 #include "render/debug_view.h"
 #include "points/raster_or_points.h"
+#include "points/vir_points.h"
 #include "render/mesh_shapes.h"
 #include "render/overlay_hook.h"
 #include "render/scene_inputs.h"
 
 namespace penumbra::render {
 
-class AreaShadows;
-struct AreaShadowMaps;  // AreaShadows::Maps, render/area_shadows.h
+// What the area light's shadow techniques draw (shadows/area_shadows.h):
+// the frame's draws as the Renderer records them, and, for VIR, as
+// triangles its point generation reads.
+struct ShadowCasters {
+  DrawScene draw;
+  std::vector<points::TriangleDraw> triangles;  // VIR only
+};
 
 // The overlay pass: `overlay` draws over `target` as a colour attachment
 // (loading what is there); returns the version it leaves.
@@ -76,7 +82,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // The frame's passes, one call per Render-phase system
-  // (render/render_systems.h, which calls them in this order).
+  // (frame/render_systems.h, which calls them in this order).
   //
   // begin_frame writes the slot's uniforms and imports the scene's buffers.
   // `slot` comes from VulkanBackend::acquire_frame_slot (its previous GPU use
@@ -87,12 +93,9 @@ class Renderer {
                           std::span<const fg::BufferHandle> skinned_vertices = {});
   fg::ImageHandle add_depth_prepass(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
                                     uint32_t width, uint32_t height);
-  // The area light's technique's maps (AreaShadows::add_maps).
-  AreaShadowMaps add_shadow_maps(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
-                                 uint32_t width, uint32_t height, bool readback_maps);
-  // Their resolve into the camera's pixels (AreaShadows::add_resolve); the visibility image.
-  fg::ImageHandle add_shadow_resolve(fg::FrameGraph& graph, const FramePacket& packet, fg::ImageHandle depth,
-                                     const AreaShadowMaps& maps, uint32_t width, uint32_t height);
+  // The casters the area light's shadow maps draw (the shadow_maps system
+  // hands them to AreaShadows::add_maps); `packet` must outlive the frame.
+  ShadowCasters shadow_casters(const FramePacket& packet) const;
   // The built-in scene's directional light: its hard shadow map.
   fg::ImageHandle add_directional_shadow(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene);
   // `hard_shadow` and `visibility` are read when valid; the colour image.
@@ -100,23 +103,24 @@ class Renderer {
                             fg::ImageHandle depth, fg::ImageHandle hard_shadow, fg::ImageHandle visibility,
                             uint32_t width, uint32_t height);
   void add_visibility_readback(fg::FrameGraph& graph, fg::ImageHandle visibility, uint32_t width, uint32_t height);
-  // The debug view's image in place of `shaded` (set_debug_view), or `shaded` itself.
-  fg::ImageHandle add_debug_view(fg::FrameGraph& graph, fg::ImageHandle visibility, fg::ImageHandle shaded,
+  // The debug view's image in place of `shaded` (set_debug_view) from
+  // `sources` (the area shadows' images and the visibility), or `shaded` itself.
+  fg::ImageHandle add_debug_view(fg::FrameGraph& graph, const DebugSources& sources, fg::ImageHandle shaded,
                                  uint32_t width, uint32_t height);
   // Blits `color` into the acquired swapchain image; returns the swapchain's handle.
   fg::ImageHandle add_present_blit(fg::FrameGraph& graph, fg::ImageHandle color, const Image& target, uint32_t width,
                                    uint32_t height);
   // Copies `color` into the slot's host buffer (readback_pixels).
   void add_readback(fg::FrameGraph& graph, fg::ImageHandle color, uint32_t width, uint32_t height);
-  // Error when the settings exceed the device (shadow-map array size, missing features).
-  Status check_shadow_settings(const ShadowSettings& settings) const;
   // RGBA8 pixels of the last readback into `slot`, once that frame has finished.
   std::vector<uint8_t> readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const;
   // The visibility image of the last frame in `slot` that read it back (empty if none).
   std::vector<float> readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const;
 
-  // VIR's point sets (stats, points) and shadow passes.
-  AreaShadows& area_shadows() { return *area_; }
+  // The draw layout every mesh-drawing pipeline shares (the area shadows'
+  // raster passes too): set 0 as its shaders declare it, DrawPushConstants.
+  VkPipelineLayout draw_layout() const { return pipelines_.layout; }
+  const DescriptorLayout& draw_descriptors() const { return descriptors_; }
 
   RenderDebug debug;
   // What the frame shows instead of the shaded image (needs an area light;
@@ -169,7 +173,6 @@ class Renderer {
   Pipelines pipelines_;
   uint32_t frame_slot_ = 0;                  // begin_frame's slot
   DescriptorArena* frame_arena_ = nullptr;   // that slot's arena (null with push descriptors)
-  std::unique_ptr<AreaShadows> area_;
   DebugViewPass debug_view_pass_;
   DebugView debug_view_ = DebugView::Shaded;
   uint32_t debug_layer_ = 0;

@@ -3,7 +3,7 @@
 // register_render_systems(): settings requests (Input) → spin (Simulate) →
 // world matrices (Hierarchy) → light samples (LightSampling) → the frame
 // packet, then the light views fitted to its bounds (Extract). The Render phase's systems, which add the frame-graph
-// passes, are render/render_systems.h's.
+// passes, are frame/render_systems.h's.
 #include "ecs/ecs.h"
 
 namespace penumbra::render {

@@ -17,7 +17,7 @@
 #include <stb_image.h>
 
 #include "game/script.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "render/view_math.h"
 #include "anim/animation_systems.h"
 #include "gpu/testing/gpu_test_fixture.h"

@@ -20,7 +20,7 @@
 #include "gpu/readback.h"
 #include "gpu/testing/gpu_test_fixture.h"
 #include "points/vir_points.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 
 namespace penumbra::game {
 namespace {

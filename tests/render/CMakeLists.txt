@@ -3,7 +3,7 @@ add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_sk
 target_sources(render_tests PRIVATE render_systems_test.cpp draw_windows_test.cpp vir_culling_test.cpp vir_frame_cost_test.cpp vir_lattice_test.cpp vir_hybrid_test.cpp vir_fast_pass_test.cpp
   hybrid_costs_test.cpp outline_levels_test.cpp shadow_settings_schema_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/shadow_probe.cpp)
-target_link_libraries(render_tests PRIVATE penumbra::render penumbra::scene penumbra::anim penumbra::gpu_testing penumbra_test_support
+target_link_libraries(render_tests PRIVATE penumbra::frame penumbra::scene penumbra::anim penumbra::gpu_testing penumbra_test_support
   penumbra::splat_native
   penumbra::groundtruth penumbra::metrics
   GTest::gtest_main PkgConfig::STB)

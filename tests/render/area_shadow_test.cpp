@@ -18,7 +18,7 @@
 #include "metrics/error_stats.h"
 #include "metrics/png.h"
 #include "render/asset_scene.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 
 namespace penumbra::render {
 namespace {
@@ -251,7 +251,7 @@ TEST_F(AreaShadowTest, SettingsBeyondTheDeviceAreRefused) {
     ASSERT_FALSE(beyond.ok());
     EXPECT_EQ(beyond.error().message, "views: 257 is outside 1..256") << "the settings table refuses first";
     // Past the table, the renderer's own check names the uniform buffer.
-    const Status device_check = loop->renderer().check_shadow_settings(settings_for(t, PENUMBRA_MAX_LIGHT_VIEWS + 1, 64));
+    const Status device_check = loop->area_shadows().check_settings(settings_for(t, PENUMBRA_MAX_LIGHT_VIEWS + 1, 64));
     ASSERT_FALSE(device_check.ok());
     EXPECT_NE(device_check.error().message.find("257 light-sample views, but the resolve reads at most 256"),
               std::string::npos)

@@ -13,7 +13,7 @@
 
 #include "anim/animation_systems.h"
 #include "gpu/testing/gpu_test_fixture.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "support/shadow_probe.h"
 #include "render/sky.h"
 

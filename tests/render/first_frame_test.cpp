@@ -13,7 +13,7 @@
 #include "gpu/readback.h"
 #include "gpu/testing/gpu_test_fixture.h"
 #include "image_compare.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "support/shadow_probe.h"
 
 namespace penumbra::render {

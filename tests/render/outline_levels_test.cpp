@@ -13,7 +13,7 @@
 
 #include "gpu/testing/gpu_test_fixture.h"
 #include "points/raster_or_points.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "render/mesh_outline.h"
 #include "scene_builder.h"
 
@@ -156,7 +156,7 @@ class OutlineLevelsGpuTest : public GpuTest {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
     }
-    return {loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().hybrid_plan(),
+    return {loop.value()->read_shadow_maps(), loop.value()->area_shadows().hybrid_plan(),
             loop.value()->packet().area.views};
   }
 };

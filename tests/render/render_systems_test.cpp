@@ -1,4 +1,4 @@
-// The Render phase as ECS systems (render/render_systems.h): every pass names
+// The Render phase as ECS systems (frame/render_systems.h): every pass names
 // the system that added it, the schedule's printout lists them, a conflicting
 // render system is a schedule error like any other, and the frame graph the
 // systems build is the same bit for bit at 1, 2 and 8 threads and in shuffled
@@ -11,8 +11,8 @@
 #include "anim/animation_systems.h"
 #include "fg/plan_dump.h"
 #include "gpu/testing/gpu_test_fixture.h"
-#include "render/frame_loop.h"
-#include "render/render_systems.h"
+#include "frame/frame_loop.h"
+#include "frame/render_systems.h"
 #include "render/systems.h"
 
 namespace penumbra::render {

@@ -23,7 +23,7 @@
 #include "metrics/error_stats.h"
 #include "metrics/png.h"
 #include "render/asset_scene.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "scene_builder.h"
 
 namespace penumbra::render::stress {

@@ -9,7 +9,7 @@
 #include "fg/frame_graph.h"
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/testing/gpu_test_fixture.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "tests/gpu/test_pipelines.h"
 
 namespace penumbra::render {

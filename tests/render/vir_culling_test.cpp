@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "gpu/testing/gpu_test_fixture.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "vir_coverage.h"
 
 namespace penumbra::render {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "gpu/testing/gpu_test_fixture.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "render/mesh_shapes.h"
 #include "scene_builder.h"
 
@@ -110,7 +110,7 @@ class VirFastPassTest : public GpuTest {
       if (frame == 0) first = loop.value()->point_stats().static_set;
       if (frame == 0) first_plan = loop.value()->plan_text();
     }
-    Frame f{loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().vir().read_points(false, 0),
+    Frame f{loop.value()->read_shadow_maps(), loop.value()->area_shadows().vir().read_points(false, 0),
             loop.value()->point_stats().static_set, first, first_plan};
     EXPECT_EQ(f.stats.overflow(), 0u);
     // The buffer's order is the order of the appends' atomics: sort to compare sets.

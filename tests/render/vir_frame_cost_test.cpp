@@ -15,7 +15,7 @@
 
 #include "gpu/testing/gpu_test_fixture.h"
 #include "render/asset_scene.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 
 namespace penumbra::render {
 namespace {
@@ -147,7 +147,7 @@ TEST_F(VirFrameCostTest, RasterMeshesOverKeptStaticMapsLeaveNoTrails) {
     }
     std::printf("%s: %zu texels differ over 4 frames\n", broken ? "drawn into the kept maps" : "drawn into a copy",
                 differ);
-    EXPECT_GT(kept->renderer().area_shadows().hybrid_plan().raster_meshes, 0u) << "the characters are rasterized";
+    EXPECT_GT(kept->area_shadows().hybrid_plan().raster_meshes, 0u) << "the characters are rasterized";
     EXPECT_NE(kept->plan_text().find("] vir_raster_meshes (declared"), std::string::npos) << kept->plan_text();
     if (broken) {
       EXPECT_GT(differ, 0u) << "the trails of the broken variant are caught";

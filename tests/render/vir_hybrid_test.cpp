@@ -1,4 +1,4 @@
-// VIR's hybrid (points/raster_or_points.h, render/hybrid_raster.h): the cost
+// VIR's hybrid (points/raster_or_points.h, shadows/hybrid_raster.h): the cost
 // model's choice on synthetic meshes, the raster outlines it prices
 // (render/mesh_outline.h), and on lavapipe under validation the maps of a
 // scene split between raster and points against MVR's.
@@ -16,7 +16,7 @@
 
 #include "gpu/testing/gpu_test_fixture.h"
 #include "points/raster_or_points.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "render/mesh_outline.h"
 #include "render/mesh_shapes.h"
 #include "scene_builder.h"
@@ -216,7 +216,7 @@ class VirHybridTest : public GpuTest {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
     }
-    return {loop.value()->read_shadow_maps(), loop.value()->renderer().area_shadows().hybrid_plan(),
+    return {loop.value()->read_shadow_maps(), loop.value()->area_shadows().hybrid_plan(),
             loop.value()->read_visibility()};
   }
   std::shared_ptr<const scene::Asset> asset_ = ground_and_sphere();

@@ -19,7 +19,7 @@
 
 #include "gpu/testing/gpu_test_fixture.h"
 #include "lights/light_view.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "scene_builder.h"
 #include "vir_coverage.h"
 
@@ -72,7 +72,7 @@ class VirLatticeTest : public GpuTest {
     Frame f{loop.value()->read_shadow_maps(), {}};
     if (technique == ShadowTechnique::Vir) {
       EXPECT_EQ(loop.value()->point_stats().static_set.overflow(), 0u);
-      f.points = loop.value()->renderer().area_shadows().vir().read_points(false, 0);
+      f.points = loop.value()->area_shadows().vir().read_points(false, 0);
     }
     return f;
   }

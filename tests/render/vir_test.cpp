@@ -21,7 +21,7 @@
 #include "points/splat_pipelines.h"
 #include "splat_native/native_splat.h"
 #include "render/asset_scene.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "scene/asset.h"
 #include "vir_coverage.h"
 
@@ -44,7 +44,7 @@ ShadowSettings vir_settings(uint32_t views = 8, uint32_t resolution = 256) {
 // a reference for the GPU splats that shares none of their code.
 std::vector<float> native_maps(FrameLoop& loop, uint32_t resolution, float density) {
   (void)loop.point_stats();  // waits for the frame and reads its counters: how many points there are
-  points::VirPoints& vir = loop.renderer().area_shadows().vir();
+  points::VirPoints& vir = loop.area_shadows().vir();
   const glm::dvec3 camera(loop.packet().world.camera_position);
   std::vector<glm::vec4> splatted;
   for (bool dynamic : {false, true}) {

@@ -27,5 +27,5 @@ penumbra_warnings(penumbra_bench_driver)
 # penumbra-bench (build/bin/ like every executable): gpu_runner.cpp is the
 # renderer side of runner.h.
 add_executable(penumbra-bench bench_main.cpp gpu_runner.cpp fit_costs.cpp)
-target_link_libraries(penumbra-bench PRIVATE penumbra_bench_driver penumbra::render penumbra::splat_native)
+target_link_libraries(penumbra-bench PRIVATE penumbra_bench_driver penumbra::frame penumbra::splat_native)
 penumbra_warnings(penumbra-bench)

@@ -15,7 +15,7 @@
 #include "points/hybrid_costs.h"
 #include "gpu/device.h"
 #include "render/asset_scene.h"
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 #include "render/shadow_settings_schema.h"
 #include "render/sky.h"
 #include "splat_native/native_splat.h"
@@ -209,7 +209,7 @@ class GpuRunner : public Runner {
     result.extra.emplace_back("sub_pixel_triangles", total([](const points::PointSetStats& p) { return p.sub_pixel; }));
     result.extra.emplace_back("deferred_triangles", total([](const points::PointSetStats& p) { return p.deferred; }));
     result.extra.emplace_back("vir_memory_mb", static_cast<double>(stats.memory_bytes) / 1e6);
-    const render::HybridPlan& plan = loop.renderer().area_shadows().hybrid_plan();
+    const render::HybridPlan& plan = loop.area_shadows().hybrid_plan();
     result.extra.emplace_back("raster_triangles", static_cast<double>(plan.raster_triangles));
     result.extra.emplace_back("point_triangles", static_cast<double>(plan.point_triangles));
     result.extra.emplace_back("raster_meshes", static_cast<double>(plan.raster_meshes));
@@ -254,8 +254,8 @@ class GpuRunner : public Runner {
       std::vector<glm::vec4> points;
       const glm::dvec3 camera(loop.packet().world.camera_position);
       for (bool dynamic : {false, true}) {
-        const glm::vec3 offset(loop.renderer().area_shadows().vir().origin(dynamic) - camera);
-        for (const glm::uvec4& p : loop.renderer().area_shadows().vir().read_points(dynamic, 0))
+        const glm::vec3 offset(loop.area_shadows().vir().origin(dynamic) - camera);
+        for (const glm::uvec4& p : loop.area_shadows().vir().read_points(dynamic, 0))
           points.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
       }
       // The bound does what vir_splat.comp does: the factored projection

@@ -1,4 +1,4 @@
-#include "render/hybrid_raster.h"
+#include "shadows/hybrid_raster.h"
 
 #include <algorithm>
 #include <array>

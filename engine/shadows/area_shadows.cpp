@@ -1,4 +1,4 @@
-#include "render/area_shadows.h"
+#include "shadows/area_shadows.h"
 
 #include <algorithm>
 #include <array>
@@ -15,7 +15,7 @@
 #include "render/depth_rendering.h"
 #include "render/mesh_shapes.h"
 #include "render/readback_pass.h"
-#include "render/area_shadows_detail.h"
+#include "shadows/area_shadows_detail.h"
 
 namespace penumbra::render {
 

@@ -1,11 +1,11 @@
-#include "render/render_systems.h"
+#include "frame/render_systems.h"
 
 #include <algorithm>
 #include <string>
 #include <utility>
 
 #include "anim/animation_systems.h"
-#include "render/area_shadows.h"  // Renderer's inline constructor destroys its AreaShadows
+#include "shadows/area_shadows.h"  // Renderer's inline constructor destroys its AreaShadows
 #include "render/components.h"
 #include "render/gpu_skinning.h"
 #include "render/skinning_system.h"
@@ -71,8 +71,12 @@ void shadow_maps(Registry& registry, CommandBuffer&, const FrameContext&) {
       registry, [](const RenderContext& ctx, const FramePacket& packet, const SceneBuffers& scene, AreaShadowMaps& out) {
         out = {};
         if (!packet.area_light) return;
-        out = ctx.renderer->add_shadow_maps(*ctx.graph, packet, scene.inputs, ctx.output.width, ctx.output.height,
-                                            ctx.output.readback_shadow_maps);
+        const ShadowCasters casters = ctx.renderer->shadow_casters(packet);
+        ctx.area_shadows->test_hooks.raster_into_kept_maps = ctx.renderer->debug.raster_into_kept_maps;
+        out.maps = ctx.area_shadows->add_maps(*ctx.graph, packet, ctx.slot, scene.inputs, ctx.output.width,
+                                              ctx.output.height, casters.draw, casters.triangles,
+                                              ctx.output.readback_shadow_maps);
+        out.made = true;
       });
 }
 
@@ -84,8 +88,9 @@ void shadow_resolve(Registry& registry, CommandBuffer&, const FrameContext&) {
                    const AreaShadowMaps& maps, ShadowVisibility& out) {
         out.visibility = {};
         if (!maps.made) return;
-        const fg::ImageHandle visibility = ctx.renderer->add_shadow_resolve(*ctx.graph, packet, depth.depth, maps,
-                                                                            ctx.output.width, ctx.output.height);
+        const fg::ImageHandle visibility = ctx.area_shadows->add_resolve(*ctx.graph, packet, ctx.slot, depth.depth,
+                                                                         maps.maps, ctx.output.width,
+                                                                         ctx.output.height);
         if (packet.area.technique != ShadowTechnique::Off) out.visibility = visibility;
       });
 }
@@ -111,9 +116,11 @@ void visibility_readback(Registry& registry, CommandBuffer&, const FrameContext&
 void debug_view(Registry& registry, CommandBuffer&, const FrameContext&) {
   for_frame<const ShadowVisibility, FrameColor>(
       registry, [](const RenderContext& ctx, const ShadowVisibility& area, FrameColor& out) {
-        if (area.visibility.valid())
-          out.color = ctx.renderer->add_debug_view(*ctx.graph, area.visibility, out.color, ctx.output.width,
-                                                   ctx.output.height);
+        if (area.visibility.valid()) {
+          DebugSources sources = ctx.area_shadows->debug_sources();
+          sources.visibility = area.visibility;
+          out.color = ctx.renderer->add_debug_view(*ctx.graph, sources, out.color, ctx.output.width, ctx.output.height);
+        }
       });
 }
 

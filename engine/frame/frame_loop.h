@@ -2,7 +2,7 @@
 // One frame, end to end, shared by the demo and the GPU tests: run the ECS
 // schedule (animate → hierarchy → skin palettes, spin → world matrices →
 // extract → the Render phase, whose systems rebuild the frame graph from the
-// frame packet: render/render_systems.h), compile, execute on the Vulkan
+// frame packet: frame/render_systems.h), compile, execute on the Vulkan
 // backend, and keep the plan and timings for the dumps.
 //
 // The scene is a glTF file (FrameLoopOptions::scene_path: every node drawn,
@@ -20,7 +20,7 @@
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/commands.h"
 #include "gpu/device.h"
-#include "render/area_shadows.h"
+#include "shadows/area_shadows.h"
 #include "render/builtin_scene.h"
 #include "render/gpu_skinning.h"
 #include "scene/asset.h"
@@ -116,6 +116,8 @@ class FrameLoop {
   const scene::Asset* asset() const { return asset_.get(); }
   const FramePacket& packet() const;
   Renderer& renderer() { return *renderer_; }
+  // The area light's shadows: VIR's point sets (stats, points), the hybrid's plan, the techniques' passes.
+  AreaShadows& area_shadows() { return *area_shadows_; }
   fg::FrameGraph& graph() { return graph_; }
   fg_vulkan::VulkanBackend& backend() { return *backend_; }
   // The text plan and Graphviz of the last compiled frame.
@@ -129,6 +131,7 @@ class FrameLoop {
   FrameLoop(Device& device, const FrameLoopOptions& options) : device_(device), options_(options) {}
   Status render(const FrameOutput& output, std::vector<SemaphoreSubmit> waits, std::vector<SemaphoreSubmit> signals);
   Status load_asset_scene();
+  Status create_area_shadows();
 
   Device& device_;
   FrameLoopOptions options_;
@@ -138,6 +141,7 @@ class FrameLoop {
   std::shared_ptr<const scene::Asset> asset_;
   std::unique_ptr<GpuSkinning> skinning_;  // only for a glTF scene
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<AreaShadows> area_shadows_;  // after renderer_: it draws with the renderer's layout
   std::unique_ptr<fg_vulkan::VulkanBackend> backend_;
   fg::FrameGraph graph_;
   uint64_t frame_ = 0;

@@ -1,6 +1,6 @@
 // The passes that make and read the shadow maps: the multiview depth pass
 // (MVR and PCSS) and the VIR resolve.
-#include "render/area_shadows.h"
+#include "shadows/area_shadows.h"
 
 #include <algorithm>
 #include <array>
@@ -16,7 +16,7 @@
 #include "render/depth_rendering.h"
 #include "render/mesh_shapes.h"
 #include "render/readback_pass.h"
-#include "render/area_shadows_detail.h"
+#include "shadows/area_shadows_detail.h"
 
 namespace penumbra::render {
 

@@ -29,6 +29,7 @@
 #include "ecs/ecs.h"
 #include "fg/frame_graph.h"
 #include "render/renderer.h"
+#include "shadows/area_shadows.h"
 #include "render/scene_inputs.h"
 
 namespace penumbra::render {
@@ -41,6 +42,7 @@ class GpuSkinning;
 struct RenderContext {
   fg::FrameGraph* graph = nullptr;
   Renderer* renderer = nullptr;
+  AreaShadows* area_shadows = nullptr;
   GpuSkinning* skinning = nullptr;  // null: no skinned meshes (the built-in scene)
   uint32_t slot = 0;                // VulkanBackend::acquire_frame_slot's
   FrameOutput output;

@@ -38,7 +38,7 @@
 #include "gpu/image.h"
 #include "render/components.h"
 #include "render/debug_view.h"
-#include "render/hybrid_raster.h"
+#include "shadows/hybrid_raster.h"
 #include "render/scene_inputs.h"
 #include "points/vir_points.h"
 
@@ -191,7 +191,7 @@ class AreaShadows {
   Disk blocker_disk_, filter_disk_;
 };
 
-// The maps as a component of the frame entity (render/render_systems.h):
+// The maps as a component of the frame entity (frame/render_systems.h):
 // shadow_maps writes them, shadow_resolve and the debug views read them.
 struct AreaShadowMaps {
   AreaShadows::Maps maps;

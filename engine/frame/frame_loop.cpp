@@ -1,11 +1,11 @@
-#include "render/frame_loop.h"
+#include "frame/frame_loop.h"
 
 #include "anim/animation_systems.h"
 #include "core/log.h"
 #include "fg/plan_dump.h"
 #include "render/asset_scene.h"
 #include "render/components.h"
-#include "render/render_systems.h"
+#include "frame/render_systems.h"
 #include "render/shadow_settings_schema.h"
 #include "render/skinning_system.h"
 #include "render/systems.h"
@@ -22,6 +22,7 @@ Result<std::unique_ptr<FrameLoop>> FrameLoop::create(Device& device, const Frame
     auto renderer = Renderer::create(device, builtin_meshes(), options.frames_in_flight);
     if (!renderer) return renderer.error();
     loop->renderer_ = std::move(renderer).value();
+    if (Status shadows = loop->create_area_shadows(); !shadows) return shadows.error();
     const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
     const BuiltinSceneEntities builtin = create_builtin_scene(loop->registry_, aspect);
     loop->scene_ = {builtin.camera, builtin.light, builtin.frame, ecs::kNullEntity};
@@ -65,6 +66,7 @@ Status FrameLoop::load_asset_scene() {
   auto renderer = Renderer::create(device_, meshes.meshes, options_.frames_in_flight);
   if (!renderer) return renderer.error();
   renderer_ = std::move(renderer).value();
+  if (Status shadows = create_area_shadows(); !shadows) return shadows;
   registry_.add(instance, std::move(meshes.draws));
 
   std::vector<DrawItem> rest_pose;
@@ -96,8 +98,8 @@ Status FrameLoop::load_asset_scene() {
   scene_.light = registry_.create();
   registry_.add(scene_.light, light.light);
   registry_.add(scene_.light, light.settings);
-  registry_.add(scene_.light, ShadowSettingsCheck{[renderer = renderer_.get()](const ShadowSettings& settings) {
-                  return renderer->check_shadow_settings(settings);
+  registry_.add(scene_.light, ShadowSettingsCheck{[shadows = area_shadows_.get()](const ShadowSettings& settings) {
+                  return shadows->check_settings(settings);
                 }});
   registry_.add(scene_.light, LightSamples{});
   scene_.frame = registry_.create();
@@ -126,9 +128,17 @@ void FrameLoop::set_shadows(bool enabled) {
   }
 }
 
+Status FrameLoop::create_area_shadows() {
+  auto shadows = AreaShadows::create(device_, renderer_->draw_layout(), renderer_->draw_descriptors(),
+                                     options_.frames_in_flight);
+  if (!shadows) return shadows.error();
+  area_shadows_ = std::move(shadows).value();
+  return Ok{};
+}
+
 Status FrameLoop::check_shadow_settings(const ShadowSettings& settings) const {
   if (Status in_range = check_shadow_setting_ranges(settings); !in_range) return in_range;
-  return renderer_->check_shadow_settings(settings);
+  return area_shadows_->check_settings(settings);
 }
 
 Status FrameLoop::set_shadow_settings(const ShadowSettings& settings) {
@@ -180,9 +190,9 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
   const uint32_t slot = backend_->acquire_frame_slot(frame_);
   const ecs::FrameContext context{frame_, static_cast<double>(frame_) * options_.fixed_dt_s,
                                   static_cast<float>(options_.fixed_dt_s)};
-  // The Render phase's systems add this frame's passes (render/render_systems.h).
+  // The Render phase's systems add this frame's passes (frame/render_systems.h).
   graph_.reset();
-  registry_.get<RenderContext>(scene_.frame) = RenderContext{&graph_, renderer_.get(), skinning_.get(), slot, output};
+  registry_.get<RenderContext>(scene_.frame) = RenderContext{&graph_, renderer_.get(), area_shadows_.get(), skinning_.get(), slot, output};
   schedule_.run(registry_, context);
   if (Status compiled = graph_.compile(); !compiled) return compiled;
   backend_->set_frame_semaphores(std::move(waits), std::move(signals));
@@ -204,18 +214,18 @@ std::vector<float> FrameLoop::read_visibility() {
 
 std::vector<float> FrameLoop::read_shadow_maps() {
   backend_->wait_all();
-  return renderer_->area_shadows().read_maps(last_slot_);
+  return area_shadows_->read_maps(last_slot_);
 }
 
 std::vector<uint8_t> FrameLoop::read_sampling_view(uint32_t* size) {
   backend_->wait_all();
-  return renderer_->area_shadows().read_sampling_view(last_slot_, size);
+  return area_shadows_->read_sampling_view(last_slot_, size);
 }
 
 const points::PointStats& FrameLoop::point_stats() {
   backend_->wait_all();
-  renderer_->area_shadows().vir().collect_stats();
-  return renderer_->area_shadows().vir().stats();
+  area_shadows_->vir().collect_stats();
+  return area_shadows_->vir().stats();
 }
 
 std::string FrameLoop::plan_text() const { return fg::plan_text(graph_); }

@@ -10,7 +10,7 @@
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
 #include "gpu/vk_check.h"
-#include "render/area_shadows.h"
+#include "shadows/area_shadows.h"
 
 namespace penumbra::render::detail {
 

@@ -1,6 +1,8 @@
-# The area light's soft shadows: the techniques' maps (MVR's rasterized
-# views, PCSS's one map, VIR's splatted points with the hybrid's raster
-# meshes) and their resolves into the camera's visibility image.
+# The area light's soft shadows: one technique a frame behind one interface
+# (shadow_technique.h) — MVR and PCSS over rasterized maps (raster_maps.h),
+# VIR over splatted points with the hybrid's raster meshes — and what they
+# share (area_shadows.h).
 penumbra_module(shadows
-  SOURCES area_shadows.cpp area_shadow_maps.cpp area_shadow_readbacks.cpp hybrid_raster.cpp
+  SOURCES area_shadows.cpp raster_maps.cpp mvr_shadows.cpp pcss_shadows.cpp vir_shadows.cpp vir_resolve.cpp
+          hybrid_raster.cpp
   DEPS penumbra::render penumbra::points penumbra::lights penumbra::fg_vulkan glm::glm)

@@ -1,6 +1,5 @@
 #pragma once
-// Internal to render/: what area_shadows.cpp, area_shadow_maps.cpp and
-// area_shadow_readbacks.cpp share.
+// Internal to shadows/: what the techniques' files share.
 #include <algorithm>
 #include <cmath>
 
@@ -10,7 +9,8 @@
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
 #include "gpu/vk_check.h"
-#include "shadows/area_shadows.h"
+#include "render/components.h"
+#include "shared/shadow_types.h"
 
 namespace penumbra::render::detail {
 

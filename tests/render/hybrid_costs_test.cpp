@@ -1,6 +1,7 @@
 // The hybrid's cost constants fitted from bench rows, and their file
 // (points/hybrid_costs.h). No GPU: the rows are made from known constants.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -78,7 +79,9 @@ TEST(HybridCostsTest, WhatNoRowMeasuredKeepsItsDefault) {
 
 class HybridCostsFileTest : public ::testing::Test {
  protected:
-  std::string path_ = ::testing::TempDir() + "hybrid_costs_test.json";
+  // One file per process: CTest runs this binary twice at once (plain and
+  // under synchronization validation), and a shared name raced.
+  std::string path_ = ::testing::TempDir() + "hybrid_costs_test_" + std::to_string(::getpid()) + ".json";
   void write(const std::string& text) { std::ofstream(path_) << text; }
   void TearDown() override { std::remove(path_.c_str()); }
 };

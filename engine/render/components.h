@@ -130,7 +130,6 @@ struct ShadowSettingsRequest {
 };
 struct ShadowSettingsRefusal {
   std::string reason;  // "views: 300 is outside 1..256"
-  ShadowSettings wanted;
 };
 // What the device allows, as the renderer checks it (AreaShadows::check_settings),
 // put on the light by the frame loop.

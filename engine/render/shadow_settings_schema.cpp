@@ -69,8 +69,7 @@ constexpr std::array<std::string_view, 2> kGenerators = {"compute", "raster"};
 constexpr std::array<std::string_view, 4> kSplats = {"parallel", "serial", "partial", "gs"};
 constexpr std::array<std::string_view, 3> kSplatReads = {"auto", "read_first", "atomic_only"};
 
-constexpr double kSeedMax = 9007199254740992.0;  // 2^53: every integer up to it is exact as a double
-constexpr double kBytesMax = 9007199254740992.0;
+constexpr double kExactIntegers = 9007199254740992.0;  // 2^53: every integer up to it is exact as a double
 constexpr double kUnbounded = 1e30;  // any non-negative value means something
 
 std::vector<ShadowSettingField> make_fields() {
@@ -95,7 +94,7 @@ std::vector<ShadowSettingField> make_fields() {
                                             "PCSS blocker-search taps"),
       number<Top, &S::pcss_filter_samples>("pcss_filter_samples", K::Integer, 1, PENUMBRA_MAX_POISSON_SAMPLES,
                                            "PCSS filter taps"),
-      number<Top, &S::seed>("seed", K::Integer, 0, kSeedMax, "the light samples' and Poisson disks' seed"),
+      number<Top, &S::seed>("seed", K::Integer, 0, kExactIntegers, "the light samples' and Poisson disks' seed"),
       flag<Top, &S::rotate_per_frame>("rotate_per_frame", "new light samples every frame"),
       flag<Top, &S::mvr_outlines>("mvr_outlines", "MVR/PCSS rasterize each mesh's outline instead of its triangles"),
       choice<Vir, &V::generator>("vir.generator", kGenerators, "compute: sampled per triangle; raster: the dissertation's"),
@@ -127,7 +126,7 @@ std::vector<ShadowSettingField> make_fields() {
       number<Vir, &V::cull_cell>("vir.cull_cell", K::Real, 0.0625, 16, "culling cell size in point spacings"),
       number<Vir, &V::point_capacity>("vir.point_capacity", K::Integer, 1, 4294967295.0, "points per level at first"),
       flag<Vir, &V::grow_capacity>("vir.grow_capacity", "grow a buffer (next frame) when a frame overflows it"),
-      number<Vir, &V::max_vertex_binding_bytes>("vir.max_vertex_binding_bytes", K::Integer, 0, kBytesMax,
+      number<Vir, &V::max_vertex_binding_bytes>("vir.max_vertex_binding_bytes", K::Integer, 0, kExactIntegers,
                                                 "vertex bytes one binding holds (0: the device's limit)"),
       flag<Vir, &V::first_frame_room>("vir.first_frame_room", "a set's first generation has room for R^2 views"),
       flag<Vir, &V::cache_points>("vir.cache_points", "reuse points while geometry and light hold still"),

@@ -173,9 +173,9 @@ void apply_shadow_settings_requests(ecs::Registry& registry, ecs::CommandBuffer&
         }
         PENUMBRA_WARN("shadow settings refused: %s", fits.error().message.c_str());
         if (auto* refusal = registry.try_get<ShadowSettingsRefusal>(light))
-          *refusal = {fits.error().message, request.wanted};
+          refusal->reason = fits.error().message;
         else
-          commands.add(light, ShadowSettingsRefusal{fits.error().message, request.wanted});
+          commands.add(light, ShadowSettingsRefusal{fits.error().message});
       });
 }
 

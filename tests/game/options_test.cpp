@@ -1,5 +1,6 @@
 // The demo's command line (game/options.h): what --vir-costs loads, and that
-// a broken cost file stops the demo with exit status 2 before anything starts.
+// a broken cost file or shadow setting stops the demo with exit status 2
+// before anything starts.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -36,6 +37,18 @@ TEST(DemoOptionsTest, VirCostsLoadsTheFileAndRefusesABrokenOne) {
   EXPECT_FALSE(parse({}, none).has_value());
   EXPECT_FALSE(none.vir_costs.has_value()) << "no file: the built-in constants";
   std::remove(path.c_str());
+}
+
+TEST(DemoOptionsTest, ShadowSetAssignmentsAreKeptAndABadOneStopsTheDemo) {
+  DemoOptions options;
+  EXPECT_FALSE(parse({"--shadow-set", "vir.density=2", "--shadow-set", "pcf=false"}, options).has_value());
+  EXPECT_EQ(options.shadow_assignments, (std::vector<std::string>{"vir.density=2", "pcf=false"}));
+  for (const char* bad : {"views=999", "vir.densty=2", "views"}) {
+    DemoOptions refused;
+    EXPECT_EQ(parse({"--shadow-set", bad}, refused), std::optional<int>(2)) << bad;
+  }
+  DemoOptions list;
+  EXPECT_EQ(parse({"--list-shadow-settings"}, list), std::optional<int>(0));
 }
 
 }  // namespace

@@ -9,6 +9,19 @@
 #include "gpu/readback.h"
 
 namespace penumbra::game {
+namespace {
+
+// The last frame's capture `name` (render::FrameLoop::capture) as a PNG.
+Status write_capture_png(render::FrameLoop& loop, std::string_view name, const std::string& path) {
+  const Result<render::Capture> image = loop.capture(name);
+  if (!image) return image.error();
+  const render::Capture& c = image.value();
+  if (Status written = write_png(path, c.desc.width, c.desc.height, c.bytes); !written) return written;
+  PENUMBRA_INFO("wrote %s", path.c_str());
+  return Ok{};
+}
+
+}  // namespace
 
 int run_headless(const DemoOptions& options) {
   auto device = create_device(device_options(options));
@@ -24,6 +37,7 @@ int run_headless(const DemoOptions& options) {
     if (!created) return finish_run(recorder.stats(), *device.value(), created.error());
     DemoSession& session = *created.value();
     if (options.overlay) status = session.attach_overlay(nullptr, VK_FORMAT_R8G8B8A8_UNORM);
+    if (status && !options.sampling_view_path.empty()) status = session.loop().set_capture("sampling_view");
     // A script runs to its end (or its quit) unless --frames says otherwise.
     const uint64_t frames = options.frames.value_or(
         options.script_path.empty() ? 60 : std::numeric_limits<uint64_t>::max());
@@ -42,18 +56,11 @@ int run_headless(const DemoOptions& options) {
     }
     render::FrameLoop& loop = session.loop();
     if (status && !options.capture_path.empty()) {
-      status = write_png(options.capture_path, loop.width(), loop.height(), loop.read_pixels());
-      if (status) PENUMBRA_INFO("wrote %s", options.capture_path.c_str());
+      status = write_capture_png(loop, "color", options.capture_path);
     }
     if (status && !options.sampling_view_path.empty()) {
-      uint32_t size = 0;
-      const std::vector<uint8_t> view = loop.read_sampling_view(&size);
-      if (view.empty()) {
-        status = Error{"--sampling-view: no sampling-rate view was made (it needs --technique vir)"};
-      } else {
-        status = write_png(options.sampling_view_path, size, size, view);
-        if (status) PENUMBRA_INFO("wrote %s", options.sampling_view_path.c_str());
-      }
+      status = write_capture_png(loop, "sampling_view", options.sampling_view_path);
+      if (!status) status = Error{"--sampling-view: " + status.error().message + "; it needs --technique vir"};
     }
     if (status) status = recorder.finish(loop);
     std::printf("%s\n", memory.line().c_str());

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "points/hybrid_costs.h"
+#include "points/hybrid/hybrid_costs.h"
 #include "render/shadow_settings_schema.h"
 #include "shared/shadow_types.h"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fg_vulkan/vulkan_backend.h"
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 
 namespace penumbra::game {
 
@@ -43,7 +43,7 @@ struct DemoOptions {
   // walking characters, and it sends them to raster where their points are
   // 7-10 ms a frame cheaper (docs/BENCHMARKS.md, "The demo's frame rate").
   bool vir_hybrid = false;
-  std::optional<points::HybridCosts> vir_costs;  // --vir-costs FILE, loaded (points/hybrid_costs.h)
+  std::optional<points::HybridCosts> vir_costs;  // --vir-costs FILE, loaded (points/hybrid/hybrid_costs.h)
   std::vector<std::string> shadow_assignments;   // --shadow-set name=value (render/shadow_settings_schema.h)
 };
 

@@ -165,7 +165,10 @@ Status DemoSession::write_screenshot() {
     if (overlay_) loop_->set_overlay(overlay_->recorder());
     if (!drawn) return drawn;
   }
-  if (Status written = write_png(path, loop_->width(), loop_->height(), loop_->read_pixels()); !written) {
+  const Result<render::Capture> color = loop_->capture("color");
+  if (!color) return color.error();
+  if (Status written = write_png(path, color.value().desc.width, color.value().desc.height, color.value().bytes);
+      !written) {
     return written;
   }
   ++screenshots_;

@@ -42,6 +42,7 @@ VulkanBackend::VulkanBackend(Device& device, BackendOptions options) : device_(d
     slot.cmd = allocate_command_buffer(device_);
     slot.isolation_fence = create_fence(device_);
     slot.timer = create_gpu_timer(device_, options_.max_passes);
+    slot.resources = std::make_unique<FrameResources>(device_);
   }
 }
 
@@ -51,6 +52,7 @@ VulkanBackend::~VulkanBackend() {
   for (auto& image : images_) penumbra::destroy_image(device_, *image);
   for (auto& buffer : buffers_) penumbra::destroy_buffer(device_, *buffer);
   for (FrameSlot& slot : slots_) {
+    slot.resources.reset();
     destroy_gpu_timer(device_, slot.timer);
     vkDestroyFence(device_.device, slot.isolation_fence, nullptr);
     free_command_buffer(device_, slot.cmd);
@@ -61,6 +63,10 @@ VulkanBackend::~VulkanBackend() {
 uint32_t VulkanBackend::acquire_frame_slot(uint64_t frame) {
   const auto slot = static_cast<uint32_t>(frame % options_.frames_in_flight);
   wait_timeline(device_, timeline_, slots_[slot].done_value);
+  if (slots_[slot].acquired_frame != frame) {
+    slots_[slot].resources->recycle();
+    slots_[slot].acquired_frame = frame;
+  }
   return slot;
 }
 

@@ -27,6 +27,7 @@
 
 #include "fg/backend.h"
 #include "fg/pass_context.h"
+#include "fg_vulkan/frame_resources.h"
 #include "gpu/buffer.h"
 #include "gpu/commands.h"
 #include "gpu/device.h"
@@ -61,8 +62,11 @@ class VulkanBackend final : public fg::Backend {
 
   // Waits until the GPU is done with the slot frame `frame` will use and
   // returns that slot, so per-frame data (uniform buffers) can be written
-  // before the graph executes. begin_frame() calls it too.
+  // before the graph executes; the first call for a frame recycles the
+  // slot's FrameResources. begin_frame() calls it too.
   uint32_t acquire_frame_slot(uint64_t frame);
+  // The upload ring and descriptor arena of `slot` (frame_resources.h).
+  FrameResources& frame_resources(uint32_t slot) { return *slots_.at(slot).resources; }
   uint32_t frames_in_flight() const { return options_.frames_in_flight; }
   // Semaphores the next submitted frame waits for and signals (swapchain
   // acquire and present), consumed by end_frame().
@@ -102,6 +106,8 @@ class VulkanBackend final : public fg::Backend {
     bool recorded = false;
     std::vector<std::string> pass_names;  // by pass index, for lagged timestamp results
     std::vector<double> host_ms;          // by pass index, isolated passes only (< 0: not isolated)
+    std::unique_ptr<FrameResources> resources;
+    uint64_t acquired_frame = UINT64_MAX;  // the frame the resources were last recycled for
   };
   struct PendingDestroy {
     uint64_t after_value;  // timeline value after which the GPU no longer uses it

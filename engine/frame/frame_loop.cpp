@@ -18,8 +18,13 @@ Result<std::unique_ptr<FrameLoop>> FrameLoop::create(Device& device, const Frame
   std::unique_ptr<FrameLoop> loop(new FrameLoop(device, options));
   loop->backend_ = std::make_unique<fg_vulkan::VulkanBackend>(
       device, fg_vulkan::BackendOptions{.frames_in_flight = options.frames_in_flight, .timing = options.timing});
+  loop->captures_ = std::make_unique<FrameCaptures>(device, options.frames_in_flight);
+  // An offscreen frame ends in its colour's copy: that sink is what keeps its passes.
+  (void)loop->captures_->set_wanted("color", true);
+  for (std::string_view name : options.captures)
+    if (Status wanted = loop->captures_->set_wanted(name, true); !wanted) return wanted.error();
   if (options.scene_path.empty() && !options.scene_asset) {
-    auto renderer = Renderer::create(device, builtin_meshes(), options.frames_in_flight);
+    auto renderer = Renderer::create(device, builtin_meshes());
     if (!renderer) return renderer.error();
     loop->renderer_ = std::move(renderer).value();
     if (Status shadows = loop->create_area_shadows(); !shadows) return shadows.error();
@@ -63,7 +68,7 @@ Status FrameLoop::load_asset_scene() {
   const ecs::Entity instance = anim::instantiate_asset(registry_, asset_, anim::default_clips(*asset_));
   upload_skinned_instance(registry_, instance, *skinning_);
   AssetMeshes meshes = build_asset_meshes(registry_, instance, 0);
-  auto renderer = Renderer::create(device_, meshes.meshes, options_.frames_in_flight);
+  auto renderer = Renderer::create(device_, meshes.meshes);
   if (!renderer) return renderer.error();
   renderer_ = std::move(renderer).value();
   if (Status shadows = create_area_shadows(); !shadows) return shadows;
@@ -172,15 +177,14 @@ void FrameLoop::set_size(uint32_t width, uint32_t height) {
 const FramePacket& FrameLoop::packet() const { return registry_.get<FramePacket>(scene_.frame); }
 
 Status FrameLoop::render_offscreen() {
-  FrameOutput output{options_.width, options_.height, nullptr, true, options_.readback_visibility,
-                     options_.readback_shadow_maps};
+  FrameOutput output{options_.width, options_.height, nullptr};
   output.overlay = overlay_;
   return render(output, {}, {});
 }
 
 Status FrameLoop::render_to(const Image& target, std::vector<SemaphoreSubmit> waits,
                             std::vector<SemaphoreSubmit> signals) {
-  FrameOutput output{options_.width, options_.height, &target, false, false};
+  FrameOutput output{options_.width, options_.height, &target};
   output.overlay = overlay_;
   return render(output, std::move(waits), std::move(signals));
 }
@@ -192,7 +196,9 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
                                   static_cast<float>(options_.fixed_dt_s)};
   // The Render phase's systems add this frame's passes (frame/render_systems.h).
   graph_.reset();
-  registry_.get<RenderContext>(scene_.frame) = RenderContext{&graph_, renderer_.get(), area_shadows_.get(), skinning_.get(), slot, output};
+  RenderContext& render = registry_.get<RenderContext>(scene_.frame);
+  render = RenderContext{&graph_, renderer_.get(), area_shadows_.get(), skinning_.get(), captures_.get(),
+                         &backend_->frame_resources(slot), slot, output};
   schedule_.run(registry_, context);
   if (Status compiled = graph_.compile(); !compiled) return compiled;
   backend_->set_frame_semaphores(std::move(waits), std::move(signals));
@@ -202,24 +208,9 @@ Status FrameLoop::render(const FrameOutput& output, std::vector<SemaphoreSubmit>
   return Ok{};
 }
 
-std::vector<uint8_t> FrameLoop::read_pixels() {
+Result<Capture> FrameLoop::capture(std::string_view name) {
   backend_->wait_all();
-  return renderer_->readback_pixels(last_slot_, options_.width, options_.height);
-}
-
-std::vector<float> FrameLoop::read_visibility() {
-  backend_->wait_all();
-  return renderer_->readback_visibility(last_slot_, options_.width, options_.height);
-}
-
-std::vector<float> FrameLoop::read_shadow_maps() {
-  backend_->wait_all();
-  return area_shadows_->read_maps(last_slot_);
-}
-
-std::vector<uint8_t> FrameLoop::read_sampling_view(uint32_t* size) {
-  backend_->wait_all();
-  return area_shadows_->read_sampling_view(last_slot_, size);
+  return captures_->take(name, last_slot_);
 }
 
 const points::PointStats& FrameLoop::point_stats() {

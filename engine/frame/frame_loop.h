@@ -18,6 +18,7 @@
 #include "ecs/ecs.h"
 #include "fg/frame_graph.h"
 #include "fg_vulkan/vulkan_backend.h"
+#include "frame/frame_capture.h"
 #include "gpu/commands.h"
 #include "gpu/device.h"
 #include "shadows/area_shadows.h"
@@ -46,14 +47,15 @@ struct FrameLoopOptions {
   std::optional<uint32_t> shadow_resolution;
   std::optional<uint32_t> vir_sampling_view;  // VirSettings::sampling_view
   std::optional<bool> vir_hybrid;             // VirSettings::hybrid
-  std::optional<points::HybridCosts> vir_costs;  // VirSettings::costs (points/hybrid_costs.h: a device's fitted file)
+  std::optional<points::HybridCosts> vir_costs;  // VirSettings::costs (points/hybrid/hybrid_costs.h: a device's fitted file)
   // "name=value" assignments through the settings table
   // (render/shadow_settings_schema.h), after everything above.
   std::vector<std::string> shadow_assignments;
   // Threads for the schedule's parallel systems (ecs::Schedule::set_threads).
   uint32_t schedule_threads = 1;
-  bool readback_visibility = false;  // offscreen frames also read the visibility image back (read_visibility)
-  bool readback_shadow_maps = false; // and the V shadow maps (read_shadow_maps)
+  // Images every frame copies for FrameLoop::capture beside the offscreen
+  // colour (frame/frame_capture.h: "visibility", "shadow_maps", "sampling_view").
+  std::vector<std::string> captures;
 };
 
 // The entities every scene has, whatever made it.
@@ -74,15 +76,13 @@ class FrameLoop {
   // Renders the next frame into `target` (an acquired swapchain image),
   // waiting for and signalling the given semaphores.
   Status render_to(const Image& target, std::vector<SemaphoreSubmit> waits, std::vector<SemaphoreSubmit> signals);
-  // Waits for the GPU, then the RGBA8 pixels of the last offscreen frame.
-  std::vector<uint8_t> read_pixels();
-  // Waits for the GPU, then the last offscreen frame's area-light visibility,
-  // row 0 at the top (empty without readback_visibility or without an area shadow).
-  std::vector<float> read_visibility();
-  // Waits, then the last offscreen frame's shadow maps (AreaShadows::read_maps).
-  std::vector<float> read_shadow_maps();
-  // Waits, then VIR's sampling-rate view of the last frame (RGBA8, size x size), if it made one.
-  std::vector<uint8_t> read_sampling_view(uint32_t* size);
+  // Waits for the GPU, then what the last frame copied under `name`
+  // (frame/frame_capture.h: "color" of every offscreen frame, and what
+  // FrameLoopOptions::captures or set_capture asked for); an error says why
+  // there is none.
+  Result<Capture> capture(std::string_view name);
+  // Whether following frames copy `name`; an unknown name is an error.
+  Status set_capture(std::string_view name, bool wanted = true) { return captures_->set_wanted(name, wanted); }
   // Waits, then VIR's point counts as of the last frame.
   const points::PointStats& point_stats();
 
@@ -98,7 +98,6 @@ class FrameLoop {
   Status request_shadow_settings(const ShadowSettings& settings);
   std::optional<ShadowSettingsRefusal> take_shadow_settings_refusal();
   void set_size(uint32_t width, uint32_t height);
-  void set_readback_shadow_maps(bool enabled) { options_.readback_shadow_maps = enabled; }
   // Every following frame ends with an "overlay" pass calling `overlay`
   // (FrameOutput::overlay); an empty one removes the pass. Clear it before
   // whatever it calls is destroyed.
@@ -143,6 +142,7 @@ class FrameLoop {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<AreaShadows> area_shadows_;  // after renderer_: it draws with the renderer's layout
   std::unique_ptr<fg_vulkan::VulkanBackend> backend_;
+  std::unique_ptr<FrameCaptures> captures_;
   fg::FrameGraph graph_;
   uint64_t frame_ = 0;
   std::optional<ShadowTechnique> technique_before_off_;  // set while set_shadows(false) holds it off

@@ -36,9 +36,7 @@ void upload_scene(Registry& registry, CommandBuffer&, const FrameContext&) {
   for_frame<const FramePacket, const SkinnedVertices, SceneBuffers>(
       registry, [](const RenderContext& ctx, const FramePacket& packet, const SkinnedVertices& skinned,
                    SceneBuffers& out) {
-        PENUMBRA_ASSERT((ctx.output.swapchain_image != nullptr) != ctx.output.readback,
-                        "FrameOutput: set exactly one of swapchain_image and readback");
-        out.inputs = ctx.renderer->begin_frame(*ctx.graph, packet, ctx.slot, skinned.by_mesh);
+        out.inputs = ctx.renderer->begin_frame(*ctx.graph, packet, *ctx.frame, skinned.by_mesh);
       });
 }
 
@@ -63,19 +61,36 @@ void directional_shadow(Registry& registry, CommandBuffer&, const FrameContext&)
       });
 }
 
-// The technique's maps (VIR's points and splat, or MVR's or PCSS's raster).
-// With the technique Off the passes are still added, so that the plan lists
-// them as culled: nothing resolves them.
-void shadow_maps(Registry& registry, CommandBuffer&, const FrameContext&) {
-  for_frame<const FramePacket, const SceneBuffers, AreaShadowMaps>(
-      registry, [](const RenderContext& ctx, const FramePacket& packet, const SceneBuffers& scene, AreaShadowMaps& out) {
+// What the technique's maps are made from: VIR's point sets, each made
+// again where its meshes, the light or a pose changed (else skipped with the
+// reason); the raster techniques add nothing here.
+void shadow_points(Registry& registry, CommandBuffer&, const FrameContext&) {
+  for_frame<const FramePacket, const SceneBuffers, AreaShadowPoints>(
+      registry, [](const RenderContext& ctx, const FramePacket& packet, const SceneBuffers& scene,
+                   AreaShadowPoints& out) {
         out = {};
         if (!packet.area_light) return;
-        const ShadowCasters casters = ctx.renderer->shadow_casters(packet);
+        out.casters = ctx.renderer->shadow_casters(packet);
+        out.points = ctx.area_shadows->add_points(*ctx.graph, packet, ctx.slot, *ctx.frame, scene.inputs,
+                                                  ctx.output.width, ctx.output.height, out.casters.draw,
+                                                  out.casters.triangles);
+        out.made = true;
+      });
+}
+
+// The technique's maps (VIR's splat and the hybrid's raster meshes, or MVR's
+// or PCSS's raster). With the technique Off the passes are still added, so
+// that the plan lists them as culled: nothing resolves them.
+void shadow_maps(Registry& registry, CommandBuffer&, const FrameContext&) {
+  for_frame<const FramePacket, const SceneBuffers, const AreaShadowPoints, AreaShadowMaps>(
+      registry, [](const RenderContext& ctx, const FramePacket& packet, const SceneBuffers& scene,
+                   const AreaShadowPoints& points, AreaShadowMaps& out) {
+        out = {};
+        if (!points.made) return;
         ctx.area_shadows->test_hooks.raster_into_kept_maps = ctx.renderer->debug.raster_into_kept_maps;
         out.maps = ctx.area_shadows->add_maps(*ctx.graph, packet, ctx.slot, scene.inputs, ctx.output.width,
-                                              ctx.output.height, casters.draw, casters.triangles,
-                                              ctx.output.readback_shadow_maps);
+                                              ctx.output.height, points.casters.draw, points.casters.triangles,
+                                              points.points);
         out.made = true;
       });
 }
@@ -103,13 +118,6 @@ void shade(Registry& registry, CommandBuffer&, const FrameContext&) {
     out.color = ctx.renderer->add_shade(*ctx.graph, packet, scene.inputs, depth.depth, hard.map, area.visibility,
                                         ctx.output.width, ctx.output.height);
     out.swapchain = false;
-  });
-}
-
-void visibility_readback(Registry& registry, CommandBuffer&, const FrameContext&) {
-  for_frame<const ShadowVisibility>(registry, [](const RenderContext& ctx, const ShadowVisibility& area) {
-    if (ctx.output.readback_visibility && area.visibility.valid())
-      ctx.renderer->add_visibility_readback(*ctx.graph, area.visibility, ctx.output.width, ctx.output.height);
   });
 }
 
@@ -141,13 +149,27 @@ void overlay(Registry& registry, CommandBuffer&, const FrameContext&) {
   });
 }
 
+// A windowed frame is presented; an offscreen one is for its captures
+// (FrameLoop::render_offscreen always asks for "color").
 void output_frame(Registry& registry, CommandBuffer&, const FrameContext&) {
   for_frame<const FrameColor>(registry, [](const RenderContext& ctx, const FrameColor& frame) {
-    if (frame.swapchain)
-      ctx.graph->present(frame.color);
-    else
-      ctx.renderer->add_readback(*ctx.graph, frame.color, ctx.output.width, ctx.output.height);
+    if (frame.swapchain) ctx.graph->present(frame.color);
   });
+}
+
+// The images asked for through FrameLoop::capture, copied last
+// (frame/frame_capture.h names the points).
+void capture(Registry& registry, CommandBuffer&, const FrameContext&) {
+  for_frame<const FrameColor, const ShadowVisibility, const AreaShadowMaps>(
+      registry, [](const RenderContext& ctx, const FrameColor& frame, const ShadowVisibility& area,
+                   const AreaShadowMaps& maps) {
+        if (ctx.captures == nullptr) return;
+        const CapturePoint points[] = {{"color", frame.swapchain ? fg::ImageHandle{} : frame.color},
+                                       {"visibility", area.visibility},
+                                       {"shadow_maps", maps.maps.whole},
+                                       {"sampling_view", maps.maps.sampling_view}};
+        ctx.captures->add_passes(*ctx.graph, ctx.slot, points);
+      });
 }
 
 ecs::SystemDesc render_system(std::string name, ecs::ComponentSet reads, ecs::ComponentSet writes,
@@ -202,6 +224,7 @@ void add_render_components(ecs::Registry& registry, ecs::Entity frame) {
   registry.add(frame, SceneBuffers{});
   registry.add(frame, CameraDepth{});
   registry.add(frame, HardShadowMap{});
+  registry.add(frame, AreaShadowPoints{});
   registry.add(frame, AreaShadowMaps{});
   registry.add(frame, ShadowVisibility{});
   registry.add(frame, FrameColor{});
@@ -219,20 +242,22 @@ void register_render_phase(ecs::Schedule& schedule) {
                                     components<CameraDepth>(), &depth_prepass, {"upload_scene"}));
   schedule.add_system(render_system("directional_shadow", components<FramePacket, SceneBuffers>(),
                                     components<HardShadowMap>(), &directional_shadow, {"upload_scene"}));
-  schedule.add_system(render_system("shadow_maps", components<FramePacket, SceneBuffers>(),
-                                    components<AreaShadowMaps>(), &shadow_maps, {"upload_scene"}));
+  schedule.add_system(render_system("shadow_points", components<FramePacket, SceneBuffers>(),
+                                    components<AreaShadowPoints>(), &shadow_points, {"upload_scene"}));
+  schedule.add_system(render_system("shadow_maps", components<FramePacket, SceneBuffers, AreaShadowPoints>(),
+                                    components<AreaShadowMaps>(), &shadow_maps, {"shadow_points"}));
   schedule.add_system(render_system("shadow_resolve", components<FramePacket, CameraDepth, AreaShadowMaps>(),
                                     components<ShadowVisibility>(), &shadow_resolve, {"depth_prepass", "shadow_maps"}));
   schedule.add_system(render_system(
       "shade", components<FramePacket, SceneBuffers, CameraDepth, HardShadowMap, ShadowVisibility>(),
       components<FrameColor>(), &shade, {"directional_shadow", "shadow_resolve"}));
-  schedule.add_system(render_system("visibility_readback", components<ShadowVisibility>(), {}, &visibility_readback,
-                                    {"shadow_resolve"}));
   schedule.add_system(
       render_system("debug_view", components<ShadowVisibility>(), components<FrameColor>(), &debug_view, {"shade"}));
   schedule.add_system(render_system("present_blit", {}, components<FrameColor>(), &present_blit, {"debug_view"}));
   schedule.add_system(render_system("overlay", {}, components<FrameColor>(), &overlay, {"present_blit"}));
   schedule.add_system(render_system("output_frame", components<FrameColor>(), {}, &output_frame, {"overlay"}));
+  schedule.add_system(render_system("capture", components<FrameColor, ShadowVisibility, AreaShadowMaps>(), {},
+                                    &capture, {"output_frame"}));
 }
 
 }  // namespace penumbra::render

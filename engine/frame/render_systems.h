@@ -10,14 +10,15 @@
 //   upload_scene        FramePacket               -> SceneBuffers      (uniforms written, mesh buffers imported)
 //   depth_prepass       SceneBuffers              -> CameraDepth
 //   directional_shadow  SceneBuffers              -> HardShadowMap     (the built-in scene's light)
-//   shadow_maps         SceneBuffers              -> AreaShadowMaps    (VIR's points and splat, MVR's or PCSS's maps)
+//   shadow_points       SceneBuffers              -> AreaShadowPoints  (VIR's point sets: generate, split, tiles, cull)
+//   shadow_maps         AreaShadowPoints          -> AreaShadowMaps    (VIR's splat and raster meshes, MVR's or PCSS's maps)
 //   shadow_resolve      CameraDepth, AreaShadowMaps -> ShadowVisibility (the technique's resolve)
 //   shade               depth, shadow             -> FrameColor
-//   visibility_readback ShadowVisibility          -> (host buffer)     (only when asked for)
 //   debug_view          ShadowVisibility          -> FrameColor        (only while a debug view is shown)
 //   present_blit        FrameColor                -> FrameColor        (windowed: the swapchain image)
 //   overlay             FrameColor                -> FrameColor        (only with FrameOutput::overlay)
-//   output_frame        FrameColor                -> present or read back
+//   output_frame        FrameColor                -> presented (windowed)
+//   capture             FrameColor, ShadowVisibility, AreaShadowMaps -> host buffers (what FrameLoop::capture asked for)
 //
 // All of them are serial systems (ecs::SystemDesc::serial): they share the one
 // frame graph, so they add their passes one at a time in the schedule's order
@@ -28,6 +29,7 @@
 
 #include "ecs/ecs.h"
 #include "fg/frame_graph.h"
+#include "frame/frame_capture.h"
 #include "render/renderer.h"
 #include "shadows/area_shadows.h"
 #include "render/scene_inputs.h"
@@ -44,6 +46,8 @@ struct RenderContext {
   Renderer* renderer = nullptr;
   AreaShadows* area_shadows = nullptr;
   GpuSkinning* skinning = nullptr;  // null: no skinned meshes (the built-in scene)
+  FrameCaptures* captures = nullptr;
+  fg_vulkan::FrameResources* frame = nullptr;  // the slot's upload ring and descriptors (VulkanBackend::frame_resources)
   uint32_t slot = 0;                // VulkanBackend::acquire_frame_slot's
   FrameOutput output;
 };
@@ -61,6 +65,11 @@ struct CameraDepth {
 };
 struct HardShadowMap {
   fg::ImageHandle map;  // valid when the directional light casts a shadow
+};
+struct AreaShadowPoints {
+  ShadowCasters casters;  // the area light's casters this frame (Renderer::shadow_casters)
+  ShadowPoints points;    // what the technique's maps are made from (VIR's point sets)
+  bool made = false;      // false: no area light this frame
 };
 struct ShadowVisibility {
   fg::ImageHandle visibility;  // valid when an area light's shadow is on

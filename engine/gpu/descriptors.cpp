@@ -81,7 +81,9 @@ DescriptorWrite image_descriptor(uint32_t binding, VkDescriptorType type, VkImag
   return write;
 }
 
-DescriptorArena create_descriptor_arena(const Device& device, uint32_t max_sets) {
+namespace {
+
+VkDescriptorPool create_pool(const Device& device, uint32_t max_sets) {
   // Room for a handful of each common type per set; the engine's sets are small.
   const uint32_t per_type = max_sets * 8;
   const VkDescriptorPoolSize sizes[] = {
@@ -93,34 +95,48 @@ DescriptorArena create_descriptor_arena(const Device& device, uint32_t max_sets)
   info.maxSets = max_sets;
   info.poolSizeCount = static_cast<uint32_t>(std::size(sizes));
   info.pPoolSizes = sizes;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorPool(device.device, &info, nullptr, &pool));
+  return pool;
+}
+
+}  // namespace
+
+DescriptorArena create_descriptor_arena(const Device& device, uint32_t max_sets) {
+  PENUMBRA_ASSERT(max_sets > 0, "create_descriptor_arena: max_sets is 0");
   DescriptorArena arena;
   arena.max_sets = max_sets;
-  VK_CHECK(vkCreateDescriptorPool(device.device, &info, nullptr, &arena.pool));
+  arena.pools.push_back(create_pool(device, max_sets));
   return arena;
 }
 
 void reset_descriptor_arena(const Device& device, DescriptorArena& arena) {
-  VK_CHECK(vkResetDescriptorPool(device.device, arena.pool, 0));
+  for (VkDescriptorPool pool : arena.pools) VK_CHECK(vkResetDescriptorPool(device.device, pool, 0));
+  arena.current = 0;
 }
 
 void destroy_descriptor_arena(const Device& device, DescriptorArena& arena) {
-  if (arena.pool) vkDestroyDescriptorPool(device.device, arena.pool, nullptr);
+  for (VkDescriptorPool pool : arena.pools) vkDestroyDescriptorPool(device.device, pool, nullptr);
   arena = {};
 }
 
 VkDescriptorSet allocate_descriptor_set(const Device& device, DescriptorArena& arena, const DescriptorLayout& layout) {
   PENUMBRA_ASSERT(!layout.pushed, "allocate_descriptor_set: the layout was made for push descriptors");
+  PENUMBRA_ASSERT(!arena.pools.empty(), "allocate_descriptor_set: the arena was not created");
   VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  info.descriptorPool = arena.pool;
   info.descriptorSetCount = 1;
   info.pSetLayouts = &layout.layout;
   VkDescriptorSet set = VK_NULL_HANDLE;
-  const VkResult result = vkAllocateDescriptorSets(device.device, &info, &set);
-  PENUMBRA_ASSERT(result != VK_ERROR_OUT_OF_POOL_MEMORY && result != VK_ERROR_FRAGMENTED_POOL,
-                  "allocate_descriptor_set: arena of " + std::to_string(arena.max_sets) +
-                      " sets is full; reset it each frame or make it bigger");
-  VK_CHECK(result);
-  return set;
+  for (;;) {
+    info.descriptorPool = arena.pools[arena.current];
+    const VkResult result = vkAllocateDescriptorSets(device.device, &info, &set);
+    if (result != VK_ERROR_OUT_OF_POOL_MEMORY && result != VK_ERROR_FRAGMENTED_POOL) {
+      VK_CHECK(result);
+      return set;
+    }
+    // This pool is full: the next one, made the first time it is needed.
+    if (++arena.current == arena.pools.size()) arena.pools.push_back(create_pool(device, arena.max_sets));
+  }
 }
 
 void write_descriptor_set(const Device& device, VkDescriptorSet set, std::span<const DescriptorWrite> writes) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "gpu/device.h"
 
@@ -48,8 +49,12 @@ DescriptorWrite buffer_descriptor(const Device& device, uint32_t binding, VkDesc
 DescriptorWrite image_descriptor(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
                                  VkSampler sampler = VK_NULL_HANDLE);
 
+// Pools of `max_sets` sets each: when one is full the next is used (made on
+// first need), so an arena never runs out; a reset frees every set and keeps
+// the pools for the next frame.
 struct DescriptorArena {
-  VkDescriptorPool pool = VK_NULL_HANDLE;
+  std::vector<VkDescriptorPool> pools;
+  size_t current = 0;  // the pool allocations come from
   uint32_t max_sets = 0;
 };
 

@@ -20,10 +20,10 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
-#include "points/draw_windows.h"
-#include "points/set_reads.h"
-#include "points/static_maps.h"
-#include "points/vir_graphics.h"
+#include "points/generation/draw_windows.h"
+#include "points/sets/set_reads.h"
+#include "points/sets/static_maps.h"
+#include "points/generation/vir_graphics.h"
 #include "points/vir_points_detail.h"
 
 
@@ -256,16 +256,20 @@ void VirPoints::ensure_scratch(uint32_t layers, uint32_t resolution) {
   scratch_fresh_ = true;
 }
 
-VirPoints::Outputs VirPoints::add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
-                                         const TriangleSources& scene, std::span<const TriangleDraw> draws,
-                                         const Buffer& views, bool drawn_into_after) {
-  const VirSettings& vir = frame.vir;
+VirPoints::FramePoints VirPoints::add_point_sets(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
+                                                 const TriangleSources& scene, std::span<const TriangleDraw> draws) {
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   for (auto& set : sets_) read_counters(*set, slot);
   stats_.static_set = sets_[0]->stats;  // what the hybrid's next plan sees (HybridRaster::spill_past_binding)
   stats_.dynamic_set = sets_[1]->stats;
+  return {add_generations(graph, frame, slot, scene, set_inputs(frame, draws))};
+}
 
-  const std::vector<SetRead> reads = add_generations(graph, frame, slot, scene, set_inputs(frame, draws));
+VirPoints::Outputs VirPoints::add_splat_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
+                                               const FramePoints& points, const Buffer& views,
+                                               bool drawn_into_after) {
+  const VirSettings& vir = frame.vir;
+  const std::vector<SetRead>& reads = points.reads;
   // Views per traversal of the points, by method: the accumulation methods'
   // scratch holds one traversal's views.
   const auto view_count = static_cast<uint32_t>(frame.views.size());

@@ -40,8 +40,8 @@
 #include "gpu/device.h"
 #include "gpu/image.h"
 #include "lights/area_light.h"
-#include "points/buffer_splat.h"
-#include "points/splat_pipelines.h"
+#include "points/splat/buffer_splat.h"
+#include "points/splat/splat_pipelines.h"
 #include "points/vir_settings.h"
 #include "shared/shadow_types.h"
 #include "shared/point_types.h"
@@ -62,7 +62,7 @@ struct TriangleDraw {
   int32_t skinned_vertices = -1;  // GpuSkinning mesh; -1: the static vertex buffer
   glm::mat4 model{1.0f};          // world
   uint32_t mesh = 0;              // for the cache key
-  // For the hybrid's cost model (points/raster_or_points.h).
+  // For the hybrid's cost model (points/hybrid/raster_or_points.h).
   uint32_t draw_item = 0;            // its index in the frame's draws
   OutlineLevels outlines;            // its raster outlines (index_count / 3 at level 0 where it has none)
   glm::vec3 axis_areas{0.0f};        // object-space Σ area·|n| per axis
@@ -131,17 +131,34 @@ class VirPoints {
 
   Status check_settings(const VirSettings& vir) const;
 
-  // Adds the passes above and returns the maps. `views` is the slot's
-  // ShadowView buffer (host-written before submission). The slot's previous
-  // frame has finished: its counters are read first. `drawn_into_after`: a
-  // later pass writes the returned maps (the hybrid's atomic raster form), so
-  // they are never the kept static maps themselves but this frame's copy.
+  struct PointSet;
+  // A set as one frame's traversals read it.
+  struct SetRead {
+    fg::BufferHandle counters, points;
+    const PointSet* set = nullptr;
+    glm::vec3 offset{0.0f};  // set origin minus this frame's camera
+  };
+  // The sets the frame's splat reads (static first), this frame's versions.
+  struct FramePoints {
+    std::vector<SetRead> reads;
+  };
+  // The point sets' passes (the vir_points system's work): each set made
+  // again where its inputs changed (vir_points_<set>, vir_split_<set>,
+  // vir_tiles_<set>, vir_cull_<set>) or skipped with the reason. The slot's
+  // previous frame has finished: its counters are read first.
+  FramePoints add_point_sets(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
+                             const TriangleSources& scene, std::span<const TriangleDraw> draws);
+  // The splat of `points` into the V maps (the shadow_maps system's work) and
+  // with VirSettings::sampling_view the counts. `views` is the slot's
+  // ShadowView buffer (host-written before submission). `drawn_into_after`:
+  // a later pass writes the returned maps (the hybrid's atomic raster form),
+  // so they are never the kept static maps themselves but this frame's copy.
   struct Outputs {
     fg::ImageHandle maps;
     fg::ImageHandle counts;  // points per texel of view 0 (r32ui, 1 layer), with VirSettings::sampling_view
   };
-  Outputs add_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot, const TriangleSources& scene,
-                     std::span<const TriangleDraw> draws, const Buffer& views, bool drawn_into_after);
+  Outputs add_splat_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot, const FramePoints& points,
+                           const Buffer& views, bool drawn_into_after);
 
   // After the GPU is idle: the counters of every finished frame.
   void collect_stats();
@@ -151,13 +168,6 @@ class VirPoints {
   glm::dvec3 origin(bool dynamic_set) const;
 
  private:
-  struct PointSet;
-  // A set as one frame's splat reads it.
-  struct SetRead {
-    fg::BufferHandle counters, points;
-    const PointSet* set = nullptr;
-    glm::vec3 offset{0.0f};  // set origin minus this frame's camera
-  };
   // Clears `maps` to +inf (lit): pass `name`.
   fg::ImageHandle add_clear(fg::FrameGraph& graph, const char* name, fg::ImageHandle maps);
   // Splats every point of `reads` into every view of `maps`: pass `name`.

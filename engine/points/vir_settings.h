@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 
 namespace penumbra::points {
 
@@ -19,7 +19,7 @@ enum class SplatMethod : uint8_t {
   Partial,         // K views per traversal
   GeometryShader,  // method 10: a geometry shader copies each point to up to 32 views, fragments write
 };
-// Whether the compute splats read a texel before its atomic min (points/splat_pipelines.h).
+// Whether the compute splats read a texel before its atomic min (points/splat/splat_pipelines.h).
 enum class SplatRead : uint8_t {
   Auto,        // read first, except on CPU devices (lavapipe: the large splat a tenth faster without)
   ReadFirst,   // the read spares the atomics of points behind the texel's depth
@@ -42,7 +42,7 @@ struct VirSettings {
   // the V-layer array after each traversal (the accumulation-buffer methods).
   bool accumulate = false;
   // The compute splats (not +acc) write a storage buffer, copied into the
-  // image array after the splat (points/buffer_splat.h), instead of the image
+  // image array after the splat (points/splat/buffer_splat.h), instead of the image
   // array itself: the other side of the splat-layout A/B. Off: on lavapipe the
   // buffer splat was 1.2-1.3x slower at 2 M triangles and 128 views
   // (docs/BENCHMARKS.md, "The shape-dense 2 M scene ... and the splat layout").
@@ -78,7 +78,7 @@ struct VirSettings {
   // timed apart). Off: all of it inside the generation pass (the A/B of
   // docs/BENCHMARKS.md; the same points either way).
   bool generation_passes = true;
-  // Raster or points per mesh (points/raster_or_points.h): the meshes that
+  // Raster or points per mesh (points/hybrid/raster_or_points.h): the meshes that
   // the cost model finds cheaper to rasterize (a wall, the ground as its
   // outline) are drawn into the same maps the other meshes' points splat
   // into; one resolve reads both. Each choice holds until the views change.

@@ -9,7 +9,6 @@
 
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
-#include "render/readback_pass.h"
 #include "render/renderer.h"
 #include "render/sky.h"
 
@@ -99,7 +98,6 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const F
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   for (size_t i = 0; i < packet.draws.size(); ++i) {
     const DrawItem& draw = packet.draws[i];
-    if (debug.skip_skinned_draws && draw.skinned_vertices >= 0) continue;
     if (!subset.only.empty() && subset.only[i] == 0) continue;
     const MeshRange& mesh = meshes_.at(draw.mesh);
     const VkBuffer source =
@@ -123,15 +121,10 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const F
   }
 }
 
-SceneInputs Renderer::begin_frame(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+SceneInputs Renderer::begin_frame(fg::FrameGraph& graph, const FramePacket& packet, fg_vulkan::FrameResources& frame,
                                   std::span<const fg::BufferHandle> skinned_vertices) {
-  std::memcpy(uniforms_.at(slot).mapped, &packet.uniforms, sizeof(packet.uniforms));
-  frame_slot_ = slot;
-  frame_arena_ = nullptr;
-  if (!arenas_.empty()) {
-    frame_arena_ = &arenas_.at(slot);
-    reset_descriptor_arena(device_, *frame_arena_);  // the slot's previous frame has finished
-  }
+  frame_uniforms_ = frame.upload(&packet.uniforms, sizeof(packet.uniforms));
+  frame_arena_ = frame.descriptors();
   for (const DrawItem& draw : packet.draws)
     PENUMBRA_ASSERT(draw.skinned_vertices < static_cast<int32_t>(skinned_vertices.size()),
                     "Renderer::begin_frame: a draw names skinned mesh " + std::to_string(draw.skinned_vertices) +
@@ -143,7 +136,7 @@ SceneInputs Renderer::begin_frame(fg::FrameGraph& graph, const FramePacket& pack
   return SceneInputs{
       graph.import_buffer("mesh_vertices", {vertices_.size}, physical_handle(vertices_), vertex_state, vertex_state),
       graph.import_buffer("mesh_indices", {indices_.size}, physical_handle(indices_), index_state, index_state),
-      graph.import_buffer("frame_uniforms", {sizeof(shader::FrameUniforms)}, physical_handle(uniforms_.at(slot)),
+      graph.import_buffer("frame_uniforms", {sizeof(shader::FrameUniforms)}, physical_handle(*frame_uniforms_.buffer),
                           fg::ResourceState::undefined()),
       {skinned_vertices.begin(), skinned_vertices.end()}};
 }
@@ -151,7 +144,7 @@ SceneInputs Renderer::begin_frame(fg::FrameGraph& graph, const FramePacket& pack
 ImageHandle Renderer::add_depth_prepass(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
                                         uint32_t width, uint32_t height) {
   struct DepthPass { SceneInputs scene; ImageHandle depth; };
-  const Buffer* uniforms = &uniforms_.at(frame_slot_);
+  const fg_vulkan::UploadSpan uniforms = frame_uniforms_;
   DescriptorArena* arena = frame_arena_;
   const DepthPass& depth_pass = graph.add_pass<DepthPass>(
       "depth_prepass",
@@ -165,7 +158,8 @@ ImageHandle Renderer::add_depth_prepass(fg::FrameGraph& graph, const FramePacket
         const VkRenderingAttachmentInfo depth = depth_attachment(ctx.image(d.depth), true);
         begin_rendering(cmd, width, height, nullptr, &depth);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.depth);
-        const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
+        const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms.buffer, uniforms.offset,
+                                                     uniforms.size);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
                          std::span(&ubo, 1), arena);
         draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::uvec4(0u), 1);
@@ -184,7 +178,6 @@ ShadowCasters Renderer::shadow_casters(const FramePacket& packet) const {
   if (packet.area.technique != ShadowTechnique::Vir) return casters;
   for (size_t i = 0; i < packet.draws.size(); ++i) {
     const DrawItem& item = packet.draws[i];
-    if (debug.skip_skinned_draws && item.skinned_vertices >= 0) continue;
     const MeshRange& mesh = meshes_.at(item.mesh);
     points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, mesh.vertex_count,
                            item.skinned_vertices, item.model, item.mesh};
@@ -205,8 +198,7 @@ ImageHandle Renderer::add_directional_shadow(fg::FrameGraph& graph, const FrameP
                                              const SceneInputs& scene) {
   struct ShadowPass { SceneInputs scene; ImageHandle shadow; };
   const uint32_t shadow_res = packet.shadow_resolution;
-  const bool draw_nothing = debug.shadow_pass_writes_nothing;
-  const Buffer* uniforms = &uniforms_.at(frame_slot_);
+  const fg_vulkan::UploadSpan uniforms = frame_uniforms_;
   DescriptorArena* arena = frame_arena_;
   const ShadowPass& shadow_pass = graph.add_pass<ShadowPass>(
       "shadow_map",
@@ -215,20 +207,18 @@ ImageHandle Renderer::add_directional_shadow(fg::FrameGraph& graph, const FrameP
         d.shadow = b.write(b.create_image("shadow_map", {shadow_res, shadow_res, 1, fg::Format::D32F}),
                            Use::DepthAttachmentWrite);
       },
-      [this, &packet, uniforms, shadow_res, arena, draw_nothing](const ShadowPass& d, PassContext& pass_ctx) {
+      [this, &packet, uniforms, shadow_res, arena](const ShadowPass& d, PassContext& pass_ctx) {
         const fg_vulkan::VkPass ctx(pass_ctx);
         VkCommandBuffer cmd = ctx.cmd();
         const VkRenderingAttachmentInfo depth = depth_attachment(ctx.image(d.shadow), true);
         begin_rendering(cmd, shadow_res, shadow_res, nullptr, &depth);
-        if (!draw_nothing) {
-          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
-          vkCmdSetDepthBias(cmd, 1.25f, 0.0f, 1.75f);  // constant and slope bias against acne
-          const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms);
-          bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
-                           std::span(&ubo, 1), arena);
-          draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx),
-                      glm::uvec4(1u, 0u, 0u, 0u), 1);
-        }
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow);
+        vkCmdSetDepthBias(cmd, 1.25f, 0.0f, 1.75f);  // constant and slope bias against acne
+        const DescriptorWrite ubo = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms.buffer, uniforms.offset,
+                                                     uniforms.size);
+        bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout, 0, descriptors_,
+                         std::span(&ubo, 1), arena);
+        draw_meshes(cmd, pipelines_.layout, packet, skinned_buffers(d.scene, ctx), glm::uvec4(1u, 0u, 0u, 0u), 1);
         vkCmdEndRendering(cmd);
       });
   return shadow_pass.shadow;
@@ -238,7 +228,7 @@ ImageHandle Renderer::add_shade(fg::FrameGraph& graph, const FramePacket& packet
                                 ImageHandle depth, ImageHandle hard_shadow, ImageHandle visibility, uint32_t width,
                                 uint32_t height) {
   struct ShadePass { SceneInputs scene; ImageHandle depth, shadow, visibility, color; };
-  const Buffer* uniforms = &uniforms_.at(frame_slot_);
+  const fg_vulkan::UploadSpan uniforms = frame_uniforms_;
   DescriptorArena* arena = frame_arena_;
   const ShadePass& shade_pass = graph.add_pass<ShadePass>(
       "shade",
@@ -265,7 +255,8 @@ ImageHandle Renderer::add_shade(fg::FrameGraph& graph, const FramePacket& packet
                           : d.shadow.valid()   ? pipelines_.shade_shadowed
                                                : pipelines_.shade_unshadowed);
         std::vector<DescriptorWrite> writes = {
-            buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms)};
+            buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *uniforms.buffer, uniforms.offset,
+                                                     uniforms.size)};
         if (d.shadow.valid())
           writes.push_back(image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                             ctx.image(d.shadow).view,
@@ -280,13 +271,6 @@ ImageHandle Renderer::add_shade(fg::FrameGraph& graph, const FramePacket& packet
         vkCmdEndRendering(cmd);
       });
   return shade_pass.color;
-}
-
-void Renderer::add_visibility_readback(fg::FrameGraph& graph, ImageHandle visibility, uint32_t width,
-                                       uint32_t height) {
-  const VkDeviceSize bytes = VkDeviceSize{width} * height * sizeof(float);
-  ensure_readback_buffer(device_, visibility_readbacks_.at(frame_slot_), bytes, "visibility_readback");
-  add_image_readback(graph, "visibility_readback", visibility, visibility_readbacks_.at(frame_slot_));
 }
 
 // The debug view replaces the shaded image (the demo's F2 to F5).
@@ -330,10 +314,5 @@ ImageHandle Renderer::add_present_blit(fg::FrameGraph& graph, ImageHandle color,
   return blit.target;
 }
 
-void Renderer::add_readback(fg::FrameGraph& graph, ImageHandle color, uint32_t width, uint32_t height) {
-  const VkDeviceSize bytes = VkDeviceSize{width} * height * 4;
-  ensure_readback_buffer(device_, readbacks_.at(frame_slot_), bytes, "readback");
-  add_image_readback(graph, "readback", color, readbacks_.at(frame_slot_));
-}
 
 }  // namespace penumbra::render

@@ -1,5 +1,5 @@
 #pragma once
-// What VIR's hybrid (points/raster_or_points.h) needs to know of a mesh to
+// What VIR's hybrid (points/hybrid/raster_or_points.h) needs to know of a mesh to
 // price rasterizing it against turning it into points, made once when the
 // mesh is uploaded:
 //

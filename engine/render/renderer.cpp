@@ -27,22 +27,13 @@ std::vector<VkVertexInputAttributeDescription> vertex_attributes(bool with_norma
 
 }  // namespace
 
-Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::vector<MeshData>& meshes,
-                                                   uint32_t frames_in_flight) {
+Result<std::unique_ptr<Renderer>> Renderer::create(Device& device, const std::vector<MeshData>& meshes) {
   std::unique_ptr<Renderer> renderer(new Renderer(device));
   if (Status status = renderer->create_pipelines(); !status) return status.error();
   auto debug_view = DebugViewPass::create(device);
   if (!debug_view) return debug_view.error();
   renderer->debug_view_pass_ = std::move(debug_view).value();
   renderer->upload_meshes(meshes);
-  for (uint32_t i = 0; i < frames_in_flight; ++i) {
-    renderer->uniforms_.push_back(
-        create_buffer(device, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true));
-    name_object(device, renderer->uniforms_.back().buffer, "frame_uniforms");
-    if (!device.extensions.push_descriptor) renderer->arenas_.push_back(create_descriptor_arena(device, 16));
-  }
-  renderer->readbacks_.resize(frames_in_flight);
-  renderer->visibility_readbacks_.resize(frames_in_flight);
   return renderer;
 }
 
@@ -56,12 +47,6 @@ Renderer::~Renderer() {
   vkDestroySampler(device_.device, shadow_sampler_, nullptr);
   vkDestroySampler(device_.device, visibility_sampler_, nullptr);
   destroy_descriptor_layout(device_, descriptors_);
-  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
-  for (Buffer& b : uniforms_) destroy_buffer(device_, b);
-  for (Buffer& b : readbacks_)
-    if (b.buffer) destroy_buffer(device_, b);
-  for (Buffer& b : visibility_readbacks_)
-    if (b.buffer) destroy_buffer(device_, b);
   destroy_buffer(device_, vertices_);
   destroy_buffer(device_, indices_);
 }
@@ -176,7 +161,7 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   vertices.resize(vertex_bytes / sizeof(Vertex));
   indices.resize(index_bytes / sizeof(uint32_t));
   // Storage too: VIR's point generation reads the triangles in a compute
-  // shader, through windows of at most maxStorageBufferRange (points/draw_windows.h).
+  // shader, through windows of at most maxStorageBufferRange (points/generation/draw_windows.h).
   const VkDeviceSize window = device_.limits.maxStorageBufferRange;
   vertices_ = create_buffer(device_, vertex_bytes,
                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
@@ -190,24 +175,6 @@ void Renderer::upload_meshes(const std::vector<MeshData>& meshes) {
   upload_buffer(device_, indices_, indices.data(), index_bytes);
   name_object(device_, vertices_.buffer, "mesh_vertices");
   name_object(device_, indices_.buffer, "mesh_indices");
-}
-
-std::vector<float> Renderer::readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const {
-  const Buffer& buffer = visibility_readbacks_.at(slot);
-  const size_t count = size_t{width} * height;
-  if (buffer.mapped == nullptr || buffer.size != count * sizeof(float)) return {};
-  std::vector<float> values(count);
-  std::memcpy(values.data(), buffer.mapped, count * sizeof(float));
-  return values;
-}
-
-std::vector<uint8_t> Renderer::readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const {
-  const Buffer& buffer = readbacks_.at(slot);
-  const size_t size = size_t{width} * height * 4;
-  PENUMBRA_ASSERT(buffer.mapped != nullptr && buffer.size == size, "readback_pixels: no readback of that size in slot");
-  std::vector<uint8_t> pixels(size);
-  std::memcpy(pixels.data(), buffer.mapped, size);
-  return pixels;
 }
 
 }  // namespace penumbra::render

@@ -8,9 +8,10 @@
 //   shadow_map     meshes + light           → shadow_map   (culled when the shade pass does not read it)
 //   shade          depth (+ shadow_map)     → color
 //   present_blit   color                    → swapchain image (presented)      windowed
-//   readback       color                    → host buffer (read back)          headless / capture
-//   (overlay)      swapchain image / color  → the same, drawn over (after present_blit, before readback;
+//   (overlay)      swapchain image / color  → the same, drawn over (after present_blit;
 //                                                                   only with FrameOutput::overlay)
+// An offscreen frame's colour is read back by the capture system
+// (frame/frame_capture.h), as every other image a test or tool reads.
 #include <array>
 #include <memory>
 #include <span>
@@ -18,13 +19,14 @@
 
 #include "core/result.h"
 #include "fg/frame_graph.h"
+#include "fg_vulkan/frame_resources.h"
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
 #include "gpu/image.h"
 #include "render/components.h"
 #include "render/debug_view.h"
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 #include "points/vir_points.h"
 #include "render/mesh_shapes.h"
 #include "render/overlay_hook.h"
@@ -48,23 +50,21 @@ fg::ImageHandle add_overlay_pass(fg::FrameGraph& graph, fg::ImageHandle target, 
 inline constexpr VkShaderStageFlags kDrawPushStages =
     VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
-// Where the frame ends. Exactly one of the two is set.
+// Where the frame ends: the swapchain image, or (null) offscreen, for the
+// frame's captures.
 struct FrameOutput {
   uint32_t width = 0;
   uint32_t height = 0;
   const Image* swapchain_image = nullptr;  // present into it (acquired this frame)
-  bool readback = false;                   // copy the colour into the slot's host buffer
-  bool readback_visibility = false;        // also copy the area light's visibility image (when it has one)
-  bool readback_shadow_maps = false;       // and its V shadow maps (AreaShadows::read_maps)
   // Set: an "overlay" pass draws over the final image (the swapchain image
-  // after present_blit, or the colour before readback). Unset: no such pass.
+  // after present_blit, or the offscreen colour). Unset: no such pass.
   OverlayRecorder overlay;
 };
 
-// Test hooks: deliberately broken variants that image tests must catch.
+// Deliberately broken variants of internals that image tests must catch
+// (those a test can break from outside, through a system of its own, live in
+// tests/support/broken_variants.h instead).
 struct RenderDebug {
-  bool shadow_pass_writes_nothing = false;  // the shadow pass clears but draws nothing
-  bool skip_skinned_draws = false;          // skinned meshes are not drawn by any pass
   bool vir_raster_meshes_draw_nothing = false;  // VIR's hybrid leaves its raster meshes out of the maps
   bool coarsest_outlines = false;  // outlines are drawn at their coarsest level, whatever the texel (broken on purpose)
   bool raster_into_kept_maps = false;  // VIR's hybrid draws moving raster meshes into the kept static maps (trails)
@@ -75,8 +75,7 @@ class Renderer {
   // `meshes` is the mesh table DrawItem::mesh indexes. A mesh without
   // vertices holds only indices: its vertices come from a skinned-vertex
   // buffer named by DrawItem::skinned_vertices.
-  static Result<std::unique_ptr<Renderer>> create(Device& device, const std::vector<MeshData>& meshes,
-                                                  uint32_t frames_in_flight);
+  static Result<std::unique_ptr<Renderer>> create(Device& device, const std::vector<MeshData>& meshes);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -84,12 +83,13 @@ class Renderer {
   // The frame's passes, one call per Render-phase system
   // (frame/render_systems.h, which calls them in this order).
   //
-  // begin_frame writes the slot's uniforms and imports the scene's buffers.
-  // `slot` comes from VulkanBackend::acquire_frame_slot (its previous GPU use
-  // has finished); `skinned_vertices` are this frame's handles of
-  // GpuSkinning's outputs, by mesh id (GpuSkinning::add_pass), which every
-  // drawing pass reads. The other calls use the slot given here.
-  SceneInputs begin_frame(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+  // begin_frame writes the frame's uniforms into `frame` (the backend's
+  // upload ring and descriptor arena of this frame's slot:
+  // VulkanBackend::frame_resources) and imports the scene's buffers;
+  // `skinned_vertices` are this frame's handles of GpuSkinning's outputs, by
+  // mesh id (GpuSkinning::add_pass), which every drawing pass reads. The
+  // other calls use the frame given here.
+  SceneInputs begin_frame(fg::FrameGraph& graph, const FramePacket& packet, fg_vulkan::FrameResources& frame,
                           std::span<const fg::BufferHandle> skinned_vertices = {});
   fg::ImageHandle add_depth_prepass(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
                                     uint32_t width, uint32_t height);
@@ -102,7 +102,6 @@ class Renderer {
   fg::ImageHandle add_shade(fg::FrameGraph& graph, const FramePacket& packet, const SceneInputs& scene,
                             fg::ImageHandle depth, fg::ImageHandle hard_shadow, fg::ImageHandle visibility,
                             uint32_t width, uint32_t height);
-  void add_visibility_readback(fg::FrameGraph& graph, fg::ImageHandle visibility, uint32_t width, uint32_t height);
   // The debug view's image in place of `shaded` (set_debug_view) from
   // `sources` (the area shadows' images and the visibility), or `shaded` itself.
   fg::ImageHandle add_debug_view(fg::FrameGraph& graph, const DebugSources& sources, fg::ImageHandle shaded,
@@ -110,12 +109,6 @@ class Renderer {
   // Blits `color` into the acquired swapchain image; returns the swapchain's handle.
   fg::ImageHandle add_present_blit(fg::FrameGraph& graph, fg::ImageHandle color, const Image& target, uint32_t width,
                                    uint32_t height);
-  // Copies `color` into the slot's host buffer (readback_pixels).
-  void add_readback(fg::FrameGraph& graph, fg::ImageHandle color, uint32_t width, uint32_t height);
-  // RGBA8 pixels of the last readback into `slot`, once that frame has finished.
-  std::vector<uint8_t> readback_pixels(uint32_t slot, uint32_t width, uint32_t height) const;
-  // The visibility image of the last frame in `slot` that read it back (empty if none).
-  std::vector<float> readback_visibility(uint32_t slot, uint32_t width, uint32_t height) const;
 
   // The draw layout every mesh-drawing pipeline shares (the area shadows'
   // raster passes too): set 0 as its shaders declare it, DrawPushConstants.
@@ -163,16 +156,12 @@ class Renderer {
   Buffer vertices_;
   Buffer indices_;
   std::vector<MeshRange> meshes_;
-  std::vector<Buffer> uniforms_;   // one per frame in flight, host visible
-  std::vector<Buffer> readbacks_;  // one per frame in flight, host visible
-  std::vector<Buffer> visibility_readbacks_;
   DescriptorLayout descriptors_;
-  std::vector<DescriptorArena> arenas_;  // used only without push descriptors
   VkSampler shadow_sampler_ = VK_NULL_HANDLE;
   VkSampler visibility_sampler_ = VK_NULL_HANDLE;
   Pipelines pipelines_;
-  uint32_t frame_slot_ = 0;                  // begin_frame's slot
-  DescriptorArena* frame_arena_ = nullptr;   // that slot's arena (null with push descriptors)
+  fg_vulkan::UploadSpan frame_uniforms_;     // begin_frame's, in the backend's upload ring
+  DescriptorArena* frame_arena_ = nullptr;   // the frame's arena (null with push descriptors)
   DebugViewPass debug_view_pass_;
   DebugView debug_view_ = DebugView::Shaded;
   uint32_t debug_layer_ = 0;

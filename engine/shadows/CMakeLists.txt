@@ -3,6 +3,6 @@
 # VIR over splatted points with the hybrid's raster meshes — and what they
 # share (area_shadows.h).
 penumbra_module(shadows
-  SOURCES area_shadows.cpp raster_maps.cpp mvr_shadows.cpp pcss_shadows.cpp vir_shadows.cpp vir_resolve.cpp
+  SOURCES area_shadows.cpp raster_maps.cpp mvr_shadows.cpp pcss_shadows.cpp vir_shadows.cpp
           hybrid_raster.cpp
   DEPS penumbra::render penumbra::points penumbra::lights penumbra::fg_vulkan glm::glm)

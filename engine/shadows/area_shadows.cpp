@@ -6,7 +6,6 @@
 
 #include "gpu/debug_label.h"
 #include "gpu/memory.h"
-#include "render/readback_pass.h"
 #include "shadows/area_shadows_detail.h"
 #include "shadows/mvr_shadows.h"
 #include "shadows/pcss_shadows.h"
@@ -36,15 +35,7 @@ Result<std::unique_ptr<AreaShadows>> AreaShadows::create(Device& device, VkPipel
   auto vir = VirShadows::create(device, *shadows->raster_maps_, frames_in_flight);
   if (!vir) return vir.error();
   shadows->vir_ = std::move(vir).value();
-  if (!device.extensions.push_descriptor)
-    for (uint32_t i = 0; i < frames_in_flight; ++i) shadows->arenas_.push_back(create_descriptor_arena(device, 16));
-  for (uint32_t i = 0; i < frames_in_flight; ++i) {
-    Slot slot;
-    slot.resolve = create_buffer(device, sizeof(shader::ResolveUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    name_object(device, slot.resolve.buffer, "shadow_resolve_uniforms");
-    slot.arena = shadows->arenas_.empty() ? nullptr : &shadows->arenas_[i];
-    shadows->slots_.push_back(slot);
-  }
+  shadows->slots_.resize(frames_in_flight);
   return shadows;
 }
 
@@ -54,10 +45,8 @@ AreaShadows::~AreaShadows() {
   vkDeviceWaitIdle(device_.device);
   for (Slot& slot : slots_) {
     release_layer_views(slot);
-    for (Buffer* b : {&slot.views, &slot.maps_readback, &slot.resolve})
-      if (b->buffer) destroy_buffer(device_, *b);
+    if (slot.views.buffer) destroy_buffer(device_, slot.views);
   }
-  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   vir_.reset();
   pcss_.reset();
   mvr_.reset();
@@ -75,10 +64,6 @@ AreaShadowTechnique& AreaShadows::technique(ShadowTechnique technique) const {
 
 points::VirPoints& AreaShadows::vir() { return vir_->points(); }
 const HybridPlan& AreaShadows::hybrid_plan() const { return vir_->hybrid_plan(); }
-std::vector<uint8_t> AreaShadows::read_sampling_view(uint32_t slot, uint32_t* size) const {
-  return vir_->read_sampling_view(slot, size);
-}
-
 Status AreaShadows::check_settings(const ShadowSettings& settings) const {
   const uint32_t views = effective_view_count(settings);
   if (Status fits = technique(settings.technique).check(settings); !fits) return fits;
@@ -141,24 +126,35 @@ shader::ResolveUniforms AreaShadows::common_uniforms(const FramePacket& packet, 
   return u;
 }
 
-ShadowMapSet AreaShadows::add_maps(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot_index,
-                                   const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw,
-                                   std::span<const points::TriangleDraw> triangles, bool readback_maps) {
-  PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_maps: no light-sample views");
+ShadowPoints AreaShadows::add_points(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot_index,
+                                     fg_vulkan::FrameResources& frame_resources, const SceneInputs& scene,
+                                     uint32_t width, uint32_t height, const DrawScene& draw,
+                                     std::span<const points::TriangleDraw> triangles) {
+  PENUMBRA_ASSERT(!packet.area.views.empty(), "AreaShadows::add_points: no light-sample views");
   Slot& slot = slots_.at(slot_index);
-  // The slot's previous frame has finished: its descriptors and views can go.
-  if (slot.arena) reset_descriptor_arena(device_, *slot.arena);
+  // The slot's previous frame has finished: its layer views can go; its
+  // descriptors and uniforms are the backend's, recycled with the slot.
+  slot.arena = frame_resources.descriptors();
+  slot.resolve = frame_resources.allocate(sizeof(shader::ResolveUniforms));
   release_layer_views(slot);
   write_views(slot, packet);
-  shader::ResolveUniforms uniforms = common_uniforms(packet, width, height);
+  uniforms_ = common_uniforms(packet, width, height);
+  points_added_ = true;
+  ShadowMapsFrame frame{{graph, packet, slot, slot_index, width, height}, scene, draw, triangles, uniforms_};
+  return technique(packet.area.technique).add_points(frame);
+}
+
+ShadowMapSet AreaShadows::add_maps(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot_index,
+                                   const SceneInputs& scene, uint32_t width, uint32_t height, const DrawScene& draw,
+                                   std::span<const points::TriangleDraw> triangles, const ShadowPoints& points) {
+  PENUMBRA_ASSERT(points_added_, "AreaShadows::add_maps: add_points first, in the same frame");
+  points_added_ = false;
+  Slot& slot = slots_.at(slot_index);
   vir_->raster_into_kept_maps = test_hooks.raster_into_kept_maps;
-  vir_->forget_sampling_view(slot_index);
-  ShadowMapsFrame frame{{graph, packet, slot, slot_index, width, height}, scene, draw, triangles, uniforms};
-  const ShadowMapSet maps = technique(packet.area.technique).add_maps(frame);
-  std::memcpy(slot.resolve.mapped, &uniforms, sizeof(uniforms));  // host-written before submission
+  ShadowMapsFrame frame{{graph, packet, slot, slot_index, width, height}, scene, draw, triangles, uniforms_};
+  const ShadowMapSet maps = technique(packet.area.technique).add_maps(frame, points);
+  std::memcpy(slot.resolve.mapped, &uniforms_, sizeof(uniforms_));  // host-written before submission
   set_debug_sources(packet, maps);
-  slot.maps_read = readback_maps;
-  if (readback_maps) add_maps_readback(graph, slot, maps.whole, maps.splatted);
   return maps;
 }
 
@@ -177,25 +173,6 @@ void AreaShadows::set_debug_sources(const FramePacket& packet, const ShadowMapSe
   debug_sources_.map_resolution = packet.area.settings.resolution;
   debug_sources_.map_layers = static_cast<uint32_t>(packet.area.views.size());
   for (const shader::ShadowView& view : packet.area.views) debug_sources_.planes.emplace_back(view.range.x, view.range.y);
-}
-
-void AreaShadows::add_maps_readback(fg::FrameGraph& graph, Slot& slot, fg::ImageHandle maps, bool splatted) {
-  const fg::ImageDesc desc = graph.desc(maps);
-  maps_readback_desc_ = desc;
-  ensure_readback_buffer(device_, slot.maps_readback,
-                         VkDeviceSize{desc.width} * desc.height * desc.layers * sizeof(float), "shadow_maps_readback");
-  // Float bits either way: D32 depths, or VIR's depth bits in r32ui texels.
-  add_image_readback(graph, "shadow_maps_readback", maps, slot.maps_readback,
-                     splatted ? VK_IMAGE_ASPECT_COLOR_BIT : VK_IMAGE_ASPECT_DEPTH_BIT);
-}
-
-std::vector<float> AreaShadows::read_maps(uint32_t slot) const {
-  const Slot& s = slots_.at(slot);
-  if (!s.maps_read || !s.maps_readback.buffer) return {};
-  const size_t count = size_t{maps_readback_desc_.width} * maps_readback_desc_.height * maps_readback_desc_.layers;
-  std::vector<float> depths(count);
-  std::memcpy(depths.data(), s.maps_readback.mapped, count * sizeof(float));  // float bits either way
-  return depths;
 }
 
 }  // namespace penumbra::render

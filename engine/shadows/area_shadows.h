@@ -9,8 +9,8 @@
 //
 // AreaShadows owns what they share: the frame slots' views and resolve
 // uniforms, the limits every technique has (the resolve's uniform buffer of
-// views, the maps' memory, the image array), the maps' readback and the
-// debug views' sources. The shadow-map array (V x R x R, the large
+// views, the maps' memory, the image array) and the debug views' sources
+// (readbacks are frame/frame_capture.h's). The shadow-map array (V x R x R, the large
 // allocation) is a transient of the graph, so it exists only in frames whose
 // shadow passes survive culling. `shade` reads the visibility image; when the
 // technique is Off nobody does, and the graph culls every pass here (MVR's
@@ -52,12 +52,19 @@ class AreaShadows {
   // the technique's own needs).
   Status check_settings(const ShadowSettings& settings) const;
 
-  // Adds the technique's map passes (MVR's for Off, culled when nothing
-  // resolves them): the shadow_maps system's work. `triangles` are the draws
-  // as VIR's point generation reads them; `width` x `height` the frame's.
+  // The frame's first call (the shadow_points system's work): the slot's
+  // views and uniforms written, and what the technique's maps are made from
+  // when that is work of its own (VIR's point sets). `triangles` are the
+  // draws as VIR's point generation reads them; `width` x `height` the frame's.
+  // `frame_resources` is the slot's (VulkanBackend::frame_resources).
+  ShadowPoints add_points(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot,
+                          fg_vulkan::FrameResources& frame_resources, const SceneInputs& scene, uint32_t width,
+                          uint32_t height, const DrawScene& draw, std::span<const points::TriangleDraw> triangles);
+  // Then the technique's map passes from `points` (the shadow_maps system's
+  // work; MVR's for Off, culled when nothing resolves them), the same inputs.
   ShadowMapSet add_maps(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, const SceneInputs& scene,
                         uint32_t width, uint32_t height, const DrawScene& draw,
-                        std::span<const points::TriangleDraw> triangles, bool readback_maps = false);
+                        std::span<const points::TriangleDraw> triangles, const ShadowPoints& points);
   // Adds the resolve of `maps` into a visibility image of the camera's
   // pixels (the shadow_resolve system's work); after add_maps in the same frame.
   fg::ImageHandle add_resolve(fg::FrameGraph& graph, const FramePacket& packet, uint32_t slot, fg::ImageHandle depth,
@@ -65,14 +72,6 @@ class AreaShadows {
   // The images of the frame add_maps last built that a debug view can
   // show (render/debug_view.h); the visibility is the caller's.
   const DebugSources& debug_sources() const { return debug_sources_; }
-  // The maps of the last frame in `slot` that read them back, once it has
-  // finished: V x R x R depths, layer-major, row 0 first. Empty texels are
-  // 1.0 for rasterized maps and +inf for splatted ones (VIR).
-  std::vector<float> read_maps(uint32_t slot) const;
-  // VIR's sampling-rate view of view 0 (VirSettings::sampling_view) of the
-  // last frame in `slot`, once it has finished: RGBA8, R x R, row 0 first;
-  // empty when that frame made none.
-  std::vector<uint8_t> read_sampling_view(uint32_t slot, uint32_t* size) const;
   points::VirPoints& vir();
   // How the last VIR frame split its meshes between raster and points.
   const HybridPlan& hybrid_plan() const;
@@ -83,10 +82,7 @@ class AreaShadows {
   } test_hooks;
 
  private:
-  struct Slot : ShadowSlotBuffers {
-    Buffer maps_readback;  // host visible, when asked for
-    bool maps_read = false;
-  };
+  using Slot = ShadowSlotBuffers;
 
   explicit AreaShadows(Device& device);  // out of line: the techniques are incomplete here
   AreaShadowTechnique& technique(ShadowTechnique technique) const;
@@ -94,7 +90,6 @@ class AreaShadows {
   shader::ResolveUniforms common_uniforms(const FramePacket& packet, uint32_t width, uint32_t height) const;
   void write_views(Slot& slot, const FramePacket& packet);
   void release_layer_views(Slot& slot);
-  void add_maps_readback(fg::FrameGraph& graph, Slot& slot, fg::ImageHandle maps, bool splatted);
   void set_debug_sources(const FramePacket& packet, const ShadowMapSet& maps);
 
   Device& device_;
@@ -103,10 +98,11 @@ class AreaShadows {
   std::unique_ptr<MvrShadows> mvr_;
   std::unique_ptr<PcssShadows> pcss_;
   std::unique_ptr<VirShadows> vir_;
-  std::vector<DescriptorArena> arenas_;  // without push descriptors only
   std::vector<Slot> slots_;
-  fg::ImageDesc maps_readback_desc_;
   DebugSources debug_sources_;
+  // This frame's resolve uniforms, from add_points until add_maps copies them.
+  shader::ResolveUniforms uniforms_{};
+  bool points_added_ = false;
 };
 
 // The maps as a component of the frame entity (frame/render_systems.h):

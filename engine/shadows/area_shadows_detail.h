@@ -41,12 +41,6 @@ inline DescriptorWrite views_descriptor(const Device& device, const Buffer& view
                            std::max<size_t>(view_count, 1) * sizeof(shader::ShadowView));
 }
 
-// resolve_vir.glsl's push constants.
-struct VirResolvePush {
-  float blend_spread = 0.0f;
-  float same_surface = 0.0f;
-};
-
 // The light's radius for PCSS's disk model of a rectangle: the radius of the
 // disk of the same area.
 inline float equal_area_radius(const lights::AreaLightShape& shape) {

@@ -1,6 +1,6 @@
 #pragma once
 // VIR's hybrid (docs/ARCHITECTURE.md, "Raster or points"): the cost model
-// (points/raster_or_points.h) sends each mesh one of two ways, and the
+// (points/hybrid/raster_or_points.h) sends each mesh one of two ways, and the
 // meshes it rasterizes are drawn into the maps the points were splatted into:
 //
 //   vir_points_*, vir_splat      the point meshes             → splat_maps
@@ -20,7 +20,7 @@
 // triangles and 1.8x slower at 10 k, and merging the depth map into the
 // points' maps every frame costs ~18 ns a texel of the V x R x R array, so
 // the merge runs only for the readbacks. Either form gives the same shadows
-// bit for bit, and the static maps' cache (points/static_maps.h) is untouched.
+// bit for bit, and the static maps' cache (points/sets/static_maps.h) is untouched.
 //
 // The choice holds for as long as the views do (a mesh that moves keeps it),
 // so the point sets stay cached while only meshes move. With the static maps

@@ -30,7 +30,7 @@ Status MvrShadows::check(const ShadowSettings& settings) const {
   return maps_.check(settings.technique, effective_view_count(settings));
 }
 
-ShadowMapSet MvrShadows::add_maps(ShadowMapsFrame& frame) {
+ShadowMapSet MvrShadows::add_maps(ShadowMapsFrame& frame, const ShadowPoints&) {
   ShadowMapSet set;
   set.maps = set.whole = maps_.add_maps(frame);
   return set;

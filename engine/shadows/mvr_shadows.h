@@ -17,7 +17,7 @@ class MvrShadows : public AreaShadowTechnique {
   ~MvrShadows() override;
 
   Status check(const ShadowSettings& settings) const override;
-  ShadowMapSet add_maps(ShadowMapsFrame& frame) override;
+  ShadowMapSet add_maps(ShadowMapsFrame& frame, const ShadowPoints& points) override;
   fg::ImageHandle add_resolve(const ShadowFrame& frame, fg::ImageHandle depth, const ShadowMapSet& maps) override;
 
  private:

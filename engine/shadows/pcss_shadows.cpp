@@ -48,7 +48,7 @@ const std::vector<glm::vec2>& PcssShadows::disk(Disk& cache, uint32_t count, uin
 
 Status PcssShadows::check(const ShadowSettings&) const { return Ok{}; }
 
-ShadowMapSet PcssShadows::add_maps(ShadowMapsFrame& frame) {
+ShadowMapSet PcssShadows::add_maps(ShadowMapsFrame& frame, const ShadowPoints&) {
   const AreaShadowPacket& area = frame.packet.area;
   const ShadowSettings& s = area.settings;
   const uint32_t blockers = std::clamp(s.pcss_blocker_samples, 1u, uint32_t{PENUMBRA_MAX_POISSON_SAMPLES});

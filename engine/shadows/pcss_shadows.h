@@ -20,7 +20,7 @@ class PcssShadows : public AreaShadowTechnique {
 
   Status check(const ShadowSettings& settings) const override;
   // Also writes the two disks into the frame's resolve uniforms.
-  ShadowMapSet add_maps(ShadowMapsFrame& frame) override;
+  ShadowMapSet add_maps(ShadowMapsFrame& frame, const ShadowPoints& points) override;
   fg::ImageHandle add_resolve(const ShadowFrame& frame, fg::ImageHandle depth, const ShadowMapSet& maps) override;
 
  private:

@@ -7,7 +7,7 @@
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
 #include "gpu/shader_reflection.h"
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 #include "render/depth_rendering.h"
 #include "render/mesh_shapes.h"
 #include "shadows/area_shadows_detail.h"
@@ -210,7 +210,8 @@ fg::ImageHandle RasterResolve::add_pass(const ShadowFrame& frame, fg::ImageHandl
             image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view, read, nearest_),
             image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, compare),
             views_descriptor(*device_, slot->views, view_count),
-            buffer_descriptor(*device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slot->resolve),
+            buffer_descriptor(*device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *slot->resolve.buffer,
+                              slot->resolve.offset, slot->resolve.size),
             image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.visibility).view, VK_IMAGE_LAYOUT_GENERAL),
             image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_)};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);

@@ -3,8 +3,13 @@
 // (shadows/area_shadows.h picks one per frame by ShadowSettings::technique):
 //
 //   check        the settings against what this device can do for it
+//   add_points   what its maps are made from, when that is work of its own
+//                (VIR's point sets; the raster techniques have none)
 //   add_maps     its shadow maps this frame (rasterized views, or VIR's splat)
 //   add_resolve  those maps resolved into the camera's visibility image
+//
+// Each is one Render-phase system's work (frame/render_systems.h:
+// shadow_points, shadow_maps, shadow_resolve).
 //
 // MVR (mvr_shadows.h, and its layered and multiview forms), PCSS
 // (pcss_shadows.h) and VIR (vir_shadows.h). The rasterized maps MVR and PCSS
@@ -15,6 +20,7 @@
 
 #include "core/result.h"
 #include "fg/frame_graph.h"
+#include "fg_vulkan/frame_resources.h"
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "points/vir_points.h"
@@ -27,10 +33,10 @@ namespace penumbra::render {
 // What one frame slot's passes read: rewritten when the slot's previous
 // frame has finished.
 struct ShadowSlotBuffers {
-  Buffer views;    // the light views, host-visible (a uniform buffer to the resolves, storage to the raster passes)
-  Buffer resolve;  // shader::ResolveUniforms, host-visible
+  Buffer views;  // the light views, host-visible (a uniform buffer to the resolves, storage to the raster passes)
+  fg_vulkan::UploadSpan resolve;  // shader::ResolveUniforms, in the backend's upload ring
   std::vector<VkImageView> layer_views;  // of this frame's maps, destroyed when the slot comes round again
-  DescriptorArena* arena = nullptr;      // without push descriptors
+  DescriptorArena* arena = nullptr;      // the backend's for this frame (null with push descriptors)
 };
 
 // One frame of one technique: what its resolve needs ...
@@ -53,6 +59,12 @@ struct ShadowMapsFrame : ShadowFrame {
   shader::ResolveUniforms& uniforms;
 };
 
+// What add_points made this frame, handed to add_maps (VIR: the point sets the
+// splat reads; empty for the raster techniques).
+struct ShadowPoints {
+  points::VirPoints::FramePoints vir;
+};
+
 // A technique's maps this frame.
 struct ShadowMapSet {
   fg::ImageHandle maps;          // every technique's V (PCSS: 1) maps: D32, or VIR's r32ui depth bits
@@ -68,7 +80,8 @@ class AreaShadowTechnique {
   // Error when the settings need what this device lacks (the caller has
   // checked the view count and the maps' memory already).
   virtual Status check(const ShadowSettings& settings) const = 0;
-  virtual ShadowMapSet add_maps(ShadowMapsFrame& frame) = 0;
+  virtual ShadowPoints add_points(ShadowMapsFrame& /*frame*/) { return {}; }
+  virtual ShadowMapSet add_maps(ShadowMapsFrame& frame, const ShadowPoints& points) = 0;
   // The visibility image (R32F, width x height).
   virtual fg::ImageHandle add_resolve(const ShadowFrame& frame, fg::ImageHandle depth, const ShadowMapSet& maps) = 0;
 };

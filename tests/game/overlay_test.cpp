@@ -21,6 +21,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "points/vir_points.h"
 #include "frame/frame_loop.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::game {
 namespace {
@@ -111,7 +112,7 @@ class OverlayTest : public GpuTest {
   static Frame render(render::FrameLoop& loop) {
     const Status status = loop.render_offscreen();
     EXPECT_TRUE(status.ok()) << status.error().message;
-    return {loop.width(), loop.height(), loop.read_pixels()};
+    return {loop.width(), loop.height(), test_support::captured_pixels(loop)};
   }
 
   static bool executed(render::FrameLoop& loop, const std::string& pass) {

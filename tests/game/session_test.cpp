@@ -14,6 +14,7 @@
 #include "anim/animation_systems.h"
 #include "gpu/testing/gpu_test_fixture.h"
 #include "shared/shadow_types.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::game {
 namespace {
@@ -158,7 +159,7 @@ TEST_F(DemoSessionTest, DebugViewsShowTheirSources) {
   const auto frame_pixels = [&](Key key) {
     press_key(s.controls(), key, false);
     EXPECT_TRUE(frame(s));
-    return s.loop().read_pixels();
+    return test_support::captured_pixels(s.loop());
   };
   struct Stats {
     size_t grey = 0, dark = 0, bright = 0, coloured = 0, pixels = 0;

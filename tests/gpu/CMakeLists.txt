@@ -4,13 +4,14 @@
 add_executable(gpu_tests
   compute_test.cpp
   device_test.cpp
+  frame_resources_test.cpp
   image_test.cpp
   test_pipelines.cpp
   shader_reflection_test.cpp
   timer_test.cpp
   vk_check_test.cpp
   window_test.cpp)
-target_link_libraries(gpu_tests PRIVATE penumbra::gpu penumbra::gpu_testing GTest::gtest_main PkgConfig::STB glfw)
+target_link_libraries(gpu_tests PRIVATE penumbra::gpu penumbra::fg_vulkan penumbra::gpu_testing GTest::gtest_main PkgConfig::STB glfw)
 penumbra_warnings(gpu_tests)
 add_dependencies(gpu_tests penumbra_shaders)
 # VK_ICD_FILENAMES unset: the loader finds lavapipe (and any real driver) itself.

@@ -1,8 +1,8 @@
 add_executable(render_tests first_frame_test.cpp timing_fallback_test.cpp gpu_skinning_test.cpp skinning_agreement_test.cpp skinning_system_test.cpp asset_scene_test.cpp area_shadow_test.cpp shadow_stress_test.cpp shadow_stress_limits_test.cpp vir_test.cpp image_compare.cpp
   ${PROJECT_SOURCE_DIR}/tests/gpu/test_pipelines.cpp)
-target_sources(render_tests PRIVATE render_systems_test.cpp draw_windows_test.cpp vir_culling_test.cpp vir_frame_cost_test.cpp vir_lattice_test.cpp vir_hybrid_test.cpp vir_fast_pass_test.cpp
+target_sources(render_tests PRIVATE render_systems_test.cpp frame_capture_test.cpp draw_windows_test.cpp vir_culling_test.cpp vir_frame_cost_test.cpp vir_lattice_test.cpp vir_hybrid_test.cpp vir_fast_pass_test.cpp
   hybrid_costs_test.cpp outline_levels_test.cpp shadow_settings_schema_test.cpp
-  ${PROJECT_SOURCE_DIR}/tests/support/shadow_probe.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/support/shadow_probe.cpp ${PROJECT_SOURCE_DIR}/tests/support/broken_variants.cpp)
 target_link_libraries(render_tests PRIVATE penumbra::frame penumbra::scene penumbra::anim penumbra::gpu_testing penumbra_test_support
   penumbra::splat_native
   penumbra::groundtruth penumbra::metrics

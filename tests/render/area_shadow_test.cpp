@@ -19,6 +19,7 @@
 #include "metrics/png.h"
 #include "render/asset_scene.h"
 #include "frame/frame_loop.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -66,7 +67,7 @@ class AreaShadowTest : public GpuTest {
     options.height = kHeight;
     options.scene_path = kScene;
     options.shadow_settings = settings;
-    options.readback_visibility = true;
+    options.captures.push_back("visibility");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     return loop.ok() ? std::move(loop).value() : nullptr;
@@ -80,7 +81,7 @@ class AreaShadowTest : public GpuTest {
     metrics::VisibilityImage image;
     image.width = kWidth;
     image.height = kHeight;
-    image.visibility = loop.read_visibility();
+    image.visibility = test_support::captured_floats(loop, "visibility");
     image.receiver_mask.assign(image.visibility.size(), 1);
     EXPECT_EQ(image.visibility.size(), size_t{kWidth} * kHeight);
     return image;

@@ -16,6 +16,8 @@
 #include "frame/frame_loop.h"
 #include "support/shadow_probe.h"
 #include "render/sky.h"
+#include "support/broken_variants.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -73,15 +75,20 @@ class AssetSceneTest : public GpuTest {
     ASSERT_TRUE(loop.set_shadow_settings(settings).ok());
   }
 
-  static ShadowContrast character_shadow(FrameLoop& loop) {
+  // Where the first character's shadow falls in this frame.
+  static std::optional<ShadowProbe> character_probe(const FrameLoop& loop) {
     const std::optional<size_t> character = first_skinned_draw(loop);
     EXPECT_TRUE(character.has_value());
-    if (!character) return {};
-    const std::vector<uint8_t> pixels = loop.read_pixels();
+    if (!character) return std::nullopt;
     auto probe = find_shadow_probe(loop.packet(), loop.width(), loop.height(), character);
     EXPECT_TRUE(probe.has_value()) << "the character's shadow must be in view";
+    return probe;
+  }
+  static ShadowContrast shadow_at(FrameLoop& loop, const std::optional<ShadowProbe>& probe) {
+    const std::vector<uint8_t> pixels = test_support::captured_pixels(loop);
     return probe ? measure_shadow_contrast(pixels, loop.width(), loop.height(), *probe, 1) : ShadowContrast{};
   }
+  static ShadowContrast character_shadow(FrameLoop& loop) { return shadow_at(loop, character_probe(loop)); }
 };
 
 TEST_F(AssetSceneTest, SkinnedCharactersAreSkinnedOnTheGpuAndDrawnByEveryPass) {
@@ -123,9 +130,14 @@ TEST_F(AssetSceneTest, NotDrawingSkinnedMeshesFailsTheShadowCheck) {
   auto loop = make_loop(kScene, kShadowWidth, kShadowHeight);
   ASSERT_TRUE(loop);
   light_from_the_side(*loop);
-  loop->renderer().debug.skip_skinned_draws = true;
+  // The probe from an intact frame: the broken one has no character to find it by.
+  loop->registry().get<anim::AnimationPlayback>(loop->scene().asset).playing = false;  // the same pose twice
   render(*loop, 1);
-  const ShadowContrast c = character_shadow(*loop);
+  const std::optional<ShadowProbe> probe = character_probe(*loop);
+  EXPECT_LT(shadow_at(*loop, probe).ratio(), kMaxShadowedToLitRatio) << "intact, the character casts its shadow";
+  test_support::drop_skinned_draws(*loop);
+  render(*loop, 1);
+  const ShadowContrast c = shadow_at(*loop, probe);
   std::printf("broken: shadow %.3f lit %.3f ratio %.3f\n", c.shadowed_luminance, c.lit_luminance, c.ratio());
   EXPECT_GE(c.ratio(), kMaxShadowedToLitRatio) << "the check must notice a character that casts no shadow";
 }
@@ -155,7 +167,7 @@ TEST_F(AssetSceneTest, EverySharedSampleRenders) {
     auto loop = make_loop(entry.path().string());
     ASSERT_TRUE(loop);
     render(*loop, 2);
-    const std::vector<uint8_t> pixels = loop->read_pixels();
+    const std::vector<uint8_t> pixels = test_support::captured_pixels(*loop);
     size_t covered = 0;
     for (size_t i = 0; i < pixels.size(); i += 4) {
       covered += !is_sky_rgba8(&pixels[i], 1);  // anything but the clear colour is geometry

@@ -1,7 +1,7 @@
-// VIR generation's draws in pieces and windows (points/draw_windows.h): a
+// VIR generation's draws in pieces and windows (points/generation/draw_windows.h): a
 // draw past one dispatch or one storage binding is cut into pieces that
 // cover every triangle once, each bound through windows that hold it.
-#include "points/draw_windows.h"
+#include "points/generation/draw_windows.h"
 
 #include <gtest/gtest.h>
 

@@ -15,6 +15,8 @@
 #include "image_compare.h"
 #include "frame/frame_loop.h"
 #include "support/shadow_probe.h"
+#include "support/broken_variants.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -47,7 +49,7 @@ class FirstFrameTest : public GpuTest {
       Status status = loop.render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
     }
-    return {loop.width(), loop.height(), loop.read_pixels()};
+    return {loop.width(), loop.height(), test_support::captured_pixels(loop)};
   }
 
   static ShadowContrast contrast(const FrameLoop& loop, const testing::RgbaImage& image) {
@@ -71,7 +73,7 @@ TEST_F(FirstFrameTest, ShadowedGroundIsDarkerThanLitGround) {
 TEST_F(FirstFrameTest, BrokenShadowPassFailsTheShadowCheck) {
   auto loop = make_loop();
   ASSERT_TRUE(loop);
-  loop->renderer().debug.shadow_pass_writes_nothing = true;
+  test_support::empty_directional_shadow_map(*loop);
   const testing::RgbaImage image = render_frames(*loop, 2);
   const ShadowContrast c = contrast(*loop, image);
   std::printf("broken: shadowed %.3f lit %.3f ratio %.3f\n", c.shadowed_luminance, c.lit_luminance, c.ratio());
@@ -134,7 +136,7 @@ TEST_F(FirstFrameTest, MatchesReferenceImageAndBrokenVariantDoesNot) {
 
   auto broken = make_loop();
   ASSERT_TRUE(broken);
-  broken->renderer().debug.shadow_pass_writes_nothing = true;
+  test_support::empty_directional_shadow_map(*broken);
   const testing::RgbaImage broken_image = render_frames(*broken, 2);
   EXPECT_GT(testing::rgb_rmse(broken_image, reference.value()), kReferenceRmseTolerance)
       << "the reference comparison must catch a missing shadow";

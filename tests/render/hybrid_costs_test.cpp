@@ -1,5 +1,5 @@
 // The hybrid's cost constants fitted from bench rows, and their file
-// (points/hybrid_costs.h). No GPU: the rows are made from known constants.
+// (points/hybrid/hybrid_costs.h). No GPU: the rows are made from known constants.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "points/hybrid_costs.h"
+#include "points/hybrid/hybrid_costs.h"
 
 namespace penumbra::points {
 namespace {

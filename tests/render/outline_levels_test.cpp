@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "gpu/testing/gpu_test_fixture.h"
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 #include "frame/frame_loop.h"
 #include "render/mesh_outline.h"
 #include "scene_builder.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -147,7 +148,7 @@ class OutlineLevelsGpuTest : public GpuTest {
     s.vir.hybrid = hybrid;
     s.vir.cache_points = false;
     options.shadow_settings = s;
-    options.readback_shadow_maps = true;
+    options.captures.push_back("shadow_maps");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
@@ -156,7 +157,7 @@ class OutlineLevelsGpuTest : public GpuTest {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
     }
-    return {loop.value()->read_shadow_maps(), loop.value()->area_shadows().hybrid_plan(),
+    return {test_support::captured_floats(*loop.value(), "shadow_maps"), loop.value()->area_shadows().hybrid_plan(),
             loop.value()->packet().area.views};
   }
 };

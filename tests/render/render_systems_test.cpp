@@ -14,6 +14,7 @@
 #include "frame/frame_loop.h"
 #include "frame/render_systems.h"
 #include "render/systems.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -31,9 +32,10 @@ class RenderSystemsTest : public GpuTest {
     options.shadow_views = 8;
     options.shadow_resolution = 128;
     options.schedule_threads = threads;
-    // visibility_readback then adds a pass in shade's stage, so an order of
-    // serial systems that depended on timing or shuffle would show in the plan.
-    options.readback_visibility = true;
+    // Stage 2 holds three serial systems (depth_prepass, directional_shadow,
+    // shadow_points), so an order of serial systems that depended on timing
+    // or shuffle would show in the plan; the capture adds the last pass.
+    options.captures.push_back("visibility");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     return loop.ok() ? std::move(loop).value() : nullptr;
@@ -50,7 +52,7 @@ class RenderSystemsTest : public GpuTest {
       EXPECT_TRUE(status.ok()) << status.error().message;
       out.plans.push_back(loop.plan_text());
     }
-    out.last_pixels = loop.read_pixels();
+    out.last_pixels = test_support::captured_pixels(loop);
     return out;
   }
 };
@@ -68,7 +70,8 @@ TEST_F(RenderSystemsTest, EveryPassNamesTheSystemThatAddedIt) {
   EXPECT_NE(plan.find("depth_prepass (declared 2, system depth_prepass)"), std::string::npos) << plan;
   EXPECT_NE(plan.find("system shadow_maps)"), std::string::npos) << plan;
   const std::string schedule = loop->schedule_text();
-  EXPECT_NE(schedule.find("shadow_maps (stage 2, serial)"), std::string::npos) << schedule;
+  EXPECT_NE(schedule.find("shadow_points (stage 2, serial)"), std::string::npos) << schedule;
+  EXPECT_NE(schedule.find("shadow_maps (stage 3, serial)"), std::string::npos) << schedule;
   EXPECT_NE(schedule.find("         shadow_resolve\n"), std::string::npos) << schedule;
   EXPECT_NE(schedule.find("         vir_points_static (skipped: "), std::string::npos)
       << "frame 2 keeps the static points, and the system that skipped them says so:\n" << schedule;

@@ -25,6 +25,7 @@
 #include "render/asset_scene.h"
 #include "frame/frame_loop.h"
 #include "scene_builder.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render::stress {
 
@@ -139,7 +140,7 @@ class ShadowStress : public GpuTest {
     options.height = height;
     options.scene_asset = std::move(asset);
     options.shadow_settings = settings;
-    options.readback_visibility = true;
+    options.captures.push_back("visibility");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     return loop.ok() ? std::move(loop).value() : nullptr;
@@ -148,7 +149,7 @@ class ShadowStress : public GpuTest {
   static std::vector<float> render(FrameLoop& loop) {
     const Status status = loop.render_offscreen();
     EXPECT_TRUE(status.ok()) << status.error().message;
-    std::vector<float> v = loop.read_visibility();
+    std::vector<float> v = test_support::captured_floats(loop, "visibility");
     EXPECT_EQ(v.size(), size_t{loop.width()} * loop.height());
     return v;
   }

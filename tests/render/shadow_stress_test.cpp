@@ -8,6 +8,7 @@
 // value measured on lavapipe when it was set.
 // (shadow_stress_limits_test.cpp has the rest.)
 #include "shadow_stress.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -119,11 +120,11 @@ TEST_F(ShadowStress, VirWallThroughTheLightPlaneIsWatertight) {
     options.height = kHeight;
     options.scene_asset = asset;
     options.shadow_settings = settings_for(technique, 8, 256);
-    options.readback_shadow_maps = true;
+    options.captures.push_back("shadow_maps");
     auto loop = FrameLoop::create(device(), options);
     ASSERT_TRUE(loop.ok()) << loop.error().message;
     for (int frame = 0; frame < 2; ++frame) ASSERT_TRUE(loop.value()->render_offscreen().ok());
-    maps.push_back(loop.value()->read_shadow_maps());
+    maps.push_back(test_support::captured_floats(*loop.value(), "shadow_maps"));
     if (technique == ShadowTechnique::Vir) vir_stats = loop.value()->point_stats();
   }
   ASSERT_EQ(maps[0].size(), maps[1].size());

@@ -11,6 +11,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "frame/frame_loop.h"
 #include "tests/gpu/test_pipelines.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -26,7 +27,7 @@ TEST_F(TimingFallbackTest, ComputePassAfterDrawingGetsAPlausibleClock) {
     auto loop = FrameLoop::create(device(), options);
     ASSERT_TRUE(loop.ok()) << loop.error().message;
     ASSERT_TRUE(loop.value()->render_offscreen().ok());
-    loop.value()->read_pixels();
+    test_support::captured_pixels(*loop.value());
   }
 
   test::FillPipeline fill = test::create_fill_pipeline(device());

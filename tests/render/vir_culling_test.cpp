@@ -13,6 +13,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "frame/frame_loop.h"
 #include "vir_coverage.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -37,13 +38,13 @@ class VirCullingTest : public GpuTest {
     s.resolution = 256;
     s.vir.coherence_culling = culling;
     options.shadow_settings = s;
-    options.readback_shadow_maps = true;
+    options.captures.push_back("shadow_maps");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
     const Status status = loop.value()->render_offscreen();
     EXPECT_TRUE(status.ok()) << status.error().message;
-    return {loop.value()->read_shadow_maps(), loop.value()->point_stats()};
+    return {test_support::captured_floats(*loop.value(), "shadow_maps"), loop.value()->point_stats()};
   }
 };
 

@@ -18,6 +18,7 @@
 #include "frame/frame_loop.h"
 #include "render/mesh_shapes.h"
 #include "scene_builder.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -97,7 +98,7 @@ class VirFastPassTest : public GpuTest {
     s.vir.generation_passes = generation_passes_;
     s.vir.initial_capacities = initial;
     options.shadow_settings = s;
-    options.readback_shadow_maps = true;
+    options.captures.push_back("shadow_maps");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
@@ -110,7 +111,7 @@ class VirFastPassTest : public GpuTest {
       if (frame == 0) first = loop.value()->point_stats().static_set;
       if (frame == 0) first_plan = loop.value()->plan_text();
     }
-    Frame f{loop.value()->read_shadow_maps(), loop.value()->area_shadows().vir().read_points(false, 0),
+    Frame f{test_support::captured_floats(*loop.value(), "shadow_maps"), loop.value()->area_shadows().vir().read_points(false, 0),
             loop.value()->point_stats().static_set, first, first_plan};
     EXPECT_EQ(f.stats.overflow(), 0u);
     // The buffer's order is the order of the appends' atomics: sort to compare sets.

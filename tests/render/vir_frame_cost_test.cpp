@@ -16,6 +16,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "render/asset_scene.h"
 #include "frame/frame_loop.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -40,8 +41,8 @@ class VirFrameCostTest : public GpuTest {
     options.height = kHeight;
     options.scene_path = kScene;
     options.shadow_settings = settings;
-    options.readback_visibility = true;
-    options.readback_shadow_maps = read_maps;
+    options.captures.push_back("visibility");
+    if (read_maps) options.captures.push_back("shadow_maps");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     return loop.ok() ? std::move(loop).value() : nullptr;
@@ -100,11 +101,11 @@ TEST_F(VirFrameCostTest, KeptStaticMapsAreAFreshSplatsBitsAndFollowTheLightAndSt
       for (FrameLoop* loop : {kept.get(), fresh.get()}) move_node(*loop, node, glm::vec3(0.4f, 0.0f, 0.0f));
     render(*kept);
     render(*fresh);
-    const size_t differ = texels_differing(kept->read_shadow_maps(), fresh->read_shadow_maps());
+    const size_t differ = texels_differing(test_support::captured_floats(*kept, "shadow_maps"), test_support::captured_floats(*fresh, "shadow_maps"));
     std::printf("frame %d: %zu texels differ; static maps %s\n", frame, differ,
                 splatted_static(*kept) ? "splatted" : "kept");
     EXPECT_EQ(differ, 0u) << "frame " << frame;
-    EXPECT_EQ(texels_differing(kept->read_visibility(), fresh->read_visibility()), 0u) << "frame " << frame;
+    EXPECT_EQ(texels_differing(test_support::captured_floats(*kept, "visibility"), test_support::captured_floats(*fresh, "visibility")), 0u) << "frame " << frame;
     const bool moved = frame == 0 || frame == 3 || frame == 5;
     EXPECT_EQ(splatted_static(*kept), moved) << "frame " << frame << ":\n" << kept->plan_text();
     if (!moved) {
@@ -143,7 +144,7 @@ TEST_F(VirFrameCostTest, RasterMeshesOverKeptStaticMapsLeaveNoTrails) {
     for (int frame = 0; frame < 4; ++frame) {
       render(*kept);
       render(*fresh);
-      differ += texels_differing(kept->read_shadow_maps(), fresh->read_shadow_maps());
+      differ += texels_differing(test_support::captured_floats(*kept, "shadow_maps"), test_support::captured_floats(*fresh, "shadow_maps"));
     }
     std::printf("%s: %zu texels differ over 4 frames\n", broken ? "drawn into the kept maps" : "drawn into a copy",
                 differ);
@@ -193,7 +194,7 @@ TEST_F(VirFrameCostTest, FillInResolveIsCloseToTracingEveryPixel) {
   auto reference_loop = make_loop(every, false);
   ASSERT_TRUE(reference_loop);
   render(*reference_loop);
-  const std::vector<float> reference = reference_loop->read_visibility();
+  const std::vector<float> reference = test_support::captured_floats(*reference_loop, "visibility");
   ASSERT_EQ(reference.size(), size_t{kWidth} * kHeight);
   EXPECT_NE(reference_loop->plan_text().find("] shadow_resolve (declared"), std::string::npos);
   EXPECT_EQ(reference_loop->plan_text().find("shadow_resolve_trace"), std::string::npos) << "stride 1: one pass";
@@ -204,7 +205,7 @@ TEST_F(VirFrameCostTest, FillInResolveIsCloseToTracingEveryPixel) {
   ASSERT_TRUE(filled_loop);
   render(*filled_loop);
   EXPECT_NE(filled_loop->plan_text().find("] shadow_resolve_trace (declared"), std::string::npos);
-  const FillError e = compare_fill(filled_loop->read_visibility(), reference, 2);
+  const FillError e = compare_fill(test_support::captured_floats(*filled_loop, "visibility"), reference, 2);
 
   ShadowSettings blind = filled;  // the broken variant: blends across every edge
   blind.vir.resolve_blend_spread = 1.0f;
@@ -212,7 +213,7 @@ TEST_F(VirFrameCostTest, FillInResolveIsCloseToTracingEveryPixel) {
   auto blind_loop = make_loop(blind, false);
   ASSERT_TRUE(blind_loop);
   render(*blind_loop);
-  const FillError b = compare_fill(blind_loop->read_visibility(), reference, 2);
+  const FillError b = compare_fill(test_support::captured_floats(*blind_loop, "visibility"), reference, 2);
   std::printf("fill-in, stride 2: %zu grid pixels differ, %zu pixels off by > 0.2, mean |e| %.5f; blending everywhere: "
               "%zu off, mean %.5f\n",
               e.traced_differ, e.off, e.mean, b.off, b.mean);
@@ -245,12 +246,12 @@ TEST_F(VirFrameCostTest, AutomaticStrideTracesEveryThirdPixelAt540Lines) {
     options.height = kDemoHeight;
     options.scene_path = kScene;
     options.shadow_settings = s;
-    options.readback_visibility = true;
+    options.captures.push_back("visibility");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return std::vector<float>{};
     EXPECT_TRUE(loop.value()->render_offscreen().ok());
-    return loop.value()->read_visibility();
+    return test_support::captured_floats(*loop.value(), "visibility");
   };
   const std::vector<float> every = visibility(1), automatic_fill = visibility(0);
   ASSERT_EQ(every.size(), size_t{kDemoWidth} * kDemoHeight);

@@ -1,4 +1,4 @@
-// VIR's hybrid (points/raster_or_points.h, shadows/hybrid_raster.h): the cost
+// VIR's hybrid (points/hybrid/raster_or_points.h, shadows/hybrid_raster.h): the cost
 // model's choice on synthetic meshes, the raster outlines it prices
 // (render/mesh_outline.h), and on lavapipe under validation the maps of a
 // scene split between raster and points against MVR's.
@@ -15,12 +15,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gpu/testing/gpu_test_fixture.h"
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 #include "frame/frame_loop.h"
 #include "render/mesh_outline.h"
 #include "render/mesh_shapes.h"
 #include "scene_builder.h"
 #include "vir_coverage.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -206,8 +207,8 @@ class VirHybridTest : public GpuTest {
     s.vir.raster_depth_coverage = depth_coverage;  // 0: the form asked for, however little the raster meshes cover
     s.vir.max_vertex_binding_bytes = max_vertex_binding_bytes;
     options.shadow_settings = s;
-    options.readback_shadow_maps = true;
-    options.readback_visibility = true;
+    options.captures.push_back("shadow_maps");
+    options.captures.push_back("visibility");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
@@ -216,8 +217,8 @@ class VirHybridTest : public GpuTest {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
     }
-    return {loop.value()->read_shadow_maps(), loop.value()->area_shadows().hybrid_plan(),
-            loop.value()->read_visibility()};
+    return {test_support::captured_floats(*loop.value(), "shadow_maps"), loop.value()->area_shadows().hybrid_plan(),
+            test_support::captured_floats(*loop.value(), "visibility")};
   }
   std::shared_ptr<const scene::Asset> asset_ = ground_and_sphere();
 };

@@ -22,6 +22,7 @@
 #include "frame/frame_loop.h"
 #include "scene_builder.h"
 #include "vir_coverage.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -59,7 +60,7 @@ class VirLatticeTest : public GpuTest {
     s.vir.lattice = lattice;
     s.vir.conservative = conservative;
     options.shadow_settings = s;
-    options.readback_shadow_maps = true;
+    options.captures.push_back("shadow_maps");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
@@ -69,7 +70,7 @@ class VirLatticeTest : public GpuTest {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;
     }
-    Frame f{loop.value()->read_shadow_maps(), {}};
+    Frame f{test_support::captured_floats(*loop.value(), "shadow_maps"), {}};
     if (technique == ShadowTechnique::Vir) {
       EXPECT_EQ(loop.value()->point_stats().static_set.overflow(), 0u);
       f.points = loop.value()->area_shadows().vir().read_points(false, 0);

@@ -17,13 +17,14 @@
 #include <string>
 
 #include "gpu/testing/gpu_test_fixture.h"
-#include "points/buffer_splat.h"
-#include "points/splat_pipelines.h"
+#include "points/splat/buffer_splat.h"
+#include "points/splat/splat_pipelines.h"
 #include "splat_native/native_splat.h"
 #include "render/asset_scene.h"
 #include "frame/frame_loop.h"
 #include "scene/asset.h"
 #include "vir_coverage.h"
+#include "support/frame_captures.h"
 
 namespace penumbra::render {
 namespace {
@@ -92,8 +93,8 @@ class VirTest : public GpuTest {
     else
       options.scene_path = kScene;
     options.shadow_settings = settings;
-    options.readback_visibility = true;
-    options.readback_shadow_maps = true;
+    options.captures.push_back("visibility");
+    options.captures.push_back("shadow_maps");
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     return loop.ok() ? std::move(loop).value() : nullptr;
@@ -102,7 +103,7 @@ class VirTest : public GpuTest {
   static std::vector<float> maps_of(FrameLoop& loop) {
     const Status status = loop.render_offscreen();
     EXPECT_TRUE(status.ok()) << status.error().message;
-    return loop.read_shadow_maps();
+    return test_support::captured_floats(loop, "shadow_maps");
   }
 };
 
@@ -376,7 +377,7 @@ TEST_F(VirTest, StaticPointsAreCachedUntilTheLightMoves) {
   maps_of(*loop);
   const std::string plan = loop->plan_text();
   EXPECT_EQ(plan.find("] vir_points_static (declared"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("vir_points_static (system shadow_maps): static meshes and light unchanged"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("vir_points_static (system shadow_points): static meshes and light unchanged"), std::string::npos) << plan;
   EXPECT_NE(plan.find("] vir_points_dynamic (declared"), std::string::npos) << "the characters walk";
   loop->registry().get<AreaLight>(loop->scene().light).shape.center.x += 0.5f;
   maps_of(*loop);
@@ -393,10 +394,10 @@ TEST_F(VirTest, DeterminismAcrossRunsAndThreads) {
   auto second = make_loop(vir_settings(16, 256));
   ASSERT_TRUE(first && second);
   ASSERT_TRUE(first->render_offscreen().ok() && second->render_offscreen().ok());
-  const std::vector<float> a = first->read_visibility(), b = second->read_visibility();
-  const std::vector<float> maps = first->read_shadow_maps();
+  const std::vector<float> a = test_support::captured_floats(*first, "visibility"), b = test_support::captured_floats(*second, "visibility");
+  const std::vector<float> maps = test_support::captured_floats(*first, "shadow_maps");
   EXPECT_EQ(a, b);
-  EXPECT_EQ(maps, second->read_shadow_maps());
+  EXPECT_EQ(maps, test_support::captured_floats(*second, "shadow_maps"));
   uint64_t hash = 1469598103934665603ull;
   for (const std::vector<float>* v : {&a, &maps})
     for (float f : *v) {
@@ -439,10 +440,13 @@ TEST_F(VirTest, SamplingRateViewShowsUnderAndOversampling) {
     s.vir.lod = lod;
     auto loop = make_loop(s);
     ASSERT_TRUE(loop);
+    ASSERT_TRUE(loop->set_capture("sampling_view").ok());
     ASSERT_TRUE(loop->render_offscreen().ok());
-    uint32_t size = 0;
-    const std::vector<uint8_t> view = loop->read_sampling_view(&size);
-    ASSERT_EQ(size, 256u);
+    const Result<Capture> capture = loop->capture("sampling_view");
+    ASSERT_TRUE(capture) << capture.error().message;
+    ASSERT_EQ(capture.value().desc.width, 256u);
+    ASSERT_EQ(capture.value().desc.height, 256u);
+    const std::vector<uint8_t>& view = capture.value().bytes;
     ASSERT_EQ(view.size(), size_t{256} * 256 * 4);
     const SamplingColours c = count_colours(view);
     std::printf("level %u: ideal %zu, under %zu, over %zu, empty %zu, points outside the raster coverage %zu\n", lod,

@@ -1,5 +1,5 @@
 #pragma once
-// penumbra-bench --fit-costs: the hybrid's cost constants (points/hybrid_costs.h)
+// penumbra-bench --fit-costs: the hybrid's cost constants (points/hybrid/hybrid_costs.h)
 // fitted from a run's VIR rows and written to a file the bench and the demo
 // load with --vir-costs.
 #include <ostream>
@@ -8,7 +8,7 @@
 
 #include "bench/bench_row.h"
 #include "core/result.h"
-#include "points/hybrid_costs.h"
+#include "points/hybrid/hybrid_costs.h"
 
 namespace penumbra::bench {
 

@@ -12,7 +12,7 @@
 
 #include "bench/runner.h"
 #include "core/log.h"
-#include "points/hybrid_costs.h"
+#include "points/hybrid/hybrid_costs.h"
 #include "gpu/device.h"
 #include "render/asset_scene.h"
 #include "frame/frame_loop.h"
@@ -116,7 +116,7 @@ class GpuRunner : public Runner {
     options.height = config.height;
     options.scene_path = config.scene_path;
     options.shadow_settings = settings.value();
-    options.readback_visibility = true;
+    options.captures = {"visibility"};
     options.fixed_dt_s = config.time_s;  // frame 0 advances every clip from its start by time_s
     auto created = render::FrameLoop::create(*device_, options);
     if (!created) return created.error();
@@ -151,10 +151,13 @@ class GpuRunner : public Runner {
     if (settings.value().technique == render::ShadowTechnique::Vir)
       if (Status measured = measure_points(loop, config, settings.value(), result); !measured) return measured.error();
 
-    const std::vector<float> visibility = loop.read_visibility();
-    const std::vector<uint8_t> pixels = loop.read_pixels();
-    if (visibility.size() != size_t{config.width} * config.height)
-      return Error{"penumbra-bench: " + config.technique + " produced no visibility image"};
+    const Result<render::Capture> visibility_capture = loop.capture("visibility");
+    const Result<render::Capture> color = loop.capture("color");
+    if (!visibility_capture || !color)
+      return Error{"penumbra-bench: " + config.technique + " produced no visibility image (" +
+                   (visibility_capture ? color : visibility_capture).error().message + ")"};
+    const std::vector<float> visibility = visibility_capture.value().floats();
+    const std::vector<uint8_t>& pixels = color.value().bytes;
     result.visibility.width = config.width;
     result.visibility.height = config.height;
     result.visibility.visibility = visibility;
@@ -187,12 +190,14 @@ class GpuRunner : public Runner {
     options.shadow_settings = settings;
     options.shadow_settings->technique = render::ShadowTechnique::Mvr;
     options.shadow_settings->mvr_outlines = outlines;
-    options.readback_shadow_maps = true;
+    options.captures = {"shadow_maps"};
     options.fixed_dt_s = config.time_s;
     auto mvr_loop = render::FrameLoop::create(*device_, options);
     if (!mvr_loop) return mvr_loop.error();
     if (Status status = mvr_loop.value()->render_offscreen(); !status) return status.error();
-    return mvr_loop.value()->read_shadow_maps();
+    auto maps = mvr_loop.value()->capture("shadow_maps");
+    if (!maps) return maps.error();
+    return maps.value().floats();
   }
 
   // VIR's extra columns: point counts, holes against MVR's maps of the same
@@ -218,9 +223,11 @@ class GpuRunner : public Runner {
     result.extra.emplace_back("point_texels", plan.point_texels);
     result.extra.emplace_back("density", settings.vir.density);
     if (config.holes) {
-      loop.set_readback_shadow_maps(true);
+      if (Status wanted = loop.set_capture("shadow_maps"); !wanted) return wanted;
       if (Status status = loop.render_offscreen(); !status) return status;
-      const std::vector<float> vir = loop.read_shadow_maps();
+      auto vir_maps = loop.capture("shadow_maps");
+      if (!vir_maps) return vir_maps.error();
+      const std::vector<float> vir = vir_maps.value().floats();
       // The reference rasterizes what the hybrid rasterizes (its raster
       // meshes' outlines), so holes count what the points miss. Against
       // MVR's own triangles the outlines' edges also differ wherever the

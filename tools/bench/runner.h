@@ -49,7 +49,7 @@ struct BenchConfig {
   std::vector<std::string> vir_set;
   bool holes = true;          // VIR: also render MVR's maps of the frame and count texels VIR leaves empty
   bool native_splat = false;  // VIR: time a multithreaded C++ splat of the same points into the same buffers
-  std::string vir_costs;      // VIR: a hybrid cost file (points/hybrid_costs.h); empty: the defaults
+  std::string vir_costs;      // VIR: a hybrid cost file (points/hybrid/hybrid_costs.h); empty: the defaults
 };
 struct PassTimes { std::string pass; std::vector<double> ms; };   // one entry per timed frame
 struct RunResult {

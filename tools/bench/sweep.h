@@ -39,7 +39,7 @@ struct SweepOptions {
   std::vector<std::string> vir_set;  // --vir-set name=value, for every VIR configuration
   bool holes = true;          // VIR: count holes against MVR's maps of the same frame
   bool native_splat = false;  // VIR: time the C++ splat of the same points
-  std::string vir_costs;      // VIR: the hybrid's cost constants from this file (points/hybrid_costs.h)
+  std::string vir_costs;      // VIR: the hybrid's cost constants from this file (points/hybrid/hybrid_costs.h)
   std::string fit_costs;      // VIR: fit the hybrid's cost constants from this run's rows, written here
   // Non-empty when --help was asked for: print it and exit 0, run nothing.
   std::string help;

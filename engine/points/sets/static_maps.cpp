@@ -1,4 +1,4 @@
-#include "points/static_maps.h"
+#include "points/sets/static_maps.h"
 
 #include <bit>
 #include <cstring>

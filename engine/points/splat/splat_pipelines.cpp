@@ -1,4 +1,4 @@
-#include "points/splat_pipelines.h"
+#include "points/splat/splat_pipelines.h"
 
 #include <string>
 

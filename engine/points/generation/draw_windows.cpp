@@ -1,4 +1,4 @@
-#include "points/draw_windows.h"
+#include "points/generation/draw_windows.h"
 
 #include <algorithm>
 #include <numeric>

@@ -1,4 +1,4 @@
-#include "points/buffer_splat.h"
+#include "points/splat/buffer_splat.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
 #include "gpu/shader_reflection.h"
-#include "points/set_reads.h"
+#include "points/sets/set_reads.h"
 
 namespace penumbra::points {
 namespace {

@@ -1,4 +1,4 @@
-#include "points/hybrid_costs.h"
+#include "points/hybrid/hybrid_costs.h"
 
 #include <algorithm>
 #include <cmath>

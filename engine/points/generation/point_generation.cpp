@@ -21,10 +21,10 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
-#include "points/draw_windows.h"
-#include "points/set_reads.h"
-#include "points/static_maps.h"
-#include "points/vir_graphics.h"
+#include "points/generation/draw_windows.h"
+#include "points/sets/set_reads.h"
+#include "points/sets/static_maps.h"
+#include "points/generation/vir_graphics.h"
 #include "points/vir_points_detail.h"
 
 
@@ -156,7 +156,7 @@ std::vector<VirPoints::SetStage> VirPoints::split_tile_cull(const PointSet& set,
 }
 
 // Clear the counters and hash, run every draw through the fast pass (in
-// pieces that fit one dispatch and one binding, points/draw_windows.h), then
+// pieces that fit one dispatch and one binding, points/generation/draw_windows.h), then
 // the general path over what it deferred.
 VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const std::string& name,
                                                    const GenerationBindings& bindings, const SetHandles& in,
@@ -209,7 +209,7 @@ VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const 
 }
 
 // Each draw in pieces that fit one dispatch and one binding, its vertices and
-// indices bound as windows (points/draw_windows.h); `writes` is left with the
+// indices bound as windows (points/generation/draw_windows.h); `writes` is left with the
 // last window bound.
 void VirPoints::record_draws(VkCommandBuffer cmd, std::vector<DescriptorWrite>& writes, DescriptorArena* arena,
                              const VirGraphics* raster, const std::vector<TriangleDraw>& draws,

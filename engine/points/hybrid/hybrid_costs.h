@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/result.h"
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 
 namespace penumbra::points {
 

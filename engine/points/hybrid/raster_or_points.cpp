@@ -1,4 +1,4 @@
-#include "points/raster_or_points.h"
+#include "points/hybrid/raster_or_points.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "points/vir_graphics.h"
+#include "points/generation/vir_graphics.h"
 
 #include <algorithm>
 #include <array>

@@ -13,7 +13,7 @@
 // The constants are per device: HybridCosts' defaults are lavapipe's, from
 // penumbra-bench's pass times (docs/BENCHMARKS.md, "Raster or points");
 // another device fits its own with `penumbra-bench --fit-costs FILE` and
-// loads them with `--vir-costs FILE` (points/hybrid_costs.h).
+// loads them with `--vir-costs FILE` (points/hybrid/hybrid_costs.h).
 #include <array>
 #include <cstdint>
 #include <span>

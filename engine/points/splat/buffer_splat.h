@@ -27,7 +27,7 @@
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
-#include "points/splat_pipelines.h"
+#include "points/splat/splat_pipelines.h"
 #include "shared/point_types.h"
 
 namespace penumbra::points {
@@ -54,7 +54,7 @@ class BufferSplat {
   // The passes above; `start` holds the maps the splat starts from (the kept
   // static maps), else they start empty. `group` views per traversal of the
   // points (the serial and partial methods), `base` the frame's push constants,
-  // `read_first` the splat's form (points/splat_pipelines.h).
+  // `read_first` the splat's form (points/splat/splat_pipelines.h).
   fg::ImageHandle add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
                              std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc, uint32_t group,
                              const shader::SplatPush& base, const Buffer& views, DescriptorArena* arena,

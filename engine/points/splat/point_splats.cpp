@@ -21,10 +21,10 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
-#include "points/draw_windows.h"
-#include "points/set_reads.h"
-#include "points/static_maps.h"
-#include "points/vir_graphics.h"
+#include "points/generation/draw_windows.h"
+#include "points/sets/set_reads.h"
+#include "points/sets/static_maps.h"
+#include "points/generation/vir_graphics.h"
 #include "points/vir_points_detail.h"
 
 
@@ -82,7 +82,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
                                      const Buffer& views, DescriptorArena* arena, bool keep) {
   const VirSettings& vir = frame.vir;
   const auto view_count = static_cast<uint32_t>(frame.views.size());
-  // Views per traversal of the points, by method (add_passes made the scratch).
+  // Views per traversal of the points, by method (add_splat_passes made the scratch).
   const uint32_t group = views_per_traversal(vir, view_count);
   const bool gs = vir.splat == SplatMethod::GeometryShader;
   const bool accumulate = vir.accumulate && !gs && group < view_count;

@@ -22,10 +22,10 @@
 #include "gpu/vk_check.h"
 #include "lights/hash.h"
 #include "lights/light_view.h"
-#include "points/draw_windows.h"
-#include "points/set_reads.h"
-#include "points/static_maps.h"
-#include "points/vir_graphics.h"
+#include "points/generation/draw_windows.h"
+#include "points/sets/set_reads.h"
+#include "points/sets/static_maps.h"
+#include "points/generation/vir_graphics.h"
 #include "points/vir_points_detail.h"
 
 

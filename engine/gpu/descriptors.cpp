@@ -1,14 +1,74 @@
 #include "gpu/descriptors.h"
 
+#include <algorithm>
 #include <iterator>
 #include <string>
 #include <vector>
 
+#include "gpu/barrier.h"
 #include "gpu/buffer.h"
+#include "gpu/commands.h"
+#include "gpu/image.h"
 #include "gpu/vk_check.h"
 
 namespace penumbra {
+
+struct DescriptorPlaceholders {
+  const Device* device = nullptr;
+  Buffer buffer;
+  Image image;
+  VkSampler sampler = VK_NULL_HANDLE;
+  ~DescriptorPlaceholders() {
+    destroy_buffer(*device, buffer);
+    destroy_image(*device, image);
+    vkDestroySampler(device->device, sampler, nullptr);
+  }
+};
+
 namespace {
+
+std::shared_ptr<DescriptorPlaceholders> create_placeholders(const Device& device) {
+  auto p = std::make_shared<DescriptorPlaceholders>();
+  p->device = &device;
+  p->buffer = create_buffer(device, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, false);
+  ImageCreateInfo info;
+  info.format = VK_FORMAT_R32_SFLOAT;
+  info.extent = {1, 1};
+  info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+  p->image = create_image(device, info);
+  VkCommandBuffer cmd = begin_one_time_commands(device);
+  const VkImageMemoryBarrier2 to_general =
+      image_barrier(p->image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                    VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_READ_BIT);
+  pipeline_barrier(cmd, std::span(&to_general, 1));
+  submit_and_wait(device, cmd);
+  VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  VK_CHECK(vkCreateSampler(device.device, &sampler, nullptr, &p->sampler));
+  return p;
+}
+
+// `writes`, and a placeholder for every binding element of `layout` they leave out.
+std::vector<DescriptorWrite> with_placeholders(const DescriptorLayout& layout, std::span<const DescriptorWrite> writes,
+                                               const DescriptorPlaceholders& p) {
+  std::vector<DescriptorWrite> all(writes.begin(), writes.end());
+  for (const DescriptorBinding& b : layout.bindings)
+    for (uint32_t element = 0; element < b.count; ++element) {
+      const bool written = std::any_of(writes.begin(), writes.end(), [&](const DescriptorWrite& w) {
+        return w.binding == b.binding && w.array_element == element;
+      });
+      if (written) continue;
+      DescriptorWrite w;
+      w.binding = b.binding;
+      w.array_element = element;
+      w.type = b.type;
+      w.buffer = {p.buffer.buffer, 0, VK_WHOLE_SIZE};
+      const bool sampler = b.type == VK_DESCRIPTOR_TYPE_SAMPLER || b.type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      w.image = {sampler ? p.sampler : VK_NULL_HANDLE,
+                 b.type == VK_DESCRIPTOR_TYPE_SAMPLER ? VK_NULL_HANDLE : p.image.view, VK_IMAGE_LAYOUT_GENERAL};
+      all.push_back(w);
+    }
+  return all;
+}
 
 bool is_buffer_type(VkDescriptorType type) {
   return type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER || type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER ||
@@ -41,6 +101,7 @@ DescriptorLayout create_descriptor_layout(const Device& device, std::span<const 
     vk_bindings.push_back({b.binding, b.type, b.count, b.stages, nullptr});
   DescriptorLayout layout;
   layout.pushed = allow_push && device.extensions.push_descriptor;
+  layout.bindings.assign(bindings.begin(), bindings.end());
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   if (layout.pushed) info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   info.bindingCount = static_cast<uint32_t>(vk_bindings.size());
@@ -107,6 +168,7 @@ DescriptorArena create_descriptor_arena(const Device& device, uint32_t max_sets)
   DescriptorArena arena;
   arena.max_sets = max_sets;
   arena.pools.push_back(create_pool(device, max_sets));
+  arena.placeholders = create_placeholders(device);
   return arena;
 }
 
@@ -155,7 +217,7 @@ void bind_descriptors(const Device& device, VkCommandBuffer cmd, VkPipelineBindP
   }
   PENUMBRA_ASSERT(arena, "bind_descriptors: this layout is not pushed, so it needs a DescriptorArena");
   VkDescriptorSet descriptor_set = allocate_descriptor_set(device, *arena, layout);
-  write_descriptor_set(device, descriptor_set, writes);
+  write_descriptor_set(device, descriptor_set, with_placeholders(layout, writes, *arena->placeholders));
   vkCmdBindDescriptorSets(cmd, bind_point, pipeline_layout, set, 1, &descriptor_set, 0, nullptr);
 }
 

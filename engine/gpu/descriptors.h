@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct DescriptorBinding {
 struct DescriptorLayout {
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;
   bool pushed = false;  // made for vkCmdPushDescriptorSetKHR
+  std::vector<DescriptorBinding> bindings;  // as created
 };
 
 // allow_push: bind this set with push descriptors when the device has them.
@@ -52,10 +54,18 @@ DescriptorWrite image_descriptor(uint32_t binding, VkDescriptorType type, VkImag
 // Pools of `max_sets` sets each: when one is full the next is used (made on
 // first need), so an arena never runs out; a reset frees every set and keeps
 // the pools for the next frame.
+//
+// A pass may write only the bindings it uses of a layout others share. A
+// pushed set leaves the rest alone; an allocated set would hold garbage
+// there, which some drivers read at bind time (lavapipe crashes), so the
+// arena's sets get the bindings a pass leaves out pointed at small
+// placeholders (a buffer, a 1x1 image in GENERAL layout, a sampler).
+struct DescriptorPlaceholders;
 struct DescriptorArena {
   std::vector<VkDescriptorPool> pools;
   size_t current = 0;  // the pool allocations come from
   uint32_t max_sets = 0;
+  std::shared_ptr<DescriptorPlaceholders> placeholders;
 };
 
 DescriptorArena create_descriptor_arena(const Device& device, uint32_t max_sets = 256);

@@ -5,6 +5,7 @@
 // lavapipe under validation.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,53 @@ TEST_F(CaptureTest, WhatOnlyACaptureReadsIsCulledWithoutOne) {
   ASSERT_TRUE(no_view);
   ASSERT_TRUE(no_view->render_offscreen().ok());
   EXPECT_FALSE(no_view->capture("sampling_view").ok()) << "no sampling view was made";
+}
+
+// The frame's descriptor sets allocated (no push descriptors: the backend's
+// per-slot arenas and the modules' own), two frames in flight: the same image,
+// bit for bit, as pushed descriptors give, for the built-in scene and each
+// area-light technique. Before the arenas filled the bindings a pass leaves
+// out, this crashed lavapipe on the first frame.
+class PooledDescriptorsTest : public GpuTest {
+ protected:
+  DeviceOptions device_options() const override {
+    DeviceOptions options = GpuTest::device_options();
+    options.use_push_descriptors = false;
+    return options;
+  }
+  static std::vector<uint8_t> render(Device& device, std::optional<ShadowTechnique> technique) {
+    FrameLoopOptions options;
+    options.width = 160;
+    options.height = 90;
+    if (technique) options.scene_path = kScene;  // else the built-in scene
+    options.frames_in_flight = 2;
+    options.shadow_technique = technique;
+    options.shadow_views = 4;
+    options.shadow_resolution = 64;
+    auto loop = FrameLoop::create(device, options);
+    EXPECT_TRUE(loop.ok()) << loop.error().message;
+    if (!loop.ok()) return {};
+    for (int frame = 0; frame < 3; ++frame) EXPECT_TRUE(loop.value()->render_offscreen().ok());
+    auto color = loop.value()->capture("color");
+    EXPECT_TRUE(color) << color.error().message;
+    return color ? color.value().bytes : std::vector<uint8_t>{};
+  }
+};
+
+TEST_F(PooledDescriptorsTest, TheSameImageAsPushedDescriptors) {
+  ASSERT_FALSE(device().extensions.push_descriptor);
+  auto pushed = create_device(GpuTest::device_options());
+  ASSERT_TRUE(pushed) << pushed.error().message;
+  ASSERT_TRUE(pushed.value()->extensions.push_descriptor);
+  const std::optional<ShadowTechnique> scenes[] = {std::nullopt, ShadowTechnique::Mvr, ShadowTechnique::Pcss,
+                                                   ShadowTechnique::Vir};
+  for (const std::optional<ShadowTechnique>& technique : scenes) {
+    const std::vector<uint8_t> pooled = render(device(), technique);
+    const std::vector<uint8_t> reference = render(*pushed.value(), technique);
+    ASSERT_FALSE(pooled.empty());
+    EXPECT_EQ(pooled, reference) << (technique ? "technique " + std::to_string(static_cast<int>(*technique))
+                                               : std::string("the built-in scene"));
+  }
 }
 
 }  // namespace

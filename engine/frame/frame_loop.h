@@ -71,7 +71,7 @@ class FrameLoop {
   static Result<std::unique_ptr<FrameLoop>> create(Device& device, const FrameLoopOptions& options);
   ~FrameLoop();
 
-  // Renders the next frame into the readback buffer (headless).
+  // Renders the next frame offscreen (headless), for its captures.
   Status render_offscreen();
   // Renders the next frame into `target` (an acquired swapchain image),
   // waiting for and signalling the given semaphores.

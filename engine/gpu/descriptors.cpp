@@ -42,8 +42,7 @@ std::shared_ptr<DescriptorPlaceholders> create_placeholders(const Device& device
                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_READ_BIT);
   pipeline_barrier(cmd, std::span(&to_general, 1));
   submit_and_wait(device, cmd);
-  VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  VK_CHECK(vkCreateSampler(device.device, &sampler, nullptr, &p->sampler));
+  p->sampler = create_sampler(device, VK_FILTER_NEAREST, false);
   return p;
 }
 

@@ -100,6 +100,18 @@ Image create_image(const Device& device, const ImageCreateInfo& info) {
   return image;
 }
 
+VkSampler create_sampler(const Device& device, VkFilter filter, bool compare) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = info.minFilter = filter;
+  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  info.compareEnable = compare ? VK_TRUE : VK_FALSE;
+  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  info.maxLod = 0.0f;
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &sampler));
+  return sampler;
+}
+
 void destroy_image(const Device& device, Image& image) {
   if (image.view) vkDestroyImageView(device.device, image.view, nullptr);
   if (image.image) vkDestroyImage(device.device, image.image, nullptr);

@@ -46,6 +46,11 @@ Status check_image_limits(const Device& device, const ImageCreateInfo& info);
 Image create_image(const Device& device, const ImageCreateInfo& info);
 void destroy_image(const Device& device, Image& image);
 
+// A sampler of level 0 with `filter`, clamped to the edge; `compare` makes it
+// a depth comparison (lit when the reference <= the stored depth). The caller
+// destroys it with vkDestroySampler.
+VkSampler create_sampler(const Device& device, VkFilter filter, bool compare);
+
 // A 2D view of one layer (for rendering into one slice of an array).
 // The caller destroys it with vkDestroyImageView.
 VkImageView create_layer_view(const Device& device, const Image& image, uint32_t layer);

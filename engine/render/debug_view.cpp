@@ -4,6 +4,7 @@
 
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/debug_label.h"
+#include "gpu/image.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
 #include "gpu/shader_reflection.h"
@@ -55,10 +56,7 @@ Result<DebugViewPass> DebugViewPass::create(Device& device) {
     name_object(device, pass.pipelines_[source], kShaders[source]);
     vkDestroyShaderModule(device.device, shader.value(), nullptr);
   }
-  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  info.magFilter = info.minFilter = VK_FILTER_NEAREST;
-  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &pass.nearest_));
+  pass.nearest_ = create_sampler(device, VK_FILTER_NEAREST, false);
   return pass;
 }
 

@@ -67,15 +67,8 @@ Status Renderer::create_pipelines() {
   pipelines_.layout = create_pipeline_layout(device_, std::span(&descriptors_.layout, 1), std::span(&push, 1));
 
   // Comparison sampler for the hard shadow test; nearest, the shader filters (3x3 PCF).
-  VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  sampler.magFilter = sampler.minFilter = VK_FILTER_NEAREST;
-  sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  sampler.compareEnable = VK_TRUE;
-  sampler.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-  sampler.maxLod = 0.0f;
-  VK_CHECK(vkCreateSampler(device_.device, &sampler, nullptr, &shadow_sampler_));
-  sampler.compareEnable = VK_FALSE;  // the visibility image: fetched one texel per pixel
-  VK_CHECK(vkCreateSampler(device_.device, &sampler, nullptr, &visibility_sampler_));
+  shadow_sampler_ = create_sampler(device_, VK_FILTER_NEAREST, true);
+  visibility_sampler_ = create_sampler(device_, VK_FILTER_NEAREST, false);  // fetched one texel per pixel
 
   auto depth_vert = load_shader(device_, "depth.vert");
   auto shade_vert = load_shader(device_, "shade.vert");

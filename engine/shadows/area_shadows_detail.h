@@ -8,6 +8,7 @@
 #include "fg/frame_graph.h"
 #include "fg_vulkan/vulkan_backend.h"
 #include "gpu/descriptors.h"
+#include "gpu/image.h"
 #include "gpu/vk_check.h"
 #include "render/components.h"
 #include "shared/shadow_types.h"
@@ -21,18 +22,6 @@ using fg::Use;
 using fg_vulkan::VulkanBackend;
 
 constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
-
-inline VkSampler make_sampler(const Device& device, VkFilter filter, bool compare) {
-  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  info.magFilter = info.minFilter = filter;
-  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  info.compareEnable = compare ? VK_TRUE : VK_FALSE;
-  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit when the receiver's depth <= the stored depth
-  info.maxLod = 0.0f;
-  VkSampler sampler = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &sampler));
-  return sampler;
-}
 
 // The resolves' views (binding 2, a uniform buffer: resolve_common.glsl),
 // bound as far as this frame's views reach.

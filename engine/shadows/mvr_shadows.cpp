@@ -16,8 +16,8 @@ Result<std::unique_ptr<MvrShadows>> MvrShadows::create(Device& device, RasterMap
   mvr->pipeline_ = create_compute_pipeline(device, resolve.layout(), shader.value());
   name_object(device, mvr->pipeline_, "shadow_resolve_mvr");
   vkDestroyShaderModule(device.device, shader.value(), nullptr);
-  mvr->compare_linear_ = make_sampler(device, VK_FILTER_LINEAR, true);
-  mvr->compare_nearest_ = make_sampler(device, VK_FILTER_NEAREST, true);
+  mvr->compare_linear_ = create_sampler(device, VK_FILTER_LINEAR, true);
+  mvr->compare_nearest_ = create_sampler(device, VK_FILTER_NEAREST, true);
   return mvr;
 }
 

@@ -19,7 +19,7 @@ Result<std::unique_ptr<PcssShadows>> PcssShadows::create(Device& device, RasterM
   auto shader = load_shader(device, "resolve_pcss.comp");
   if (!shader) return shader.error();
   pcss->shader_ = shader.value();  // specialized per sample count on first use
-  pcss->compare_nearest_ = make_sampler(device, VK_FILTER_NEAREST, true);
+  pcss->compare_nearest_ = create_sampler(device, VK_FILTER_NEAREST, true);
   return pcss;
 }
 

@@ -176,7 +176,7 @@ Result<RasterResolve> RasterResolve::create(Device& device) {
   if (!descriptors) return descriptors.error();
   resolve.descriptors_ = descriptors.value();
   resolve.layout_ = create_pipeline_layout(device, std::span(&resolve.descriptors_.layout, 1), {});
-  resolve.nearest_ = make_sampler(device, VK_FILTER_NEAREST, false);
+  resolve.nearest_ = create_sampler(device, VK_FILTER_NEAREST, false);
   return resolve;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fg_vulkan/vulkan_backend.h"
+#include "gpu/image.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
 #include "gpu/shader_reflection.h"
@@ -24,10 +25,7 @@ Result<std::unique_ptr<SamplingView>> SamplingView::create(Device& device) {
   if (!shader) return shader.error();
   view->pipeline_ = create_compute_pipeline(device, view->layout_, shader.value());
   vkDestroyShaderModule(device.device, shader.value(), nullptr);
-  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  info.magFilter = info.minFilter = VK_FILTER_NEAREST;
-  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &view->nearest_));
+  view->nearest_ = create_sampler(device, VK_FILTER_NEAREST, false);
   return view;
 }
 

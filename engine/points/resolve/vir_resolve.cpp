@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gpu/debug_label.h"
+#include "gpu/image.h"
 #include "gpu/pipeline.h"
 #include "gpu/shader.h"
 #include "gpu/shader_reflection.h"
@@ -26,22 +27,12 @@ struct VirResolvePush {
   float same_surface = 0.0f;
 };
 
-VkSampler make_nearest_sampler(const Device& device) {
-  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  info.magFilter = info.minFilter = VK_FILTER_NEAREST;
-  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  info.maxLod = 0.0f;
-  VkSampler sampler = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &sampler));
-  return sampler;
-}
-
 }  // namespace
 
 Result<std::unique_ptr<VirResolve>> VirResolve::create(Device& device) {
   std::unique_ptr<VirResolve> resolve(new VirResolve(device));
   if (Status made = resolve->create_pipelines(); !made) return made.error();
-  resolve->nearest_ = make_nearest_sampler(device);
+  resolve->nearest_ = create_sampler(device, VK_FILTER_NEAREST, false);
   return resolve;
 }
 

@@ -42,18 +42,20 @@ OverlayModel make_overlay_model(const OverlaySources& sources) {
 
   if (const points::PointStats* points = sources.points) {
     model.vir = true;
-    const uint32_t lod = model.point_lod = points->lod;
+    model.point_lod = points->lod;
+    // Slot 0 of a set is the splatted level (PointSetStats).
     if (points->static_set.exists) {
-      model.static_points = points->static_set.points(lod);
-      model.culled_points += points->static_set.culled.at(lod);
+      model.static_points = points->static_set.points(0);
+      model.culled_points += points->static_set.culled.at(0);
       model.overflow_points += points->static_set.overflow();
       model.overflow_at_limit |= points->static_set.overflow_at_limit;
     }
-    if (points->dynamic_set.exists) {
-      model.dynamic_points = points->dynamic_set.points(lod);
-      model.culled_points += points->dynamic_set.culled.at(lod);
-      model.overflow_points += points->dynamic_set.overflow();
-      model.overflow_at_limit |= points->dynamic_set.overflow_at_limit;
+    for (const points::NamedPointSetStats& set : points->dynamic_sets) {
+      if (!set.stats.exists) continue;
+      model.dynamic_points += set.stats.points(0);
+      model.culled_points += set.stats.culled.at(0);
+      model.overflow_points += set.stats.overflow();
+      model.overflow_at_limit |= set.stats.overflow_at_limit;
     }
   }
   if (const render::HybridPlan* plan = sources.hybrid) {

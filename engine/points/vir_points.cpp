@@ -37,18 +37,7 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
   std::unique_ptr<VirPoints> vir(new VirPoints(device));
   vir->frames_in_flight_ = frames_in_flight;
   if (Status status = vir->create_pipelines(); !status) return status.error();
-  for (size_t s = 0; s < vir->sets_.size(); ++s) {
-    auto set = std::make_unique<PointSet>();
-    set->dynamic = s == 1;
-    set->pending.assign(frames_in_flight, false);
-    for (uint32_t i = 0; i < frames_in_flight; ++i) {
-      set->params.push_back(create_buffer(device, sizeof(shader::VirParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true));
-      set->readback.push_back(create_buffer(device, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t),
-                                            VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
-      name_object(device, set->params.back().buffer, "vir_params");
-    }
-    vir->sets_[s] = std::move(set);
-  }
+  vir->static_set_ = vir->make_set("static");
   vir->static_maps_ = std::make_unique<StaticMaps>(device);
   auto buffer_splat = BufferSplat::create(device, frames_in_flight);
   if (!buffer_splat) return buffer_splat.error();
@@ -67,12 +56,7 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
 VirPoints::~VirPoints() {
   vkDeviceWaitIdle(device_.device);
   graphics_.reset();
-  for (auto& set : sets_) {
-    for (Buffer* b : set->buffers())
-      if (b->buffer) destroy_buffer(device_, *b);
-    for (Buffer& b : set->params) destroy_buffer(device_, b);
-    for (Buffer& b : set->readback) destroy_buffer(device_, b);
-  }
+  for (PointSet* set : all_sets()) destroy_set(*set);
   if (scratch_.image) destroy_image(device_, scratch_);
   static_maps_.reset();
   buffer_splat_.reset();
@@ -159,10 +143,11 @@ Status VirPoints::check_settings(const VirSettings& vir) const {
 }
 
 
-// The draws split into the static and the skinned set, with what each set's
-// points depend on: the light, the views' finest texel and nearest plane
-// (rounded, see quantize_down), the settings and the draws.
-VirPoints::SetInputs VirPoints::set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws) const {
+// The draws split into the static set and one set per character, with what
+// each set's points depend on: the light, the views' finest texel and nearest
+// plane (rounded, see quantize_down), the settings and the set's draws.
+std::vector<VirPoints::SetInput> VirPoints::set_inputs(const VirFrame& frame,
+                                                       std::span<const TriangleDraw> draws) const {
   const VirSettings& vir = frame.vir;
   const lights::AreaLightShape& shape = frame.shape;
   const RateInputs inputs = rate_inputs(frame);
@@ -176,60 +161,66 @@ VirPoints::SetInputs VirPoints::set_inputs(const VirFrame& frame, std::span<cons
                      static_cast<uint32_t>(vir.coherence_culling), static_cast<uint32_t>(vir.conservative),
                      static_cast<uint32_t>(uses_lattice(vir)), static_cast<uint32_t>(vir.generator)})
     h = lights::hash_combine(h, u);
-  SetInputs in;
-  in.keys = {h, h};
+  // Static first, then the characters as the frame lists them, then skinned
+  // draws no character claims: the order the splat reads them in.
+  std::vector<SetInput> in{{"static", {}, h, 0}};
+  for (const PointCharacter& c : frame.characters) in.push_back({"dynamic_" + c.name, {}, h, 0});
+  in.push_back({"dynamic", {}, h, 0});
   for (const TriangleDraw& d : draws) {
-    const size_t s = d.skinned_vertices >= 0 ? 1 : 0;
-    in.draws[s].push_back(d);
-    in.triangles[s] += d.index_count / 3;
-    in.keys[s] = lights::hash_combine(in.keys[s], d.mesh);
+    const std::string name = point_set_name(d.skinned_vertices >= 0, d.character, frame.characters);
+    SetInput& set = *std::find_if(in.begin(), in.end(), [&](const SetInput& s) { return s.name == name; });
+    set.draws.push_back(d);
+    set.triangles += d.index_count / 3;
+    set.key = lights::hash_combine(set.key, d.mesh);
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) in.keys[s] = lights::hash_combine(in.keys[s], std::bit_cast<uint32_t>(d.model[c][r]));
+      for (int r = 0; r < 4; ++r) set.key = lights::hash_combine(set.key, std::bit_cast<uint32_t>(d.model[c][r]));
   }
+  std::erase_if(in, [](const SetInput& s) { return s.draws.empty(); });
   return in;
 }
 
-// Each set made again where its inputs changed (or, for the skinned set, a
-// pose did), else skipped with the reason; then the counters and points
-// every set's reader uses this frame: the versions just generated, or the
-// kept buffers in the state the last frame left them in.
+// Each set made again where its inputs changed (or, for a character's set,
+// its pose did: its skin pass ran this frame), else skipped with the reason;
+// then the counters and points every set's reader uses this frame: the
+// versions just generated, or the kept buffers in the state the last frame
+// left them in.
 std::vector<VirPoints::SetRead> VirPoints::add_generations(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
-                                                const TriangleSources& scene, const SetInputs& in) {
+                                                           const TriangleSources& scene,
+                                                           const std::vector<SetInput>& inputs) {
   const VirSettings& vir = frame.vir;
-  // Skinned vertices written this frame (the skin pass ran): new poses.
-  bool posed = false;
-  for (const fg::BufferHandle& h : scene.skinned) posed = posed || h.version > 0;
-  std::array<std::optional<std::pair<fg::BufferHandle, fg::BufferHandle>>, 2> generated;
-  for (size_t s = 0; s < 2; ++s) {
-    PointSet& set = *sets_[s];
-    if (in.draws[s].empty()) {
-      set.stats.exists = false;
+  for (const PointCharacter& c : frame.characters)
+    if (!c.hidden.empty()) graph.skip_pass("vir_points_dynamic_" + c.name, c.hidden);
+  std::vector<std::optional<std::pair<fg::BufferHandle, fg::BufferHandle>>> generated(inputs.size());
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const SetInput& in = inputs[i];
+    PointSet& set = set_named(in.name);
+    ensure_buffers(set, vir, in.triangles, first_frame_points(vir, frame.resolution, in.triangles, set.dynamic));
+    const bool posed = std::any_of(in.draws.begin(), in.draws.end(), [&](const TriangleDraw& d) {
+      return d.skinned_vertices >= 0 && scene.skinned.at(static_cast<size_t>(d.skinned_vertices)).version > 0;
+    });
+    if (set.valid && set.key == in.key && !posed && vir.cache_points) {
+      graph.skip_pass("vir_points_" + set.name, set.dynamic ? "no pose, light or view change: last generation's points hold"
+                                                            : "static meshes and light unchanged: cached points");
       continue;
     }
-    ensure_buffers(set, vir, in.triangles[s], first_frame_points(vir, frame.resolution, in.triangles[s], s == 1));
-    const bool stale = !set.valid || set.key != in.keys[s] || (s == 1 && posed) || !vir.cache_points;
-    if (!stale) {
-      graph.skip_pass(s == 1 ? "vir_points_dynamic" : "vir_points_static",
-                      s == 1 ? "no pose, light or view change: last generation's points hold"
-                             : "static meshes and light unchanged: cached points");
-      continue;
-    }
-    set.key = in.keys[s];
-    generated[s] = add_generation(graph, set, frame, slot, scene, in.draws[s], s == 1);
+    set.key = in.key;
+    generated[i] = add_generation(graph, set, frame, slot, scene, in.draws);
   }
   // After every generation, so that the graph's resources keep their order.
   std::vector<SetRead> reads;
-  for (size_t s = 0; s < 2; ++s) {
-    PointSet& set = *sets_[s];
-    if (in.draws[s].empty() || !set.valid) continue;
+  stats_.dynamic_sets.clear();
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    PointSet& set = set_named(inputs[i].name);
+    if (set.dynamic) stats_.dynamic_sets.push_back({set.name, set.stats});
+    if (!set.valid) continue;
     SetRead r;
     r.set = &set;
     r.offset = glm::vec3(set.origin - frame.camera_position);
-    if (generated[s]) {
-      r.counters = generated[s]->first;
-      r.points = generated[s]->second;
+    if (generated[i]) {
+      r.counters = generated[i]->first;
+      r.points = generated[i]->second;
     } else {
-      const std::string prefix = s == 1 ? "vir_dynamic_" : "vir_static_";
+      const std::string prefix = "vir_" + set.name + "_";
       r.counters = graph.import_persistent_buffer(prefix + "counters", {set.counters.size}, physical_handle(set.counters));
       r.points = graph.import_persistent_buffer(prefix + "points", {set.points.size}, physical_handle(set.points));
     }
@@ -259,10 +250,13 @@ void VirPoints::ensure_scratch(uint32_t layers, uint32_t resolution) {
 VirPoints::FramePoints VirPoints::add_point_sets(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
                                                  const TriangleSources& scene, std::span<const TriangleDraw> draws) {
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
-  for (auto& set : sets_) read_counters(*set, slot);
-  stats_.static_set = sets_[0]->stats;  // what the hybrid's next plan sees (HybridRaster::spill_past_binding)
-  stats_.dynamic_set = sets_[1]->stats;
-  return {add_generations(graph, frame, slot, scene, set_inputs(frame, draws))};
+  drop_departed_sets(frame.characters);
+  for (PointSet* set : all_sets()) read_counters(*set, slot);
+  const std::vector<SetInput> inputs = set_inputs(frame, draws);
+  static_in_frame_ = !inputs.empty() && inputs.front().name == "static";
+  stats_.static_set = static_set_->stats;  // what the hybrid's next plan sees (HybridRaster::spill_past_binding)
+  stats_.static_set.exists = static_in_frame_ && static_set_->stats.exists;
+  return {add_generations(graph, frame, slot, scene, inputs)};
 }
 
 VirPoints::Outputs VirPoints::add_splat_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
@@ -291,8 +285,8 @@ VirPoints::Outputs VirPoints::add_splat_passes(fg::FrameGraph& graph, const VirF
   stats_.lod = vir.lod;
   stats_.static_map_splats = static_maps_->splats();
   stats_.memory_bytes = 0;
-  for (const auto& set : sets_)
-    for (Buffer* b : set->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
+  for (const PointSet* set : all_sets())
+    for (Buffer* b : const_cast<PointSet*>(set)->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
   Outputs outputs{maps, {}};
   if (vir.sampling_view != 0) outputs.counts = add_counts(graph, reads, views, base, arena);
   return outputs;
@@ -312,7 +306,7 @@ fg::ImageHandle VirPoints::add_maps(fg::FrameGraph& graph, const VirFrame& frame
   fg::ImageDesc maps_desc{resolution, resolution, view_count, fg::Format::R32UI};
   maps_desc.array_view = true;
   const bool keep_static_maps = vir.cache_points && vir.cache_static_maps && !accumulate && !reads.empty() &&
-                                reads.front().set == sets_[0].get();
+                                reads.front().set == static_set_.get();
   if (!keep_static_maps) {
     if (auto buffered = add_buffer_splat(graph, reads, std::nullopt, maps_desc, frame, base, views, slot, arena))
       return *buffered;
@@ -322,7 +316,7 @@ fg::ImageHandle VirPoints::add_maps(fg::FrameGraph& graph, const VirFrame& frame
   static_maps_->ensure(view_count, resolution);
   shader::SplatPush static_push = base;
   static_push.offset = glm::vec4(reads.front().offset, base.offset.w);
-  const uint64_t key = static_maps_key(sets_[0]->key, sets_[0]->generations, frame.views, static_push);
+  const uint64_t key = static_maps_key(static_set_->key, static_set_->generations, frame.views, static_push);
   fg::ImageHandle kept = static_maps_->import(graph);
   if (static_maps_->holds(key)) {
     graph.skip_pass("vir_clear_static_maps", "static points and views unchanged: cached maps");
@@ -365,17 +359,22 @@ fg::ImageHandle VirPoints::add_copy_static_maps(fg::FrameGraph& graph, fg::Image
 }
 
 
-glm::dvec3 VirPoints::origin(bool dynamic_set) const { return sets_.at(dynamic_set ? 1 : 0)->origin; }
-
-std::vector<glm::uvec4> VirPoints::read_points(bool dynamic_set, uint32_t level) const {
-  const PointSet& set = *sets_.at(dynamic_set ? 1 : 0);
-  if (!set.points.buffer || level >= set.levels) return {};
-  const std::vector<uint8_t> bytes = read_buffer(device_, set.points);
-  const uint64_t count = set.stats.points(level);
-  std::vector<glm::uvec4> out(count);
-  std::memcpy(out.data(), bytes.data() + level * set.capacity * sizeof(glm::uvec4), count * sizeof(glm::uvec4));
+std::vector<VirPoints::SetPoints> VirPoints::read_points(uint32_t level) const {
+  std::vector<SetPoints> out;
+  std::vector<const PointSet*> read;
+  if (static_in_frame_) read.push_back(static_set_.get());
+  for (const NamedPointSetStats& named : stats_.dynamic_sets)
+    for (const auto& set : dynamic_sets_)
+      if (set->name == named.name) read.push_back(set.get());
+  for (const PointSet* set : read) {
+    if (!set->points.buffer || level >= set->levels || !set->valid) continue;
+    const std::vector<uint8_t> bytes = read_buffer(device_, set->points);
+    const uint64_t count = set->stats.points(level);
+    SetPoints& points = out.emplace_back(SetPoints{set->name, set->origin, std::vector<glm::uvec4>(count)});
+    std::memcpy(points.points.data(), bytes.data() + level * set->capacity * sizeof(glm::uvec4),
+                count * sizeof(glm::uvec4));
+  }
   return out;
 }
-
 
 }  // namespace penumbra::points

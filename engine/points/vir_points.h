@@ -4,7 +4,8 @@
 // and all V depth buffers are splatted from them.
 //
 //   vir_points_static   static meshes + light   → static point set    (skipped while meshes and light hold still)
-//   vir_points_dynamic  skinned meshes + light  → dynamic point set   (skipped when no pose changed)
+//   vir_points_dynamic_<character>              one set per character (points/sets/point_character.h):
+//                       its skinned meshes      → its point set       (skipped while its pose holds, or off-screen)
 //   vir_clear_maps                              → splat_maps (V layers, r32ui, +inf)
 //   vir_splat           point sets + V views    → splat_maps          (shadow_resolve reads them)
 //
@@ -14,7 +15,7 @@
 //   vir_clear_static_maps                       → vir_static_maps     (skipped while they hold)
 //   vir_splat_static    static set + V views    → vir_static_maps     (skipped while they hold)
 //   vir_copy_static_maps vir_static_maps        → splat_maps          (instead of vir_clear_maps)
-//   vir_splat           dynamic set + V views   → splat_maps
+//   vir_splat           dynamic sets + V views  → splat_maps
 //
 // Point sets live across frames (they are caches); the maps are a transient.
 // Each set holds `levels` LoD levels made in one traversal of the triangles,
@@ -42,6 +43,7 @@
 #include "lights/area_light.h"
 #include "points/splat/buffer_splat.h"
 #include "points/splat/splat_pipelines.h"
+#include "points/sets/point_character.h"
 #include "points/vir_settings.h"
 #include "shared/shadow_types.h"
 #include "shared/point_types.h"
@@ -62,6 +64,7 @@ struct TriangleDraw {
   int32_t skinned_vertices = -1;  // GpuSkinning mesh; -1: the static vertex buffer
   glm::mat4 model{1.0f};          // world
   uint32_t mesh = 0;              // for the cache key
+  int32_t character = -1;         // skinned draws: index into VirFrame::characters; -1: none
   // For the hybrid's cost model (points/hybrid/raster_or_points.h).
   uint32_t draw_item = 0;            // its index in the frame's draws
   OutlineLevels outlines;            // its raster outlines (index_count / 3 at level 0 where it has none)
@@ -92,12 +95,23 @@ struct PointSetStats {
   bool overflow_at_limit = false;  // the overflow is of buffers as large as one binding holds: growth cannot fix it
 };
 
+struct NamedPointSetStats {
+  std::string name;  // "dynamic_<character>" (points/sets/point_character.h)
+  PointSetStats stats;
+};
+
 struct PointStats {
-  PointSetStats static_set, dynamic_set;
+  PointSetStats static_set;
+  std::vector<NamedPointSetStats> dynamic_sets;  // the sets the last frame read, in its characters' order
   uint32_t lod = 0;  // the level splatted (slot 0 of each set)
   uint64_t static_map_splats = 0;  // how often the cached static maps were splatted (cache_static_maps)
-  uint64_t splatted_points() const { return static_set.points(0) * static_set.exists + dynamic_set.points(0) * dynamic_set.exists; }
   uint64_t memory_bytes = 0;  // point sets and their working buffers
+  // Every set that exists, static first.
+  std::vector<const PointSetStats*> sets() const;
+  // Summed over sets(): points at slot 0 (the splatted level), the dynamic sets' at `slot`, what overflowed.
+  uint64_t splatted_points() const;
+  uint64_t dynamic_points(uint32_t slot) const;
+  uint64_t overflow() const;
 };
 
 // One line for logs: points per set at the splatted level, culled, overflow, memory.
@@ -120,6 +134,7 @@ struct VirFrame {
   const lights::AreaLightShape& shape;
   std::span<const shader::ShadowView> views; // camera-relative
   glm::dvec3 camera_position{0.0};           // world
+  std::span<const PointCharacter> characters = {};  // TriangleDraw::character indexes them
 };
 
 class VirPoints {
@@ -163,9 +178,14 @@ class VirPoints {
   // After the GPU is idle: the counters of every finished frame.
   void collect_stats();
   const PointStats& stats() const { return stats_; }
-  // The points of one slot of a set (0: the splatted level; xyz relative to origin(); w packed), after the GPU is idle.
-  std::vector<glm::uvec4> read_points(bool dynamic_set, uint32_t level) const;
-  glm::dvec3 origin(bool dynamic_set) const;
+  // The points of one slot of every set the last frame read, static first
+  // (0: the splatted level; xyz relative to `origin`; w packed), after the GPU is idle.
+  struct SetPoints {
+    std::string name;
+    glm::dvec3 origin{0.0};  // world
+    std::vector<glm::uvec4> points;
+  };
+  std::vector<SetPoints> read_points(uint32_t level) const;
 
  private:
   // Clears `maps` to +inf (lit): pass `name`.
@@ -189,15 +209,25 @@ class VirPoints {
   void ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles, uint64_t expected_points);
   // Binding `binding` to level `level` of the set's points (levels are ranges of one buffer).
   DescriptorWrite level_descriptor(uint32_t binding, const PointSet& set, uint32_t level) const;
-  // The draws of each set (static, skinned) and what its points depend on.
-  struct SetInputs {
-    std::array<std::vector<TriangleDraw>, 2> draws;
-    std::array<uint64_t, 2> keys{};
-    std::array<uint64_t, 2> triangles{};
+  // The draws of one set (static, or one character's) and what its points depend on.
+  struct SetInput {
+    std::string name;  // point_set_name
+    std::vector<TriangleDraw> draws;
+    uint64_t key = 0;
+    uint64_t triangles = 0;
   };
-  SetInputs set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws) const;
+  // Static first, then the characters in the frame's order.
+  std::vector<SetInput> set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws) const;
   std::vector<SetRead> add_generations(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
-                                       const TriangleSources& scene, const SetInputs& in);
+                                       const TriangleSources& scene, const std::vector<SetInput>& inputs);
+  // A set with its per-slot parameter and readback buffers, its points not yet made.
+  std::unique_ptr<PointSet> make_set(std::string name) const;
+  // The set of that name, made on first use.
+  PointSet& set_named(const std::string& name);
+  // Sets of characters no longer in the scene (not merely hidden) are destroyed.
+  void drop_departed_sets(std::span<const PointCharacter> characters);
+  void destroy_set(PointSet& set);
+  std::vector<PointSet*> all_sets() const;
   void ensure_scratch(uint32_t layers, uint32_t resolution);
   fg::ImageHandle add_maps(fg::FrameGraph& graph, const VirFrame& frame, const std::vector<SetRead>& reads,
                            const shader::SplatPush& base, const Buffer& views, uint32_t slot, DescriptorArena* arena,
@@ -211,7 +241,7 @@ class VirPoints {
   std::pair<fg::BufferHandle, fg::BufferHandle> add_generation(fg::FrameGraph& graph, PointSet& set,
                                                                const VirFrame& frame, uint32_t slot,
                                                                const TriangleSources& scene,
-                                                               std::vector<TriangleDraw> draws, bool dynamic);
+                                                               std::vector<TriangleDraw> draws);
   using SetHandles = std::array<fg::BufferHandle, 8>;  // in PointSet::buffers() order
   struct GenerationBindings {  // what the generation's passes bind, for one slot
     const PointSet* set = nullptr;
@@ -252,7 +282,9 @@ class VirPoints {
   std::unique_ptr<VirGraphics> graphics_;
   Status graphics_support_ = Ok{};
   std::vector<DescriptorArena> arenas_;  // without push descriptors only
-  std::array<std::unique_ptr<PointSet>, 2> sets_;  // static, dynamic
+  std::unique_ptr<PointSet> static_set_;
+  std::vector<std::unique_ptr<PointSet>> dynamic_sets_;  // one per character seen, in the order they first came
+  bool static_in_frame_ = false;  // the last frame's draws had static triangles
   // Serial and partial splats with accumulation: a K-layer scratch image.
   Image scratch_{};
   uint32_t scratch_layers_ = 0, scratch_resolution_ = 0;

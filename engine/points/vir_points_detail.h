@@ -117,7 +117,8 @@ namespace penumbra::points {
 // One cached point set and its working buffers. Buffers are reached through
 // stable addresses (the graph imports them by pointer).
 struct VirPoints::PointSet {
-  bool dynamic = false;
+  std::string name;          // point_set_name: "static", "dynamic_<character>"
+  bool dynamic = false;      // skinned: moves with its character's pose
   bool valid = false;        // holds points for `key`
   uint64_t key = 0;
   uint64_t generations = 0;

@@ -13,6 +13,7 @@
 
 #include "core/result.h"
 #include "lights/area_light.h"
+#include "points/sets/point_character.h"
 #include "points/vir_settings.h"
 #include "render/mesh_shapes.h"
 #include "shared/shadow_types.h"
@@ -149,6 +150,7 @@ struct DrawItem {
   glm::mat4 model{1.0f};
   glm::vec4 base_color{1.0f};
   Bounds world_bounds;
+  int32_t character = -1;           // skinned draws: index into FramePacket::characters; -1: none
 };
 
 // What the Extract phase hands to the Render phase: everything the GPU
@@ -179,6 +181,9 @@ struct WorldFrame {
 // edges and receivers centimetres off).
 struct FramePacket {
   std::vector<DrawItem> draws;
+  // Every skinned character of the scene this frame, hidden ones with the
+  // reason (cull_hidden_characters); DrawItem::character indexes them.
+  std::vector<points::PointCharacter> characters;
   shader::FrameUniforms uniforms{};
   WorldFrame world;
   bool shadows = false;  // the directional light's hard shadow (built-in scene)

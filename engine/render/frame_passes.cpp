@@ -182,6 +182,7 @@ ShadowCasters Renderer::shadow_casters(const FramePacket& packet) const {
     points::TriangleDraw t{mesh.first_index, mesh.index_count, mesh.vertex_offset, mesh.vertex_count,
                            item.skinned_vertices, item.model, item.mesh};
     t.draw_item = static_cast<uint32_t>(i);
+    t.character = item.character;
     t.outlines = mesh.outlines;
     t.axis_areas = mesh.axis_areas;
     t.centre = bounds_centre(item.world_bounds);

@@ -127,6 +127,7 @@ void upload_skinned_instance(ecs::Registry& registry, ecs::Entity instance, GpuS
 
 void cull_hidden_characters(ecs::Registry& registry, ecs::CommandBuffer&, const ecs::FrameContext&) {
   registry.view<FramePacket>().each([&](ecs::Entity, FramePacket& packet) {
+    packet.characters.clear();
     registry.view<GpuSkinnedInstance>().each([&](ecs::Entity, GpuSkinnedInstance& gpu) {
       for (SkinnedCharacter& character : gpu.characters) {
         character.hidden.clear();
@@ -138,11 +139,15 @@ void cull_hidden_characters(ecs::Registry& registry, ecs::CommandBuffer&, const 
         };
         for (const DrawItem& draw : packet.draws)
           if (is_mine(draw)) body = body ? merge_bounds(*body, draw.world_bounds) : draw.world_bounds;
-        if (!body) continue;
-        const std::optional<Bounds> reach = shadow_reach(*body, packet);
-        if (!reach || !outside_frustum(*reach, packet.world.camera_view_proj)) continue;
-        character.hidden = "off-screen: neither the character nor its shadow can reach the view";
-        std::erase_if(packet.draws, is_mine);
+        const std::optional<Bounds> reach = body ? shadow_reach(*body, packet) : std::nullopt;
+        if (body && reach && outside_frustum(*reach, packet.world.camera_view_proj)) {
+          character.hidden = "off-screen: neither the character nor its shadow can reach the view";
+          std::erase_if(packet.draws, is_mine);
+        }
+        const auto index = static_cast<int32_t>(packet.characters.size());
+        packet.characters.push_back({character.name, character.hidden});
+        for (DrawItem& draw : packet.draws)
+          if (is_mine(draw)) draw.character = index;
       }
     });
   });

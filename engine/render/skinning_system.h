@@ -8,11 +8,16 @@
 //   hidden          cull_hidden_characters (Extract) found that neither it nor
 //                   its shadow can reach the camera's view: its draws leave the
 //                   frame packet (no depth, no shading, no VIR points) and its
-//                   "skin_<name>" pass is skipped with that reason
+//                   "skin_<name>" and "vir_points_dynamic_<name>" passes are
+//                   skipped with that reason
 //   pose unchanged  its palette and morph weights are the bits of its last
 //                   dispatch (paused, or a still character beside a walking
-//                   one): skipped, the persistent vertices keep last pose
+//                   one): skipped, the persistent vertices keep last pose, and
+//                   VIR keeps the character's own point set
 //   otherwise       a "skin_<name>" pass of its meshes' dispatches
+//
+// The packet lists every character (FramePacket::characters, hidden ones
+// with the reason) and names each kept skinned draw's (DrawItem::character).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,7 +55,8 @@ void upload_skinned_instance(ecs::Registry& registry, ecs::Entity instance, GpuS
 
 // Extract, after the frame packet and before the light views: drops the
 // draws of every character whose shadow-reach box (its bounds swept away
-// from the light to the scene's bounds) is outside the camera's frustum.
+// from the light to the scene's bounds) is outside the camera's frustum, and
+// lists the characters in the packet, their kept draws marked as theirs.
 void cull_hidden_characters(ecs::Registry& registry, ecs::CommandBuffer& commands, const ecs::FrameContext& frame);
 
 // The skin pass of every character that needs one, the skips of the rest

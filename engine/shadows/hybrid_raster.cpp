@@ -170,7 +170,7 @@ const HybridPlan& HybridRaster::plan(const points::VirFrame& frame, std::span<co
     }
   }
   raster_unbindable_meshes(vir, draws);
-  if (last) spill_past_binding(draws, *last);
+  if (last) spill_past_binding(draws, *last, frame.characters);
   plan_.raster_rect = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f);
   for (const points::TriangleDraw& d : draws) {
     const points::MeshFootprint mesh = footprint(d, outline_views);
@@ -214,22 +214,25 @@ void HybridRaster::raster_unbindable_meshes(const points::VirSettings& vir, std:
 // (PointSetStats::overflow_at_limit). Instead its largest point mesh is
 // rasterized, one more each generation that still overflows (the counters
 // arrive a frame or two late: a generation spills once), said once a mesh.
-void HybridRaster::spill_past_binding(std::span<const points::TriangleDraw> draws, const points::PointStats& stats) {
-  const std::array<const points::PointSetStats*, 2> sets = {&stats.static_set, &stats.dynamic_set};
-  for (size_t s = 0; s < sets.size(); ++s) {
-    const points::PointSetStats& set = *sets[s];
-    if (!set.exists || !set.overflow_at_limit || set.generations <= spilled_at_generation_[s]) continue;
+void HybridRaster::spill_past_binding(std::span<const points::TriangleDraw> draws, const points::PointStats& stats,
+                                      std::span<const points::PointCharacter> characters) {
+  std::vector<std::pair<std::string, const points::PointSetStats*>> sets = {{"static", &stats.static_set}};
+  for (const points::NamedPointSetStats& set : stats.dynamic_sets) sets.emplace_back(set.name, &set.stats);
+  for (const auto& [name, stats_of_set] : sets) {
+    const points::PointSetStats& set = *stats_of_set;
+    uint64_t& spilled_at = spilled_at_generation_[name];
+    if (!set.exists || !set.overflow_at_limit || set.generations <= spilled_at) continue;
     const points::TriangleDraw* largest = nullptr;
     for (const points::TriangleDraw& d : draws)
-      if ((d.skinned_vertices >= 0) == (s == 1) && !plan_.raster.at(d.draw_item) && !spilled_.count(d.mesh) &&
-          (!largest || d.index_count > largest->index_count))
+      if (points::point_set_name(d.skinned_vertices >= 0, d.character, characters) == name &&
+          !plan_.raster.at(d.draw_item) && !spilled_.count(d.mesh) && (!largest || d.index_count > largest->index_count))
         largest = &d;
     if (!largest) continue;
     spilled_.insert(largest->mesh);
-    spilled_at_generation_[s] = set.generations;
+    spilled_at = set.generations;
     PENUMBRA_WARN("vir: the %s point set is past one storage binding (%llu dropped): mesh %u (%u triangles) rasterized "
                   "into the maps instead",
-                  s == 1 ? "dynamic" : "static", static_cast<unsigned long long>(set.overflow()), largest->mesh,
+                  name.c_str(), static_cast<unsigned long long>(set.overflow()), largest->mesh,
                   largest->index_count / 3);
   }
   plan_.spilled_meshes = 0;

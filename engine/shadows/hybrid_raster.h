@@ -28,6 +28,7 @@
 // their maps are splatted once and copied each frame, which no per-frame
 // raster pass beats; the hybrid then prices only the skinned meshes.
 #include <cstdint>
+#include <map>
 #include <array>
 #include <memory>
 #include <set>
@@ -135,12 +136,13 @@ class HybridRaster {
   VkPipelineLayout merge_layout_ = VK_NULL_HANDLE;
   DescriptorLayout merge_descriptors_;  // owned
   void raster_unbindable_meshes(const points::VirSettings& vir, std::span<const points::TriangleDraw> draws);
-  void spill_past_binding(std::span<const points::TriangleDraw> draws, const points::PointStats& stats);
+  void spill_past_binding(std::span<const points::TriangleDraw> draws, const points::PointStats& stats,
+                          std::span<const points::PointCharacter> characters);
   HybridPlan plan_;
   uint64_t key_ = 0;  // of the views and meshes the choices were made for
   std::set<uint32_t> unbindable_warned_;  // meshes said once in the log
   std::set<uint32_t> spilled_;            // meshes rasterized for a point set past one binding
-  std::array<uint64_t, 2> spilled_at_generation_{};  // static, dynamic: the set's generation that spilled last
+  std::map<std::string, uint64_t> spilled_at_generation_;  // by point set: its generation that spilled last
 };
 
 }  // namespace penumbra::render

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <tuple>
 #include <cstdlib>
 #include <memory>
 #include <span>
@@ -259,12 +260,18 @@ TEST(OverlayModel, ComesFromTheTimingsThePoolAndVirsCounts) {
   stats.lod = 1;
   stats.static_set.exists = true;
   stats.static_set.capacity = 1000;
-  stats.static_set.appended = {5000, 1200, 0, 0};  // level 1 overflowed: 1000 fit
-  stats.static_set.culled = {0, 40, 0, 0};
-  stats.dynamic_set.exists = true;
-  stats.dynamic_set.capacity = 1000;
-  stats.dynamic_set.appended = {900, 300, 0, 0};
-  stats.dynamic_set.culled = {0, 2, 0, 0};
+  // Slot 0 holds the splatted level (1 here); slot 1 level 2, which the overlay does not show.
+  stats.static_set.appended = {1200, 5000, 0, 0};  // the splatted level overflowed: 1000 fit
+  stats.static_set.culled = {40, 9, 0, 0};
+  for (const auto& [name, appended, culled] :
+       {std::tuple{"dynamic_Fox", 200u, 2u}, std::tuple{"dynamic_Bird", 100u, 0u}}) {
+    points::NamedPointSetStats set{name, {}};
+    set.stats.exists = true;
+    set.stats.capacity = 1000;
+    set.stats.appended = {appended, 900, 0, 0};
+    set.stats.culled = {culled, 7, 0, 0};
+    stats.dynamic_sets.push_back(set);
+  }
   const fg::TransientPool empty_pool;
   const double frame_ms[] = {10.0, 20.0};
   const OverlayModel model = make_overlay_model({.timings = timings,

@@ -48,7 +48,11 @@ class VirCullingTest : public GpuTest {
   }
 };
 
-uint64_t culled(const points::PointStats& s) { return s.static_set.culled.at(0) + s.dynamic_set.culled.at(0); }
+uint64_t culled(const points::PointStats& s) {
+  uint64_t culled = 0;
+  for (const points::PointSetStats* set : s.sets()) culled += set->culled.at(0);
+  return culled;
+}
 
 TEST_F(VirCullingTest, CullsCandidatesAndKeepsTheMapsWatertight) {
   const Frame mvr = render(ShadowTechnique::Mvr, true);

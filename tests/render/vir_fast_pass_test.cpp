@@ -111,7 +111,7 @@ class VirFastPassTest : public GpuTest {
       if (frame == 0) first = loop.value()->point_stats().static_set;
       if (frame == 0) first_plan = loop.value()->plan_text();
     }
-    Frame f{test_support::captured_floats(*loop.value(), "shadow_maps"), loop.value()->area_shadows().vir().read_points(false, 0),
+    Frame f{test_support::captured_floats(*loop.value(), "shadow_maps"), test_support::static_points(loop.value()->area_shadows().vir()),
             loop.value()->point_stats().static_set, first, first_plan};
     EXPECT_EQ(f.stats.overflow(), 0u);
     // The buffer's order is the order of the appends' atomics: sort to compare sets.

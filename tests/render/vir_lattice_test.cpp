@@ -73,7 +73,7 @@ class VirLatticeTest : public GpuTest {
     Frame f{test_support::captured_floats(*loop.value(), "shadow_maps"), {}};
     if (technique == ShadowTechnique::Vir) {
       EXPECT_EQ(loop.value()->point_stats().static_set.overflow(), 0u);
-      f.points = loop.value()->area_shadows().vir().read_points(false, 0);
+      f.points = test_support::static_points(loop.value()->area_shadows().vir());
     }
     return f;
   }

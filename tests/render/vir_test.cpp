@@ -48,9 +48,9 @@ std::vector<float> native_maps(FrameLoop& loop, uint32_t resolution, float densi
   points::VirPoints& vir = loop.area_shadows().vir();
   const glm::dvec3 camera(loop.packet().world.camera_position);
   std::vector<glm::vec4> splatted;
-  for (bool dynamic : {false, true}) {
-    const glm::vec3 offset(vir.origin(dynamic) - camera);
-    for (const glm::uvec4& p : vir.read_points(dynamic, 0))
+  for (const points::VirPoints::SetPoints& set : vir.read_points(0)) {
+    const glm::vec3 offset(set.origin - camera);
+    for (const glm::uvec4& p : set.points)
       splatted.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
   }
   const std::vector<shader::ShadowView>& views = loop.packet().area.views;
@@ -315,7 +315,7 @@ TEST_F(VirTest, TheFirstFrameHasRoomForItsPoints) {
   const std::vector<float> maps = maps_of(*first);
   const points::PointStats& stats = first->point_stats();
   std::printf("first frame: %s\n", describe(stats).c_str());
-  EXPECT_EQ(stats.static_set.overflow() + stats.dynamic_set.overflow(), 0u);
+  EXPECT_EQ(stats.overflow(), 0u);
   EXPECT_GT(stats.static_set.points(0), uint64_t{s.vir.point_capacity}) << "the case the default would not hold";
   EXPECT_TRUE(maps == maps_of(*again));
 
@@ -378,7 +378,7 @@ TEST_F(VirTest, StaticPointsAreCachedUntilTheLightMoves) {
   const std::string plan = loop->plan_text();
   EXPECT_EQ(plan.find("] vir_points_static (declared"), std::string::npos) << plan;
   EXPECT_NE(plan.find("vir_points_static (system shadow_points): static meshes and light unchanged"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("] vir_points_dynamic (declared"), std::string::npos) << "the characters walk";
+  EXPECT_NE(plan.find("] vir_points_dynamic_walker (declared"), std::string::npos) << "the characters walk";
   loop->registry().get<AreaLight>(loop->scene().light).shape.center.x += 0.5f;
   maps_of(*loop);
   EXPECT_NE(loop->plan_text().find("] vir_points_static (declared"), std::string::npos) << "the light moved";

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "frame/frame_loop.h"
+#include "points/vir_points.h"
 
 namespace penumbra::test_support {
 
@@ -35,5 +36,13 @@ inline std::vector<float> captured_floats(render::FrameLoop& loop, std::string_v
 
 // The final image's RGBA8 pixels.
 inline std::vector<uint8_t> captured_pixels(render::FrameLoop& loop) { return captured_bytes(loop, "color"); }
+
+// The static point set's splatted level as the last frame left it (read
+// back after the GPU is idle); empty when the frame had no static triangles.
+inline std::vector<glm::uvec4> static_points(const points::VirPoints& vir) {
+  for (points::VirPoints::SetPoints& set : vir.read_points(0))
+    if (set.name == "static") return std::move(set.points);
+  return {};
+}
 
 }  // namespace penumbra::test_support

@@ -26,7 +26,9 @@ bool cost_sample_of(const BenchRow& row, points::CostSample& sample) {
   sample.point_triangles = value_of(extra, "point_triangles");
   sample.points = value_of(extra, "points");
   sample.point_texels = value_of(extra, "point_texels");
-  sample.points_ms = value_of(pass, "vir_points_static") + value_of(pass, "vir_points_dynamic");
+  sample.points_ms = 0.0;  // every set's generation: vir_points_static and each character's vir_points_dynamic_<name>
+  for (const auto& [name, ms] : pass)
+    if (name.starts_with("vir_points_")) sample.points_ms += ms;
   sample.splat_ms = value_of(pass, "vir_splat");
   if (const double density = value_of(extra, "density"); density > 0.0) sample.density = density;
   return true;

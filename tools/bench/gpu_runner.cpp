@@ -205,9 +205,11 @@ class GpuRunner : public Runner {
   Status measure_points(render::FrameLoop& loop, const BenchConfig& config, const render::ShadowSettings& settings,
                         RunResult& result) {
     const points::PointStats& stats = loop.point_stats();
-    const points::PointSetStats& s = stats.static_set;
-    const points::PointSetStats& d = stats.dynamic_set;
-    auto total = [&](auto field) { return static_cast<double>((s.exists ? field(s) : 0) + (d.exists ? field(d) : 0)); };
+    auto total = [&](auto field) {
+      uint64_t sum = 0;
+      for (const points::PointSetStats* set : stats.sets()) sum += field(*set);
+      return static_cast<double>(sum);
+    };
     result.extra.emplace_back("points", static_cast<double>(stats.splatted_points()));
     result.extra.emplace_back("points_culled", total([&](const points::PointSetStats& p) { return p.culled.at(0); }));
     result.extra.emplace_back("points_overflow", total([](const points::PointSetStats& p) { return p.overflow(); }));
@@ -260,10 +262,9 @@ class GpuRunner : public Runner {
     if (config.native_splat) {
       std::vector<glm::vec4> points;
       const glm::dvec3 camera(loop.packet().world.camera_position);
-      for (bool dynamic : {false, true}) {
-        const glm::vec3 offset(loop.area_shadows().vir().origin(dynamic) - camera);
-        for (const glm::uvec4& p : loop.area_shadows().vir().read_points(dynamic, 0))
-          points.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
+      for (const points::VirPoints::SetPoints& set : loop.area_shadows().vir().read_points(0)) {
+        const glm::vec3 offset(set.origin - camera);
+        for (const glm::uvec4& p : set.points) points.emplace_back(glm::uintBitsToFloat(glm::uvec3(p)) + offset, 1.0f);
       }
       // The bound does what vir_splat.comp does: the factored projection
       // (native_splat_ms); the 4x4 product per point and view is timed beside

@@ -35,7 +35,7 @@ using namespace detail;
 std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::FrameGraph& graph, PointSet& set,
                                                                         const VirFrame& frame, uint32_t slot,
                                                                         const TriangleSources& scene,
-                                                                        std::vector<TriangleDraw> draws, bool dynamic) {
+                                                                        std::vector<TriangleDraw> draws) {
   const VirSettings& vir = frame.vir;
   set.origin = frame.camera_position;
 
@@ -43,7 +43,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
 
   SetHandles handles;
   const char* names[8] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces", "deferred"};
-  const std::string set_name = dynamic ? "dynamic" : "static";
+  const std::string& set_name = set.name;
   auto buffers = set.buffers();
   for (size_t i = 0; i < handles.size(); ++i) {
     handles[i] = graph.import_persistent_buffer("vir_" + set_name + "_" + names[i], {buffers[i]->size},

@@ -43,6 +43,32 @@ uint64_t PointSetStats::overflow() const {
   return lost;
 }
 
+std::vector<const PointSetStats*> PointStats::sets() const {
+  std::vector<const PointSetStats*> out;
+  if (static_set.exists) out.push_back(&static_set);
+  for (const NamedPointSetStats& set : dynamic_sets)
+    if (set.stats.exists) out.push_back(&set.stats);
+  return out;
+}
+
+uint64_t PointStats::splatted_points() const {
+  uint64_t points = 0;
+  for (const PointSetStats* set : sets()) points += set->points(0);
+  return points;
+}
+
+uint64_t PointStats::dynamic_points(uint32_t slot) const {
+  uint64_t points = 0;
+  for (const NamedPointSetStats& set : dynamic_sets) points += set.stats.exists ? set.stats.points(slot) : 0;
+  return points;
+}
+
+uint64_t PointStats::overflow() const {
+  uint64_t lost = 0;
+  for (const PointSetStats* set : sets()) lost += set->overflow();
+  return lost;
+}
+
 std::string describe(const PointStats& stats) {
   std::string out = "vir points (level " + std::to_string(stats.lod) + "):";
   auto set = [&](const char* name, const PointSetStats& s) {
@@ -55,7 +81,7 @@ std::string describe(const PointStats& stats) {
            std::to_string(s.generations) + "x);";
   };
   set("static", stats.static_set);
-  set("dynamic", stats.dynamic_set);
+  for (const NamedPointSetStats& dynamic : stats.dynamic_sets) set(dynamic.name.c_str(), dynamic.stats);
   if (stats.static_map_splats > 0) out += " static maps splatted " + std::to_string(stats.static_map_splats) + "x;";
   char memory[64];
   std::snprintf(memory, sizeof(memory), " %.1f MB", static_cast<double>(stats.memory_bytes) / 1e6);
@@ -134,17 +160,70 @@ void VirPoints::read_counters(PointSet& set, uint32_t slot) {
     set.warned_at_limit = true;
     PENUMBRA_WARN("vir: the %s set needs more room than one storage binding holds (%llu bytes): %llu points or "
                   "candidates are dropped in this generation (the hybrid rasterizes the largest mesh instead)",
-                  set.dynamic ? "dynamic" : "static", static_cast<unsigned long long>(range),
+                  set.name.c_str(), static_cast<unsigned long long>(range),
                   static_cast<unsigned long long>(s.overflow()));
   }
   if ((s.overflow() > 0 && growable) || s.pieces > s.piece_capacity) set.valid = false;
 }
 
 void VirPoints::collect_stats() {
-  for (auto& set : sets_)
+  for (PointSet* set : all_sets())
     for (uint32_t slot = 0; slot < set->pending.size(); ++slot) read_counters(*set, slot);
-  stats_.static_set = sets_[0]->stats;
-  stats_.dynamic_set = sets_[1]->stats;
+  stats_.static_set = static_set_->stats;
+  stats_.static_set.exists = static_in_frame_ && static_set_->stats.exists;
+  for (NamedPointSetStats& named : stats_.dynamic_sets) named.stats = set_named(named.name).stats;
+}
+
+std::unique_ptr<VirPoints::PointSet> VirPoints::make_set(std::string name) const {
+  auto set = std::make_unique<PointSet>();
+  set->dynamic = name != "static";
+  set->name = std::move(name);
+  set->pending.assign(frames_in_flight_, false);
+  for (uint32_t i = 0; i < frames_in_flight_; ++i) {
+    set->params.push_back(create_buffer(device_, sizeof(shader::VirParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true));
+    set->readback.push_back(create_buffer(device_, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t),
+                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
+    name_object(device_, set->params.back().buffer, ("vir_" + set->name + "_params").c_str());
+  }
+  return set;
+}
+
+VirPoints::PointSet& VirPoints::set_named(const std::string& name) {
+  if (name == static_set_->name) return *static_set_;
+  for (const auto& set : dynamic_sets_)
+    if (set->name == name) return *set;
+  return *dynamic_sets_.emplace_back(make_set(name));
+}
+
+// A character's set outlives frames it is hidden in (it may come back with
+// the same pose); one whose character left the scene goes. Rare (a scene
+// change), so the device is waited on rather than the frames in flight tracked.
+void VirPoints::drop_departed_sets(std::span<const PointCharacter> characters) {
+  auto departed = [&](const std::unique_ptr<PointSet>& set) {
+    return set->name != "dynamic" && std::none_of(characters.begin(), characters.end(), [&](const PointCharacter& c) {
+             return set->name == "dynamic_" + c.name;
+           });
+  };
+  if (std::none_of(dynamic_sets_.begin(), dynamic_sets_.end(), departed)) return;
+  vkDeviceWaitIdle(device_.device);
+  for (auto& set : dynamic_sets_)
+    if (departed(set)) destroy_set(*set);
+  std::erase_if(dynamic_sets_, departed);
+}
+
+void VirPoints::destroy_set(PointSet& set) {
+  for (Buffer* b : set.buffers())
+    if (b->buffer) destroy_buffer(device_, *b);
+  for (Buffer& b : set.params) destroy_buffer(device_, b);
+  for (Buffer& b : set.readback) destroy_buffer(device_, b);
+  set.params.clear();
+  set.readback.clear();
+}
+
+std::vector<VirPoints::PointSet*> VirPoints::all_sets() const {
+  std::vector<PointSet*> sets{static_set_.get()};
+  for (const auto& set : dynamic_sets_) sets.push_back(set.get());
+  return sets;
 }
 
 void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t triangles, uint64_t expected_points) {
@@ -211,9 +290,9 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   set.hash = create_buffer(device_, hash_size * 2 * sizeof(uint32_t), storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   set.pieces = create_buffer(device_, piece_capacity * piece_bytes, storage, false);
   set.deferred = create_buffer(device_, deferred_capacity * deferred_bytes, storage, false);
-  const char* prefix = set.dynamic ? "vir_dynamic_" : "vir_static_";
-  name_object(device_, set.points.buffer, (std::string(prefix) + "points").c_str());
-  name_object(device_, set.counters.buffer, (std::string(prefix) + "counters").c_str());
+  const std::string prefix = "vir_" + set.name + "_";
+  name_object(device_, set.points.buffer, (prefix + "points").c_str());
+  name_object(device_, set.counters.buffer, (prefix + "counters").c_str());
   set.capacity = capacity;
   set.candidate_capacity = candidate_capacity;
   set.record_capacity = record_capacity;

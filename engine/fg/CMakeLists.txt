@@ -6,6 +6,7 @@ penumbra_module(fg
     frame_graph.cpp
     pass_builder.cpp
     compiler.cpp
+    transient_assignment.cpp
     barriers.cpp
     executor.cpp
     transient_pool.cpp

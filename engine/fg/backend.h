@@ -5,6 +5,7 @@
 //   begin_frame(frame)
 //   for each surviving pass, in order:
 //     create_image/create_buffer   for transients first used here and not yet realized
+//     (create_sharing_memory       for a memory group, all its objects at once)
 //     barriers(pass, batch)        always, once, possibly with an empty batch
 //     begin_pass(pass)             e.g. debug label + timestamp
 //     <the pass's execute callback> records through the backend's context
@@ -19,12 +20,23 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "fg/compiled.h"
 #include "fg/resources.h"
 #include "fg/timing.h"
 
 namespace penumbra::fg {
+
+// One transient of a memory group (TransientPool::acquire_group): objects of
+// different descriptions whose uses never overlap in the frames that use them.
+struct SharedMemoryObject {
+  bool is_image = true;
+  ImageDesc image;    // valid if is_image
+  BufferDesc buffer;  // valid if !is_image
+  UseMask usage = 0;
+  std::string_view debug_name;
+};
 
 class Backend {
  public:
@@ -38,6 +50,19 @@ class Backend {
   // until the GPU is done with the frames that used it.
   virtual void destroy_image(uint64_t physical) = 0;
   virtual void destroy_buffer(uint64_t physical) = 0;
+  // Realize a memory group: one allocation as large as the largest object
+  // needs, every object bound at its start (the graph orders their uses and
+  // puts a barrier between one's last and the next one's first). Returns a
+  // handle per object; each is destroyed on its own (destroy_image/_buffer)
+  // and the memory goes with the last. This default gives each its own
+  // memory: a backend that cannot share loses only the saving.
+  virtual std::vector<uint64_t> create_sharing_memory(std::span<const SharedMemoryObject> objects) {
+    std::vector<uint64_t> physical;
+    for (const SharedMemoryObject& o : objects)
+      physical.push_back(o.is_image ? create_image(o.image, o.usage, o.debug_name)
+                                    : create_buffer(o.buffer, o.usage, o.debug_name));
+    return physical;
+  }
 
   virtual void begin_frame(uint64_t /*frame_index*/) {}
   // The batch to record before `pass` (one vkCmdPipelineBarrier2). Each barrier

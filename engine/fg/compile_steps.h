@@ -11,7 +11,7 @@ void count_references(GraphState& s);                 // 1 (compiler.cpp)
 void cull_from_sinks(GraphState& s);                  // 2
 Status order_passes(GraphState& s);                   // 3
 void compute_lifetimes(GraphState& s);                // 4
-void assign_transients(GraphState& s, TransientPool& pool);  // 5
+void assign_transients(GraphState& s, TransientPool& pool);  // 5 (transient_assignment.cpp)
 void derive_barriers(GraphState& s);                  // 6 (barriers.cpp)
 
 }  // namespace penumbra::fg::detail

@@ -74,10 +74,12 @@ struct ResourceInfo {
   uint32_t last_pass = kNoPass;   // ... and of the last use
   int pool_slot = -1;             // transients that are used: TransientPool slot
   bool pool_reused = false;       // the slot existed before this frame
-  // A transient whose lifetime starts after an earlier one of the same
-  // description ended shares that one's slot (aliasing): this is the earlier
-  // one. Its first barrier waits for the earlier one's last use.
+  // A transient whose lifetime starts after an earlier one ended shares that
+  // one's object (same description) or memory (another description, a
+  // memory group): this is the earlier one. Its first barrier waits for the
+  // earlier one's last use.
   ResourceId aliases = kInvalidResource;
+  bool aliases_memory = false;    // `aliases` shares the memory, not the object
   uint64_t bytes = 0;             // what the object takes (estimate: texels x texel size, or the buffer size)
   ResourceState initial;          // imported: as declared; transient: Undefined, after the
                                   // stages its pool slot was last used in (previous frame)
@@ -90,7 +92,10 @@ struct CompiledGraph {
   std::vector<CulledPass> culled;    // declaration order
   std::vector<ResourceInfo> resources;  // by resource id
   std::vector<Barrier> final_barriers;  // imported resources with a final state, by resource id
-  uint64_t aliased_bytes = 0;  // transient bytes that share a slot with an earlier transient
+  // Transient bytes saved by sharing: an object with an earlier transient of
+  // the same description, or memory with earlier ones of others (a group's
+  // members' bytes less its largest member's). Estimates (ResourceInfo::bytes).
+  uint64_t aliased_bytes = 0;
 };
 
 }  // namespace penumbra::fg

@@ -37,6 +37,13 @@ uint64_t NullBackend::create_buffer(const BufferDesc& desc, UseMask usage, std::
   return handle;
 }
 
+std::vector<uint64_t> NullBackend::create_sharing_memory(std::span<const SharedMemoryObject> objects) {
+  std::string names;
+  for (const SharedMemoryObject& o : objects) names += (names.empty() ? "'" : ", '") + std::string(o.debug_name) + "'";
+  record("share memory: " + names);
+  return Backend::create_sharing_memory(objects);
+}
+
 void NullBackend::destroy_image(uint64_t physical) {
   --live_;
   record("destroy_image " + hex(physical));

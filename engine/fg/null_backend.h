@@ -28,6 +28,8 @@ class NullBackend : public Backend {
 
   uint64_t create_image(const ImageDesc& desc, UseMask usage, std::string_view debug_name) override;
   uint64_t create_buffer(const BufferDesc& desc, UseMask usage, std::string_view debug_name) override;
+  // Logs "share memory: 'a', 'b'", then makes each as create_image/_buffer do.
+  std::vector<uint64_t> create_sharing_memory(std::span<const SharedMemoryObject> objects) override;
   void destroy_image(uint64_t physical) override;
   void destroy_buffer(uint64_t physical) override;
   void begin_frame(uint64_t frame_index) override;

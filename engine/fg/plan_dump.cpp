@@ -44,7 +44,8 @@ std::string describe_resource(const ResourceInfo& r, const detail::ResourceNode&
     if (node.final_state) out += ", final " + describe(*node.final_state, r.is_image);
   } else if (r.pool_slot >= 0) {
     out += ", pool slot " + std::to_string(r.pool_slot) + (r.pool_reused ? " (reused)" : " (new)");
-    if (r.aliases != kInvalidResource) out += ", aliases " + quoted(c.resources[r.aliases].name);
+    if (r.aliases != kInvalidResource)
+      out += ", aliases " + quoted(c.resources[r.aliases].name) + (r.aliases_memory ? " (its memory)" : "");
   }
   return out;
 }
@@ -82,7 +83,8 @@ std::string plan_text(const FrameGraph& graph) {
   for (const ResourceInfo& r : c.resources) out += "  " + describe_resource(r, s.resources[r.id], c) + "\n";
   if (c.aliased_bytes > 0)  // only frames that alias (older plans read the same)
     out += "  aliasing: " + std::to_string(c.aliased_bytes) +
-           " bytes of transients live in the slot of an earlier one whose lifetime ended\n";
+           " bytes saved: transients in the object (same description) or the memory (another) of an earlier one "
+           "whose lifetime ended\n";
   out += "\nfinal barriers:\n";
   if (c.final_barriers.empty()) out += "  none\n";
   for (const Barrier& b : c.final_barriers) out += "  " + describe(b) + "\n";

@@ -8,8 +8,14 @@
 // frame left it in, so the first barrier of the next frame waits for that work.
 // Within one frame two transients share a slot only when they have the same
 // key and the second's lifetime begins after the first's ended (aliasing,
-// decided by compile step 5, not by the pool).
+// decided by compile step 5, not by the pool). Slots of different keys whose
+// lifetimes do not overlap may form a memory group (acquire_group): objects
+// made together into one allocation (Backend::create_sharing_memory), taken,
+// kept and destroyed together, with one history: the state the group's
+// memory was last left in, whichever member left it.
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,6 +44,14 @@ class TransientPool {
     bool has_history = false; // a frame has executed with it
     ResourceState last_state; // what that frame left it in
     std::string debug_name;
+    int group = -1;           // its memory group, or -1: memory of its own
+  };
+  struct Group {
+    std::vector<uint32_t> slots;  // in the order their lifetimes follow each other
+    bool live = false;
+    bool taken = false;
+    bool has_history = false;
+    ResourceState last_state;     // what the last frame left the shared memory in
   };
 
   explicit TransientPool(uint32_t max_idle_frames = 3) : max_idle_frames_(max_idle_frames) {}
@@ -49,23 +63,34 @@ class TransientPool {
   // A slot for `key` not yet taken this frame: an existing one with the same
   // key if there is one (`reused` = true), else a new, unrealized one.
   uint32_t acquire(const PoolKey& key, uint64_t frame, std::string_view debug_name, bool* reused);
-  // The physical object of a slot, created through the backend on first need.
+  // A group for these keys (in this order) not yet taken this frame: an
+  // existing one of the same keys (`reused` = true), else new unrealized slots.
+  uint32_t acquire_group(std::span<const PoolKey> keys, std::span<const std::string> debug_names, uint64_t frame,
+                         bool* reused);
+  // The physical object of a slot, created through the backend on first need
+  // (a group member: the whole group at once).
   uint64_t realize(uint32_t slot, Backend& backend);
+  // What the frame left the slot's object (a group member: the group's memory) in.
   void remember_state(uint32_t slot, const ResourceState& state);
+  // What the last frame left the slot's memory in; nullopt: no frame yet.
+  std::optional<ResourceState> history(uint32_t slot) const;
   // Destroy live slots not acquired in the last `max_idle_frames` frames.
   void end_frame(uint64_t frame, Backend& backend);
   // Destroy everything (shutdown, or before the backend goes away).
   void release_all(Backend& backend);
 
   const Slot& slot(uint32_t index) const { return slots_.at(index); }
+  const Group& group(uint32_t index) const { return groups_.at(index); }
   uint32_t slot_count() const { return static_cast<uint32_t>(slots_.size()); }
   uint32_t realized_count() const;
   uint32_t max_idle_frames() const { return max_idle_frames_; }
 
  private:
   void destroy(Slot& slot, Backend& backend);
+  uint32_t vacant_slot();
 
   std::vector<Slot> slots_;
+  std::vector<Group> groups_;
   uint32_t max_idle_frames_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 
 #include "core/log.h"
 #include "fg_vulkan/vulkan_mapping.h"
@@ -32,6 +33,17 @@ const double* find_latest(const std::vector<std::pair<std::string, double>>& tab
   return nullptr;
 }
 
+ImageCreateInfo image_create_info(const fg::ImageDesc& desc, fg::UseMask usage) {
+  ImageCreateInfo info;
+  info.format = to_vk_format(desc.format);
+  info.extent = {desc.width, desc.height};
+  info.layers = desc.layers;
+  info.mip_levels = desc.mip_levels;
+  info.usage = to_vk_image_usage(usage);
+  if (desc.array_view) info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+  return info;
+}
+
 }  // namespace
 
 VulkanBackend::VulkanBackend(Device& device, BackendOptions options) : device_(device), options_(options) {
@@ -51,6 +63,10 @@ VulkanBackend::~VulkanBackend() {
   release_finished_destroys();  // everything has finished, so this releases them all
   for (auto& image : images_) penumbra::destroy_image(device_, *image);
   for (auto& buffer : buffers_) penumbra::destroy_buffer(device_, *buffer);
+  std::set<SharedMemory*> freed;  // a group's memory once, after all its objects
+  for (auto& [physical, shared] : shared_of_)
+    if (freed.insert(shared.get()).second) free_memory(device_, shared->memory);
+  shared_of_.clear();
   for (FrameSlot& slot : slots_) {
     slot.resources.reset();
     destroy_gpu_timer(device_, slot.timer);
@@ -85,14 +101,7 @@ std::vector<std::string> VulkanBackend::host_timed_passes() const {
 }
 
 uint64_t VulkanBackend::create_image(const fg::ImageDesc& desc, fg::UseMask usage, std::string_view debug_name) {
-  ImageCreateInfo info;
-  info.format = to_vk_format(desc.format);
-  info.extent = {desc.width, desc.height};
-  info.layers = desc.layers;
-  info.mip_levels = desc.mip_levels;
-  info.usage = to_vk_image_usage(usage);
-  if (desc.array_view) info.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
-  auto image = std::make_unique<Image>(penumbra::create_image(device_, info));
+  auto image = std::make_unique<Image>(penumbra::create_image(device_, image_create_info(desc, usage)));
   const std::string name(debug_name);
   name_object(device_, image->image, name.c_str());
   images_.push_back(std::move(image));
@@ -112,15 +121,92 @@ uint64_t VulkanBackend::create_buffer(const fg::BufferDesc& desc, fg::UseMask us
 void VulkanBackend::destroy_image(uint64_t physical) {
   auto it = std::find_if(images_.begin(), images_.end(), [&](auto& i) { return physical_handle(*i) == physical; });
   PENUMBRA_ASSERT(it != images_.end(), "VulkanBackend::destroy_image: not a transient of this backend");
-  pending_destroys_.push_back({timeline_.value, std::move(*it), nullptr});
+  PendingDestroy pending{timeline_.value, std::move(*it), nullptr};
+  leave_shared_memory(physical, pending);
+  pending_destroys_.push_back(std::move(pending));
   images_.erase(it);
 }
 
 void VulkanBackend::destroy_buffer(uint64_t physical) {
   auto it = std::find_if(buffers_.begin(), buffers_.end(), [&](auto& b) { return physical_handle(*b) == physical; });
   PENUMBRA_ASSERT(it != buffers_.end(), "VulkanBackend::destroy_buffer: not a transient of this backend");
-  pending_destroys_.push_back({timeline_.value, nullptr, std::move(*it)});
+  PendingDestroy pending{timeline_.value, nullptr, std::move(*it)};
+  leave_shared_memory(physical, pending);
+  pending_destroys_.push_back(std::move(pending));
   buffers_.erase(it);
+}
+
+void VulkanBackend::leave_shared_memory(uint64_t physical, PendingDestroy& pending) {
+  auto shared = shared_of_.find(physical);
+  if (shared == shared_of_.end()) return;
+  if (--shared->second->objects == 0) pending.shared_memory = shared->second->memory;
+  shared_of_.erase(shared);
+}
+
+std::vector<uint64_t> VulkanBackend::create_sharing_memory(std::span<const fg::SharedMemoryObject> objects) {
+  std::vector<uint64_t> physical;
+  std::vector<Image*> images;  // by object; null for a buffer
+  std::vector<Buffer*> buffers;
+  VkMemoryRequirements needs{0, 1, ~0u};
+  for (const fg::SharedMemoryObject& o : objects) {
+    VkMemoryRequirements r{};
+    if (o.is_image) {
+      images_.push_back(std::make_unique<Image>(create_unbound_image(device_, image_create_info(o.image, o.usage))));
+      vkGetImageMemoryRequirements(device_.device, images_.back()->image, &r);
+      physical.push_back(physical_handle(*images_.back()));
+      images.push_back(images_.back().get());
+      buffers.push_back(nullptr);
+    } else {
+      buffers_.push_back(
+          std::make_unique<Buffer>(create_unbound_buffer(device_, o.buffer.size, to_vk_buffer_usage(o.usage))));
+      vkGetBufferMemoryRequirements(device_.device, buffers_.back()->buffer, &r);
+      physical.push_back(physical_handle(*buffers_.back()));
+      images.push_back(nullptr);
+      buffers.push_back(buffers_.back().get());
+    }
+    needs.size = std::max(needs.size, r.size);
+    needs.alignment = std::max(needs.alignment, r.alignment);
+    needs.memoryTypeBits &= r.memoryTypeBits;
+  }
+  auto shared = std::make_shared<SharedMemory>();
+  if (needs.memoryTypeBits != 0) shared->memory = allocate_memory(device_, needs, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const std::string name(objects[i].debug_name);
+    if (objects[i].is_image) {
+      Image& image = *images[i];
+      if (!shared->memory.memory) {  // no type every member takes: memory of its own
+        VkMemoryRequirements r;
+        vkGetImageMemoryRequirements(device_.device, image.image, &r);
+        image.memory = allocate_memory(device_, r, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+      }
+      bind_image_memory(device_, image, shared->memory.memory ? shared->memory.memory : image.memory.memory, 0);
+      name_object(device_, image.image, name.c_str());
+    } else {
+      Buffer& buffer = *buffers[i];
+      if (!shared->memory.memory) {
+        VkMemoryRequirements r;
+        vkGetBufferMemoryRequirements(device_.device, buffer.buffer, &r);
+        buffer.memory = allocate_memory(device_, r, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+      }
+      VK_CHECK(vkBindBufferMemory(device_.device, buffer.buffer,
+                                  shared->memory.memory ? shared->memory.memory : buffer.memory.memory, 0));
+      name_object(device_, buffer.buffer, name.c_str());
+    }
+    if (shared->memory.memory) {
+      ++shared->objects;
+      shared_of_[physical[i]] = shared;
+    }
+  }
+  return physical;
+}
+
+VkDeviceMemory VulkanBackend::memory_of(uint64_t physical) const {
+  if (auto shared = shared_of_.find(physical); shared != shared_of_.end()) return shared->second->memory.memory;
+  for (const auto& image : images_)
+    if (physical_handle(*image) == physical) return image->memory.memory;
+  for (const auto& buffer : buffers_)
+    if (physical_handle(*buffer) == physical) return buffer->memory.memory;
+  return VK_NULL_HANDLE;
 }
 
 void VulkanBackend::release_finished_destroys() {
@@ -129,6 +215,7 @@ void VulkanBackend::release_finished_destroys() {
     if (pending.after_value > completed) return false;
     if (pending.image) penumbra::destroy_image(device_, *pending.image);
     if (pending.buffer) penumbra::destroy_buffer(device_, *pending.buffer);
+    free_memory(device_, pending.shared_memory);  // after its last object
     return true;
   });
 }

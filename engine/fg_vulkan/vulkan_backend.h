@@ -20,6 +20,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -88,6 +89,12 @@ class VulkanBackend final : public fg::Backend {
   uint64_t create_buffer(const fg::BufferDesc& desc, fg::UseMask usage, std::string_view debug_name) override;
   void destroy_image(uint64_t physical) override;
   void destroy_buffer(uint64_t physical) override;
+  // One allocation for a memory group: as large and as aligned as its largest
+  // and strictest member, of a type every member takes (where there is none,
+  // each gets its own, and the plan's saving is not made).
+  std::vector<uint64_t> create_sharing_memory(std::span<const fg::SharedMemoryObject> objects) override;
+  // The memory behind a live transient (its own or its group's); for tests.
+  VkDeviceMemory memory_of(uint64_t physical) const;
   void begin_frame(uint64_t frame_index) override;
   void barriers(const fg::CompiledPass& pass, std::span<const fg::Barrier> batch) override;
   void begin_pass(const fg::CompiledPass& pass) override;
@@ -113,6 +120,11 @@ class VulkanBackend final : public fg::Backend {
     uint64_t after_value;  // timeline value after which the GPU no longer uses it
     std::unique_ptr<Image> image;
     std::unique_ptr<Buffer> buffer;
+    Allocation shared_memory = {};  // a memory group's, with its last object
+  };
+  struct SharedMemory {
+    Allocation memory;
+    uint32_t objects = 0;  // live objects bound to it
   };
 
   bool isolates(const fg::CompiledPass& pass) const;
@@ -122,6 +134,9 @@ class VulkanBackend final : public fg::Backend {
   void record_batch(std::span<const fg::Barrier> batch);
   void resolve_slot(FrameSlot& slot);
   void release_finished_destroys();
+  // The object's share of its group's memory given up; the memory itself
+  // when it was the last (into `pending`).
+  void leave_shared_memory(uint64_t physical, PendingDestroy& pending);
 
   Device& device_;
   BackendOptions options_;
@@ -134,6 +149,7 @@ class VulkanBackend final : public fg::Backend {
   std::vector<std::unique_ptr<Image>> images_;
   std::vector<std::unique_ptr<Buffer>> buffers_;
   std::vector<PendingDestroy> pending_destroys_;
+  std::map<uint64_t, std::shared_ptr<SharedMemory>> shared_of_;  // memory-group objects by physical handle
   TimingCalibration calibration_;
   bool calibrating_ = false;
   uint64_t calibration_frames_ = 0;

@@ -32,11 +32,12 @@ Status check_buffer_limits(const Device& device, VkDeviceSize size, VkBufferUsag
   return Ok{};
 }
 
-Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible,
-                     VkDeviceSize binding_range) {
+namespace {
+
+Buffer create_buffer_object(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                            VkDeviceSize binding_range) {
   Status fits = check_buffer_limits(device, size, usage, binding_range);
   PENUMBRA_ASSERT(fits.ok(), "create_buffer: " + fits.error().message);
-
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
@@ -44,6 +45,20 @@ Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags
   Buffer buffer;
   buffer.size = size;
   VK_CHECK(vkCreateBuffer(device.device, &info, nullptr, &buffer.buffer));
+  return buffer;
+}
+
+}  // namespace
+
+Buffer create_unbound_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage) {
+  PENUMBRA_ASSERT(!(usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT),
+                  "create_unbound_buffer: addressed buffers need memory of their own");
+  return create_buffer_object(device, size, usage, 0);
+}
+
+Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible,
+                     VkDeviceSize binding_range) {
+  Buffer buffer = create_buffer_object(device, size, usage, binding_range);
 
   VkMemoryRequirements requirements;
   vkGetBufferMemoryRequirements(device.device, buffer.buffer, &requirements);

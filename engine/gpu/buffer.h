@@ -37,6 +37,10 @@ Status check_buffer_limits(const Device& device, VkDeviceSize size, VkBufferUsag
 // Size 0 or a size past a limit is a programmer error (asserts, naming the limit).
 Buffer create_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible,
                      VkDeviceSize binding_range = 0);
+// A device-local buffer without memory (Buffer::memory stays empty), for
+// memory it shares with others (fg's memory groups); destroy_buffer then
+// frees no memory: the sharer owns it.
+Buffer create_unbound_buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage);
 void destroy_buffer(const Device& device, Buffer& buffer);
 
 // Copies `size` bytes into `buffer` at `offset`: memcpy when mapped, else

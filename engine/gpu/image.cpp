@@ -58,7 +58,7 @@ Status check_image_limits(const Device& device, const ImageCreateInfo& info) {
   return Ok{};
 }
 
-Image create_image(const Device& device, const ImageCreateInfo& info) {
+Image create_unbound_image(const Device& device, const ImageCreateInfo& info) {
   Status fits = check_image_limits(device, info);
   PENUMBRA_ASSERT(fits.ok(), "create_image: " + fits.error().message);
   const VkImageViewType view_type = info.view_type != VK_IMAGE_VIEW_TYPE_MAX_ENUM
@@ -74,6 +74,7 @@ Image create_image(const Device& device, const ImageCreateInfo& info) {
   image.mip_levels = info.mip_levels;
   image.aspect = aspect_of(info.format);
   image.view_type = view_type;
+  image.usage = info.usage;
 
   VkImageCreateInfo create{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   create.imageType = VK_IMAGE_TYPE_2D;
@@ -87,16 +88,24 @@ Image create_image(const Device& device, const ImageCreateInfo& info) {
   create.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   create.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VK_CHECK(vkCreateImage(device.device, &create, nullptr, &image.image));
+  return image;
+}
 
-  VkMemoryRequirements requirements;
-  vkGetImageMemoryRequirements(device.device, image.image, &requirements);
-  image.memory = allocate_memory(device, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkBindImageMemory(device.device, image.image, image.memory.memory, 0));
+void bind_image_memory(const Device& device, Image& image, VkDeviceMemory memory, VkDeviceSize offset) {
+  VK_CHECK(vkBindImageMemory(device.device, image.image, memory, offset));
   // Views exist only for usages that take one; a transfer-only image has none.
   const VkImageUsageFlags viewed = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
                                    VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
-  if (info.usage & viewed) image.view = create_view(device, image, view_type, 0, info.layers);
+  if (image.usage & viewed) image.view = create_view(device, image, image.view_type, 0, image.layers);
+}
+
+Image create_image(const Device& device, const ImageCreateInfo& info) {
+  Image image = create_unbound_image(device, info);
+  VkMemoryRequirements requirements;
+  vkGetImageMemoryRequirements(device.device, image.image, &requirements);
+  image.memory = allocate_memory(device, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  bind_image_memory(device, image, image.memory.memory, 0);
   return image;
 }
 

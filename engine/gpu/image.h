@@ -33,6 +33,7 @@ struct Image {
   uint32_t mip_levels = 1;
   VkImageAspectFlags aspect = 0;  // color, depth, or depth|stencil
   VkImageViewType view_type = VK_IMAGE_VIEW_TYPE_2D;
+  VkImageUsageFlags usage = 0;
 };
 
 // COLOR, DEPTH, or DEPTH|STENCIL as the format has them.
@@ -44,6 +45,11 @@ VkImageAspectFlags aspect_of(VkFormat format);
 Status check_image_limits(const Device& device, const ImageCreateInfo& info);
 
 Image create_image(const Device& device, const ImageCreateInfo& info);
+// The image without memory (Image::memory stays empty), for memory it shares
+// with others (fg's memory groups); bind_image_memory binds it and makes its
+// view. destroy_image then frees no memory: the sharer owns it.
+Image create_unbound_image(const Device& device, const ImageCreateInfo& info);
+void bind_image_memory(const Device& device, Image& image, VkDeviceMemory memory, VkDeviceSize offset);
 void destroy_image(const Device& device, Image& image);
 
 // A sampler of level 0 with `filter`, clamped to the edge; `compare` makes it

@@ -1,7 +1,9 @@
-// Aliasing (compile step 5): a transient whose lifetime starts after an
-// earlier transient of the same description ended takes that one's slot, so
-// one object serves both; its first barrier waits for the earlier one's last
-// use, and the plan reports the bytes shared.
+// Aliasing (compile step 5, transient_assignment.cpp): a transient whose
+// lifetime starts after an earlier transient of the same description ended
+// takes that one's slot, so one object serves both; one of another
+// description shares the earlier one's memory (a memory group); either way
+// its first barrier waits for the earlier one's last use, and the plan
+// reports the bytes saved.
 #include "fg/null_backend.h"
 #include "fg/plan_dump.h"
 #include "fg_test_util.h"
@@ -108,6 +110,89 @@ TEST_F(Aliasing, ASinkKeepsItsSlot) {
   ASSERT_LT(g.compiled().resources[0].last_pass, g.compiled().resources[1].first_pass) << plan_text(g);
   EXPECT_EQ(g.compiled().aliased_bytes, 0u);
   EXPECT_NE(g.compiled().resources[0].pool_slot, g.compiled().resources[1].pool_slot);
+}
+
+const BufferDesc kScratch{64u * 32u * 2u};  // half of kOther's bytes
+
+// first (kTarget) -> middle (kOther) -> scratch (a buffer) -> sink: `first`
+// ends before `scratch` begins; with `first_read_late` the scratch pass
+// reads `first` too, so their lifetimes overlap.
+const CompiledGraph& build_mixed(FrameGraph& g, bool first_read_late) {
+  g.reset();
+  const ImageHandle first = g.add_pass<Out>(
+      "first", [&](PassBuilder& b, Out& d) { d.out = b.write(b.create_image("first", kTarget), Use::ColorAttachment); },
+      kNoExecute).out;
+  const ImageHandle middle = g.add_pass<InOut>(
+      "middle",
+      [&](PassBuilder& b, InOut& d) {
+        d.in = b.read(first, Use::SampledRead, Stage::Fragment);
+        d.out = b.write(b.create_image("middle", kOther), Use::ColorAttachment);
+      },
+      kNoExecute).out;
+  struct Scratch { ImageHandle middle, first; BufferHandle out; };
+  const BufferHandle scratch = g.add_pass<Scratch>(
+      "scratch",
+      [&](PassBuilder& b, Scratch& d) {
+        d.middle = b.read(middle, Use::SampledRead, Stage::Compute);
+        if (first_read_late) d.first = b.read(first, Use::SampledRead, Stage::Compute);
+        d.out = b.write(b.create_buffer("scratch", kScratch), Use::StorageWrite, Stage::Compute);
+      },
+      kNoExecute).out;
+  struct Sink { BufferHandle in; };
+  g.add_pass<Sink>(
+      "sink",
+      [&](PassBuilder& b, Sink& d) {
+        d.in = b.read(scratch, Use::StorageRead, Stage::Compute);
+        b.side_effect();
+      },
+      kNoExecute);
+  EXPECT_TRUE(g.compile().ok());
+  return g.compiled();
+}
+
+TEST_F(Aliasing, AnotherDescriptionSharesTheMemoryOfOneThatEnded) {
+  FrameGraph g;
+  NullBackend backend;
+  for (int frame = 0; frame < 2; ++frame) {
+    const CompiledGraph& c = build_mixed(g, false);
+    const ResourceInfo& first = c.resources[0];
+    const ResourceInfo& scratch = c.resources[2];
+    ASSERT_EQ(scratch.name, "scratch");
+    EXPECT_EQ(scratch.aliases, first.id);
+    EXPECT_TRUE(scratch.aliases_memory);
+    EXPECT_NE(scratch.pool_slot, first.pool_slot) << "an object of its own";
+    EXPECT_EQ(c.aliased_bytes, 64u * 32u * 2u) << "the group holds the larger; the smaller is saved";
+    EXPECT_NE(plan_text(g).find("aliases 'first' (its memory)"), std::string::npos) << plan_text(g);
+    // Its first barrier waits for `middle`'s read of `first`.
+    bool waits = false;
+    for (const CompiledPass& p : c.passes)
+      for (const Barrier& b : p.barriers)
+        waits = waits || (p.name == "scratch" && b.name == "scratch" && b.src.stages == Stage::Fragment);
+    EXPECT_TRUE(waits) << plan_text(g);
+    if (frame == 1) {  // the group's memory was last left by `scratch` (the sink's read, in compute)
+      EXPECT_EQ(first.initial.stages, Stage::Compute) << plan_text(g);
+      EXPECT_EQ(first.initial.layout, Layout::Undefined);
+    }
+    backend.clear_log();
+    g.execute(backend);
+    const std::string log = backend.log_text();
+    EXPECT_EQ(log.find("share memory: 'first', 'scratch'") != std::string::npos, frame == 0) << log;
+    EXPECT_EQ(log.find("create_") != std::string::npos, frame == 0) << "the group is kept: " << log;
+  }
+  EXPECT_EQ(backend.live_objects(), 3u);
+  g.release_transients(backend);
+  EXPECT_EQ(backend.live_objects(), 0u);
+}
+
+TEST_F(Aliasing, OverlappingLifetimesShareNoMemory) {
+  FrameGraph g;
+  const CompiledGraph& c = build_mixed(g, true);
+  EXPECT_EQ(c.resources[2].aliases, kInvalidResource);
+  EXPECT_EQ(c.aliased_bytes, 0u);
+  NullBackend backend;
+  g.execute(backend);
+  EXPECT_EQ(backend.log_text().find("share memory"), std::string::npos) << backend.log_text();
+  g.release_transients(backend);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ add_executable(gpu_tests
   compute_test.cpp
   device_test.cpp
   frame_resources_test.cpp
+  shared_memory_test.cpp
   image_test.cpp
   test_pipelines.cpp
   shader_reflection_test.cpp
@@ -27,3 +28,8 @@ if(XVFB_RUN)
     ${XVFB_RUN} -a $<TARGET_FILE:gpu_tests> --gtest_filter=Window*)
   set_tests_properties(gpu_window_tests_xvfb PROPERTIES LABELS window FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
 endif()
+# The memory groups once more under synchronization validation: the barrier
+# from one group member's last use to the next one's first is what it checks.
+add_test(NAME gpu_shared_memory_sync_validation COMMAND gpu_tests --gtest_filter=SharedMemory*)
+set_tests_properties(gpu_shared_memory_sync_validation PROPERTIES LABELS gpu
+  ENVIRONMENT PENUMBRA_SYNC_VALIDATION=1 FAIL_REGULAR_EXPRESSION "FAILED|SKIPPED")

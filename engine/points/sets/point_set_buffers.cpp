@@ -239,7 +239,16 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
   auto initially = [](uint64_t forced, uint64_t own) { return forced ? forced : own; };
   const InitialCapacities& forced = vir.initial_capacities;
   const uint64_t first = grow && vir.first_frame_room ? expected_points : 0;
-  uint64_t capacity = sized(set.wanted_points, std::max<uint64_t>(vir.point_capacity, first), sizeof(glm::uvec4));
+  // A character's set starts at what its triangles are expected to make
+  // (first_frame_points bounds skinned sets by their triangles), not at the
+  // floor the static set gets: one set per character would otherwise hold
+  // point_capacity points (16 MB by default) however small the character,
+  // and clear a hash sized from them every generation. It never shrinks:
+  // following the expectation down and up again as the resolution or the
+  // density change would reallocate the set each time.
+  const uint64_t initial = set.dynamic && first ? std::max(first, set.capacity)
+                                                : std::max<uint64_t>(vir.point_capacity, first);
+  uint64_t capacity = sized(set.wanted_points, initial, sizeof(glm::uvec4));
   if (const uint64_t most = device_.limits.maxBufferSize; most)
     capacity = std::min(capacity, most / (sizeof(glm::uvec4) * vir.levels));
   // Candidates: centroids of sub-pixel triangles at every level plus clamped

@@ -113,7 +113,6 @@ void Renderer::draw_meshes(VkCommandBuffer cmd, VkPipelineLayout layout, const F
           subset.outline_views ? points::choose_outline(mesh.outlines, draw.model, bounds_centre(draw.world_bounds),
                                                         bounds_half_extent(draw.world_bounds), *subset.outline_views)
                                : 0;
-      if (debug.coarsest_outlines) level = mesh.outlines.count - 1;
       vkCmdDrawIndexed(cmd, 3 * mesh.outlines.triangles[level], instances, mesh.outline_first[level],
                        mesh.vertex_offset, 0);
     } else
@@ -172,7 +171,6 @@ ShadowCasters Renderer::shadow_casters(const FramePacket& packet) const {
   ShadowCasters casters;
   casters.draw = [this, &packet](VkCommandBuffer cmd, VkPipelineLayout layout, std::span<const VkBuffer> skinned,
                                  glm::uvec4 params, uint32_t instances, const DrawSubset& subset) {
-    if (debug.vir_raster_meshes_draw_nothing && !subset.only.empty()) return;  // only the hybrid draws a subset
     draw_meshes(cmd, layout, packet, skinned, params, instances, subset);
   };
   if (packet.area.technique != ShadowTechnique::Vir) return casters;

@@ -61,12 +61,11 @@ struct FrameOutput {
   OverlayRecorder overlay;
 };
 
-// Deliberately broken variants of internals that image tests must catch
-// (those a test can break from outside, through a system of its own, live in
-// tests/support/broken_variants.h instead).
+// The one deliberately broken variant a test cannot make from outside (the
+// rest are systems of the tests' own, tests/support/broken_variants.h): the
+// hybrid's atomic raster drawn into the kept static maps themselves, a choice
+// inside VirShadows::add_maps that no component reaches.
 struct RenderDebug {
-  bool vir_raster_meshes_draw_nothing = false;  // VIR's hybrid leaves its raster meshes out of the maps
-  bool coarsest_outlines = false;  // outlines are drawn at their coarsest level, whatever the texel (broken on purpose)
   bool raster_into_kept_maps = false;  // VIR's hybrid draws moving raster meshes into the kept static maps (trails)
 };
 

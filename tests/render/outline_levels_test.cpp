@@ -16,6 +16,7 @@
 #include "frame/frame_loop.h"
 #include "render/mesh_outline.h"
 #include "scene_builder.h"
+#include "support/broken_variants.h"
 #include "support/frame_captures.h"
 
 namespace penumbra::render {
@@ -152,7 +153,7 @@ class OutlineLevelsGpuTest : public GpuTest {
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
-    loop.value()->renderer().debug.coarsest_outlines = coarsest;
+    if (coarsest) test_support::coarsest_outlines(*loop.value());
     for (int frame = 0; frame < 2; ++frame) {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;

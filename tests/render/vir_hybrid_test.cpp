@@ -21,6 +21,7 @@
 #include "render/mesh_shapes.h"
 #include "scene_builder.h"
 #include "vir_coverage.h"
+#include "support/broken_variants.h"
 #include "support/frame_captures.h"
 
 namespace penumbra::render {
@@ -212,7 +213,7 @@ class VirHybridTest : public GpuTest {
     auto loop = FrameLoop::create(device(), options);
     EXPECT_TRUE(loop.ok()) << loop.error().message;
     if (!loop.ok()) return {};
-    loop.value()->renderer().debug.vir_raster_meshes_draw_nothing = broken;
+    if (broken) test_support::hybrid_raster_meshes_draw_nothing(*loop.value());
     for (int frame = 0; frame < 3; ++frame) {
       const Status status = loop.value()->render_offscreen();
       EXPECT_TRUE(status.ok()) << status.error().message;

@@ -43,7 +43,53 @@ void empty_shadow_map(Registry& registry, CommandBuffer&, const FrameContext&) {
       });
 }
 
+// The casters' draw, as the shadow_maps system will hand it on, replaced by `broken(draw)`.
+template <typename Broken>
+void wrap_caster_draw(Registry& registry, Broken broken) {
+  registry.view<render::AreaShadowPoints>().each([&](ecs::Entity, render::AreaShadowPoints& points) {
+    if (points.made) points.casters.draw = broken(points.casters.draw);
+  });
+}
+
+void draw_no_subsets(Registry& registry, CommandBuffer&, const FrameContext&) {
+  wrap_caster_draw(registry, [](render::DrawScene draw) -> render::DrawScene {
+    return [draw](VkCommandBuffer cmd, VkPipelineLayout layout, std::span<const VkBuffer> skinned,
+                  glm::uvec4 params, uint32_t instances, const render::DrawSubset& subset) {
+      if (subset.only.empty()) draw(cmd, layout, skinned, params, instances, subset);
+    };
+  });
+}
+
+void draw_coarsest_outlines(Registry& registry, CommandBuffer&, const FrameContext&) {
+  wrap_caster_draw(registry, [](render::DrawScene draw) -> render::DrawScene {
+    return [draw](VkCommandBuffer cmd, VkPipelineLayout layout, std::span<const VkBuffer> skinned,
+                  glm::uvec4 params, uint32_t instances, const render::DrawSubset& subset) {
+      if (!subset.outlines || !subset.outline_views) return draw(cmd, layout, skinned, params, instances, subset);
+      points::HybridViews any_error = *subset.outline_views;
+      any_error.outline_texels = 1e30f;  // every level's error is allowed: the coarsest is chosen
+      render::DrawSubset coarse = subset;
+      coarse.outline_views = &any_error;
+      draw(cmd, layout, skinned, params, instances, coarse);
+    };
+  });
+}
+
+void add_caster_wrap(render::FrameLoop& loop, const char* name, ecs::SystemFn run) {
+  loop.schedule().add_system({.name = name,
+                              .phase = ecs::Phase::Render,
+                              .writes = ecs::components<render::AreaShadowPoints>(),
+                              .after = {"shadow_points"},
+                              .before = {"shadow_maps"},
+                              .run = run});
+}
+
 }  // namespace
+
+void hybrid_raster_meshes_draw_nothing(render::FrameLoop& loop) {
+  add_caster_wrap(loop, "broken_hybrid_draws_nothing", &draw_no_subsets);
+}
+
+void coarsest_outlines(render::FrameLoop& loop) { add_caster_wrap(loop, "broken_coarsest_outlines", &draw_coarsest_outlines); }
 
 void drop_skinned_draws(render::FrameLoop& loop) {
   loop.schedule().add_system({.name = "broken_drop_skinned_draws",

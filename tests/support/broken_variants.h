@@ -17,4 +17,15 @@ void drop_skinned_draws(render::FrameLoop& loop);
 // directional_shadow and shade; the real shadow pass is then culled).
 void empty_directional_shadow_map(render::FrameLoop& loop);
 
+// VIR's hybrid draws its raster meshes into nothing: the maps hold only the
+// points (system broken_hybrid_draws_nothing, between shadow_points and
+// shadow_maps, wraps the casters' draw so that a call for a subset of the
+// draws, which only the hybrid's raster meshes make, records nothing).
+void hybrid_raster_meshes_draw_nothing(render::FrameLoop& loop);
+
+// Raster outlines are drawn at their coarsest level whatever the texel (the
+// same wrap hands the draw outline views that allow any error; with
+// VirSettings::outline_levels off there are none and nothing changes).
+void coarsest_outlines(render::FrameLoop& loop);
+
 }  // namespace penumbra::test_support

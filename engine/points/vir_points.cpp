@@ -143,11 +143,17 @@ Status VirPoints::check_settings(const VirSettings& vir) const {
 }
 
 
-// The draws split into the static set and one set per character, with what
-// each set's points depend on: the light, the views' finest texel and nearest
-// plane (rounded, see quantize_down), the settings and the set's draws.
-std::vector<VirPoints::SetInput> VirPoints::set_inputs(const VirFrame& frame,
-                                                       std::span<const TriangleDraw> draws) const {
+// The draws split into point sets, with what each set's points depend on:
+// the light, the views' finest texel and nearest plane (rounded, see
+// quantize_down), the settings and the set's draws. Static draws make the
+// static set. The characters that moved this frame (their skin pass ran)
+// share one set, "dynamic", made in one generation however many they are;
+// each that holds still has a set of its own, "dynamic_<name>", made once
+// when it stops and kept while it stays still, so a paused character costs
+// nothing while others walk. Without cache_points every character is in
+// "dynamic" (everything is made each frame anyway).
+std::vector<VirPoints::SetInput> VirPoints::set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws,
+                                                       const TriangleSources& scene) const {
   const VirSettings& vir = frame.vir;
   const lights::AreaLightShape& shape = frame.shape;
   const RateInputs inputs = rate_inputs(frame);
@@ -161,13 +167,20 @@ std::vector<VirPoints::SetInput> VirPoints::set_inputs(const VirFrame& frame,
                      static_cast<uint32_t>(vir.coherence_culling), static_cast<uint32_t>(vir.conservative),
                      static_cast<uint32_t>(uses_lattice(vir)), static_cast<uint32_t>(vir.generator)})
     h = lights::hash_combine(h, u);
-  // Static first, then the characters as the frame lists them, then skinned
-  // draws no character claims: the order the splat reads them in.
-  std::vector<SetInput> in{{"static", {}, h, 0}};
+  std::vector<uint8_t> moved(frame.characters.size(), vir.cache_points ? 0 : 1);
+  for (const TriangleDraw& d : draws)
+    if (d.character >= 0 && d.skinned_vertices >= 0 &&
+        scene.skinned.at(static_cast<size_t>(d.skinned_vertices)).version > 0)
+      moved.at(static_cast<size_t>(d.character)) = 1;
+  // Static first, then the moving characters' set, then the still ones: the
+  // order the splat reads them in.
+  std::vector<SetInput> in{{"static", {}, h, 0}, {"dynamic", {}, h, 0}};
   for (const PointCharacter& c : frame.characters) in.push_back({"dynamic_" + c.name, {}, h, 0});
-  in.push_back({"dynamic", {}, h, 0});
   for (const TriangleDraw& d : draws) {
-    const std::string name = point_set_name(d.skinned_vertices >= 0, d.character, frame.characters);
+    const bool own_set = d.character >= 0 && !moved.at(static_cast<size_t>(d.character));
+    const std::string name = d.skinned_vertices < 0 ? "static"
+                             : own_set ? point_set_name(true, d.character, frame.characters)
+                                       : "dynamic";
     SetInput& set = *std::find_if(in.begin(), in.end(), [&](const SetInput& s) { return s.name == name; });
     set.draws.push_back(d);
     set.triangles += d.index_count / 3;
@@ -179,8 +192,9 @@ std::vector<VirPoints::SetInput> VirPoints::set_inputs(const VirFrame& frame,
   return in;
 }
 
-// Each set made again where its inputs changed (or, for a character's set,
-// its pose did: its skin pass ran this frame), else skipped with the reason;
+// Each set made again where its inputs changed (or, for the moving
+// characters' set, a pose did: a skin pass ran this frame), else skipped
+// with the reason;
 // then the counters and points every set's reader uses this frame: the
 // versions just generated, or the kept buffers in the state the last frame
 // left them in.
@@ -190,6 +204,12 @@ std::vector<VirPoints::SetRead> VirPoints::add_generations(fg::FrameGraph& graph
   const VirSettings& vir = frame.vir;
   for (const PointCharacter& c : frame.characters)
     if (!c.hidden.empty()) graph.skip_pass("vir_points_dynamic_" + c.name, c.hidden);
+  // A character that moves holds none of its own set's points any more.
+  for (const SetInput& in : inputs)
+    if (in.name == "dynamic")
+      for (const TriangleDraw& d : in.draws)
+        for (const auto& set : dynamic_sets_)
+          if (set->name == point_set_name(true, d.character, frame.characters)) set->valid = false;
   std::vector<std::optional<std::pair<fg::BufferHandle, fg::BufferHandle>>> generated(inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
     const SetInput& in = inputs[i];
@@ -252,7 +272,7 @@ VirPoints::FramePoints VirPoints::add_point_sets(fg::FrameGraph& graph, const Vi
   if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
   drop_departed_sets(frame.characters);
   for (PointSet* set : all_sets()) read_counters(*set, slot);
-  const std::vector<SetInput> inputs = set_inputs(frame, draws);
+  const std::vector<SetInput> inputs = set_inputs(frame, draws, scene);
   static_in_frame_ = !inputs.empty() && inputs.front().name == "static";
   stats_.static_set = static_set_->stats;  // what the hybrid's next plan sees (HybridRaster::spill_past_binding)
   stats_.static_set.exists = static_in_frame_ && static_set_->stats.exists;

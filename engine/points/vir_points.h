@@ -4,8 +4,8 @@
 // and all V depth buffers are splatted from them.
 //
 //   vir_points_static   static meshes + light   → static point set    (skipped while meshes and light hold still)
-//   vir_points_dynamic_<character>              one set per character (points/sets/point_character.h):
-//                       its skinned meshes      → its point set       (skipped while its pose holds, or off-screen)
+//   vir_points_dynamic  the moving characters'  → their point set     (points/sets/point_character.h)
+//   vir_points_dynamic_<character>              a still character's own set (made when it stops, then skipped)
 //   vir_clear_maps                              → splat_maps (V layers, r32ui, +inf)
 //   vir_splat           point sets + V views    → splat_maps          (shadow_resolve reads them)
 //
@@ -216,8 +216,9 @@ class VirPoints {
     uint64_t key = 0;
     uint64_t triangles = 0;
   };
-  // Static first, then the characters in the frame's order.
-  std::vector<SetInput> set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws) const;
+  // Static first, then the moving characters', then the still ones' in the frame's order.
+  std::vector<SetInput> set_inputs(const VirFrame& frame, std::span<const TriangleDraw> draws,
+                                   const TriangleSources& scene) const;
   std::vector<SetRead> add_generations(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
                                        const TriangleSources& scene, const std::vector<SetInput>& inputs);
   // A set with its per-slot parameter and readback buffers, its points not yet made.

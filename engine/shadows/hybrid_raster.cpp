@@ -216,6 +216,12 @@ void HybridRaster::raster_unbindable_meshes(const points::VirSettings& vir, std:
 // arrive a frame or two late: a generation spills once), said once a mesh.
 void HybridRaster::spill_past_binding(std::span<const points::TriangleDraw> draws, const points::PointStats& stats,
                                       std::span<const points::PointCharacter> characters) {
+  // Whether a draw's triangles may be in set `name` ("dynamic" holds whichever characters moved).
+  auto in_set = [&](const points::TriangleDraw& d, const std::string& name) {
+    const bool skinned = d.skinned_vertices >= 0;
+    if (name == "static" || name == "dynamic") return skinned == (name == "dynamic");
+    return skinned && points::point_set_name(true, d.character, characters) == name;
+  };
   std::vector<std::pair<std::string, const points::PointSetStats*>> sets = {{"static", &stats.static_set}};
   for (const points::NamedPointSetStats& set : stats.dynamic_sets) sets.emplace_back(set.name, &set.stats);
   for (const auto& [name, stats_of_set] : sets) {
@@ -224,8 +230,8 @@ void HybridRaster::spill_past_binding(std::span<const points::TriangleDraw> draw
     if (!set.exists || !set.overflow_at_limit || set.generations <= spilled_at) continue;
     const points::TriangleDraw* largest = nullptr;
     for (const points::TriangleDraw& d : draws)
-      if (points::point_set_name(d.skinned_vertices >= 0, d.character, characters) == name &&
-          !plan_.raster.at(d.draw_item) && !spilled_.count(d.mesh) && (!largest || d.index_count > largest->index_count))
+      if (in_set(d, name) && !plan_.raster.at(d.draw_item) && !spilled_.count(d.mesh) &&
+          (!largest || d.index_count > largest->index_count))
         largest = &d;
     if (!largest) continue;
     spilled_.insert(largest->mesh);

@@ -97,7 +97,7 @@ TEST_F(AssetSceneTest, SkinnedCharactersAreSkinnedOnTheGpuAndDrawnByEveryPass) {
   render(*loop, 1);
   ASSERT_TRUE(plan_has_skin_pass(*loop)) << loop->plan_text();
   const std::string plan = loop->plan_text();
-  for (const char* pass : {"depth_prepass", "vir_points_dynamic_walker", "shade"}) {
+  for (const char* pass : {"depth_prepass", "vir_points_dynamic", "shade"}) {
     const size_t at = plan.find(std::string("] ") + pass + " (declared");
     ASSERT_NE(at, std::string::npos) << pass;
     const size_t end = plan.find("\n  [", at + 1);

@@ -133,47 +133,47 @@ TEST_F(RenderSystemsTest, CharactersArePausedStillOrOffScreenAndTheySkipWithTheR
   EXPECT_LT(loop->packet().draws.size(), draws_in_view) << "the hidden characters' draws left the packet";
 }
 
-// VIR's points per character (points/sets/point_character.h): each
-// character's skinned draws make a set of their own, so the still bystander's
-// points are kept (its set's generation skipped with the reason, its count
-// of generations unchanged) while the walker's are made again each frame;
-// turned away from, both sets are skipped as off-screen and none is read.
-TEST_F(RenderSystemsTest, EachCharactersPointsAreMadeOnlyWhenItsPoseChanged) {
+// VIR's points per character (points/sets/point_character.h): the walking
+// characters share one set made each frame; once the bystander stops, it
+// gets a set of its own, made once and then kept (its generation skipped
+// with the reason, its count of generations unchanged) while the walker's
+// points are made again each frame; turned away from, neither is read and
+// the still one's set is skipped as off-screen.
+TEST_F(RenderSystemsTest, AStillCharactersPointsAreKeptWhileAnotherWalks) {
   auto loop = make_loop(1, ShadowTechnique::Vir);
   ASSERT_TRUE(loop);
   render(*loop, 1);
   std::string plan = loop->plan_text();
-  EXPECT_NE(plan.find("] vir_points_dynamic_walker (declared"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("] vir_points_dynamic_bystander (declared"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("] vir_points_dynamic (declared"), std::string::npos) << "both walk: one set\n" << plan;
   auto& playback = loop->registry().get<anim::AnimationPlayback>(loop->scene().asset);
   const scene::Asset& asset = *loop->registry().get<anim::AssetInstance>(loop->scene().asset).asset;
   std::erase_if(playback.layers, [&](const anim::ClipPlayer& layer) {
     return asset.animations[static_cast<size_t>(layer.animation)].name.starts_with("bystander/");
   });
-  render(*loop, 2);  // the bystander's last moving pose reaches its set
+  render(*loop, 3);  // the bystander's last moving pose is skinned, then its own set is made
   auto generations = [&](const std::string& name) {
     for (const points::NamedPointSetStats& set : loop->point_stats().dynamic_sets)
       if (set.name == name) return set.stats.generations;
     ADD_FAILURE() << "no point set " << name;
     return uint64_t{0};
   };
-  const uint64_t walker = generations("dynamic_walker"), bystander = generations("dynamic_bystander");
+  const uint64_t walking = generations("dynamic"), still = generations("dynamic_bystander");
+  EXPECT_GE(still, 1u);
   render(*loop, 2);
   plan = loop->plan_text();
-  EXPECT_NE(plan.find("] vir_points_dynamic_walker (declared"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("] vir_points_dynamic (declared"), std::string::npos) << plan;
   EXPECT_EQ(plan.find("] vir_points_dynamic_bystander ("), std::string::npos) << plan;
   EXPECT_NE(plan.find("  vir_points_dynamic_bystander (system shadow_points): no pose"), std::string::npos) << plan;
-  EXPECT_EQ(generations("dynamic_walker"), walker + 2);
-  EXPECT_EQ(generations("dynamic_bystander"), bystander) << "a still character's points are kept";
+  EXPECT_EQ(generations("dynamic"), walking + 2);
+  EXPECT_EQ(generations("dynamic_bystander"), still) << "a still character's points are kept";
+  EXPECT_EQ(loop->point_stats().dynamic_sets.size(), 2u);
 
   Camera& camera = loop->registry().get<Camera>(loop->scene().camera);
   camera.target = camera.position + (camera.position - camera.target);  // look the other way
   render(*loop, 1);
   plan = loop->plan_text();
-  for (const char* name : {"walker", "bystander"})
-    EXPECT_NE(plan.find(std::string("  vir_points_dynamic_") + name + " (system shadow_points): off-screen"),
-              std::string::npos)
-        << plan;
+  EXPECT_NE(plan.find("  vir_points_dynamic_bystander (system shadow_points): off-screen"), std::string::npos) << plan;
+  EXPECT_EQ(plan.find("] vir_points_dynamic"), std::string::npos) << plan;
   EXPECT_TRUE(loop->point_stats().dynamic_sets.empty()) << "no character's points are read";
 }
 

@@ -378,7 +378,7 @@ TEST_F(VirTest, StaticPointsAreCachedUntilTheLightMoves) {
   const std::string plan = loop->plan_text();
   EXPECT_EQ(plan.find("] vir_points_static (declared"), std::string::npos) << plan;
   EXPECT_NE(plan.find("vir_points_static (system shadow_points): static meshes and light unchanged"), std::string::npos) << plan;
-  EXPECT_NE(plan.find("] vir_points_dynamic_walker (declared"), std::string::npos) << "the characters walk";
+  EXPECT_NE(plan.find("] vir_points_dynamic (declared"), std::string::npos) << "the characters walk";
   loop->registry().get<AreaLight>(loop->scene().light).shape.center.x += 0.5f;
   maps_of(*loop);
   EXPECT_NE(loop->plan_text().find("] vir_points_static (declared"), std::string::npos) << "the light moved";

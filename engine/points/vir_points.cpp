@@ -194,10 +194,9 @@ std::vector<VirPoints::SetInput> VirPoints::set_inputs(const VirFrame& frame, st
 
 // Each set made again where its inputs changed (or, for the moving
 // characters' set, a pose did: a skin pass ran this frame), else skipped
-// with the reason;
-// then the counters and points every set's reader uses this frame: the
-// versions just generated, or the kept buffers in the state the last frame
-// left them in.
+// with the reason; then the counters and points every set's reader uses
+// this frame: the versions just generated, or the kept buffers in the state
+// the last frame left them in.
 std::vector<VirPoints::SetRead> VirPoints::add_generations(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
                                                            const TriangleSources& scene,
                                                            const std::vector<SetInput>& inputs) {
@@ -207,9 +206,11 @@ std::vector<VirPoints::SetRead> VirPoints::add_generations(fg::FrameGraph& graph
   // A character that moves holds none of its own set's points any more.
   for (const SetInput& in : inputs)
     if (in.name == "dynamic")
-      for (const TriangleDraw& d : in.draws)
+      for (const TriangleDraw& d : in.draws) {
+        const std::string own = point_set_name(true, d.character, frame.characters);
         for (const auto& set : dynamic_sets_)
-          if (set->name == point_set_name(true, d.character, frame.characters)) set->valid = false;
+          if (set->name == own) set->valid = false;
+      }
   std::vector<std::optional<std::pair<fg::BufferHandle, fg::BufferHandle>>> generated(inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
     const SetInput& in = inputs[i];
@@ -305,8 +306,8 @@ VirPoints::Outputs VirPoints::add_splat_passes(fg::FrameGraph& graph, const VirF
   stats_.lod = vir.lod;
   stats_.static_map_splats = static_maps_->splats();
   stats_.memory_bytes = 0;
-  for (const PointSet* set : all_sets())
-    for (Buffer* b : const_cast<PointSet*>(set)->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
+  for (PointSet* set : all_sets())
+    for (Buffer* b : set->buffers()) stats_.memory_bytes += b->buffer ? b->size : 0;
   Outputs outputs{maps, {}};
   if (vir.sampling_view != 0) outputs.counts = add_counts(graph, reads, views, base, arena);
   return outputs;

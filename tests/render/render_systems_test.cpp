@@ -13,6 +13,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "frame/frame_loop.h"
 #include "frame/render_systems.h"
+#include "render/skinning_system.h"
 #include "render/systems.h"
 #include "support/frame_captures.h"
 
@@ -175,6 +176,32 @@ TEST_F(RenderSystemsTest, AStillCharactersPointsAreKeptWhileAnotherWalks) {
   EXPECT_NE(plan.find("  vir_points_dynamic_bystander (system shadow_points): off-screen"), std::string::npos) << plan;
   EXPECT_EQ(plan.find("] vir_points_dynamic"), std::string::npos) << plan;
   EXPECT_TRUE(loop->point_stats().dynamic_sets.empty()) << "no character's points are read";
+}
+
+// A still character's own set goes when the character leaves the scene (its
+// GpuSkinnedInstance removed): its draws fall to the shared set and VIR's
+// memory drops by what that set held.
+TEST_F(RenderSystemsTest, TheSetOfACharacterThatLeftTheSceneIsDestroyed) {
+  auto loop = make_loop(1, ShadowTechnique::Vir);
+  ASSERT_TRUE(loop);
+  render(*loop, 1);
+  auto& playback = loop->registry().get<anim::AnimationPlayback>(loop->scene().asset);
+  const scene::Asset& asset = *loop->registry().get<anim::AssetInstance>(loop->scene().asset).asset;
+  std::erase_if(playback.layers, [&](const anim::ClipPlayer& layer) {
+    return asset.animations[static_cast<size_t>(layer.animation)].name.starts_with("bystander/");
+  });
+  render(*loop, 3);
+  auto names = [&] {
+    std::vector<std::string> out;
+    for (const points::NamedPointSetStats& set : loop->point_stats().dynamic_sets) out.push_back(set.name);
+    return out;
+  };
+  ASSERT_EQ(names(), (std::vector<std::string>{"dynamic", "dynamic_bystander"}));
+  const uint64_t with_own_set = loop->point_stats().memory_bytes;
+  loop->registry().remove<GpuSkinnedInstance>(loop->scene().asset);
+  render(*loop, 1);
+  EXPECT_EQ(names(), (std::vector<std::string>{"dynamic"})) << "no character: every skinned draw in the shared set";
+  EXPECT_LT(loop->point_stats().memory_bytes, with_own_set) << "the bystander's set was destroyed";
 }
 
 // The Render systems are ordered by their declared access as CPU systems

@@ -31,6 +31,7 @@ struct UploadSpan {
   VkDeviceSize offset = 0;
   VkDeviceSize size = 0;
   void* mapped = nullptr;          // where to write the bytes
+  BufferRange range() const { return {buffer, offset, size}; }
 };
 
 class FrameResources {

@@ -21,6 +21,15 @@ struct Buffer {
   void* mapped = nullptr;  // persistently mapped when host visible (coherent memory), else null
 };
 
+// Part of a buffer bound on its own: a piece of the frame's upload ring
+// (fg_vulkan/frame_resources.h) or a whole buffer.
+struct BufferRange {
+  const Buffer* buffer = nullptr;
+  VkDeviceSize offset = 0;
+  VkDeviceSize size = 0;  // bytes from offset
+};
+inline BufferRange whole(const Buffer& buffer) { return {&buffer, 0, buffer.size}; }
+
 // The index of a memory type in `type_bits` with all of `required` flags;
 // asserts when there is none (no conformant driver lacks the combinations used here).
 uint32_t find_memory_type(const Device& device, uint32_t type_bits, VkMemoryPropertyFlags required);

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "gpu/buffer.h"
 #include "gpu/device.h"
 
 namespace penumbra {
@@ -48,6 +49,10 @@ struct DescriptorWrite {
 // Asserts the range fits maxStorageBufferRange / maxUniformBufferRange.
 DescriptorWrite buffer_descriptor(const Device& device, uint32_t binding, VkDescriptorType type, const Buffer& buffer,
                                   VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
+inline DescriptorWrite buffer_descriptor(const Device& device, uint32_t binding, VkDescriptorType type,
+                                         const BufferRange& range) {
+  return buffer_descriptor(device, binding, type, *range.buffer, range.offset, range.size);
+}
 DescriptorWrite image_descriptor(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
                                  VkSampler sampler = VK_NULL_HANDLE);
 

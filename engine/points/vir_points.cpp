@@ -281,7 +281,7 @@ VirPoints::FramePoints VirPoints::add_point_sets(fg::FrameGraph& graph, const Vi
 }
 
 VirPoints::Outputs VirPoints::add_splat_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
-                                               const FramePoints& points, const Buffer& views,
+                                               const FramePoints& points, const BufferRange& views,
                                                bool drawn_into_after) {
   const VirSettings& vir = frame.vir;
   const std::vector<SetRead>& reads = points.reads;
@@ -319,7 +319,7 @@ VirPoints::Outputs VirPoints::add_splat_passes(fg::FrameGraph& graph, const VirF
 // the accumulation methods: each traversal's scratch overwrites its layers of
 // the maps, so they must see every point at once.
 fg::ImageHandle VirPoints::add_maps(fg::FrameGraph& graph, const VirFrame& frame, const std::vector<SetRead>& reads,
-                                    const shader::SplatPush& base, const Buffer& views, uint32_t slot,
+                                    const shader::SplatPush& base, const BufferRange& views, uint32_t slot,
                                     DescriptorArena* arena, bool accumulate, bool drawn_into_after) {
   const VirSettings& vir = frame.vir;
   const auto view_count = static_cast<uint32_t>(frame.views.size());

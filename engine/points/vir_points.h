@@ -173,7 +173,7 @@ class VirPoints {
     fg::ImageHandle counts;  // points per texel of view 0 (r32ui, 1 layer), with VirSettings::sampling_view
   };
   Outputs add_splat_passes(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot, const FramePoints& points,
-                           const Buffer& views, bool drawn_into_after);
+                           const BufferRange& views, bool drawn_into_after);
 
   // After the GPU is idle: the counters of every finished frame.
   void collect_stats();
@@ -194,14 +194,14 @@ class VirPoints {
   // `keep` marks the pass a side effect (its maps outlive the frame).
   fg::ImageHandle add_splat(fg::FrameGraph& graph, const char* name, const std::vector<SetRead>& reads,
                             fg::ImageHandle maps, const VirFrame& frame, const shader::SplatPush& base,
-                            const Buffer& views, DescriptorArena* arena, bool keep);
+                            const BufferRange& views, DescriptorArena* arena, bool keep);
   // The frame's maps through the storage-buffer splat when VirSettings::splat_buffer
   // asks for it and V layers fit its bindings; nullopt: the image path.
   std::optional<fg::ImageHandle> add_buffer_splat(fg::FrameGraph& graph, const std::vector<SetRead>& reads,
                                                   std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc,
                                                   const VirFrame& frame, const shader::SplatPush& base,
-                                                  const Buffer& views, uint32_t slot, DescriptorArena* arena);
-  fg::ImageHandle add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
+                                                  const BufferRange& views, uint32_t slot, DescriptorArena* arena);
+  fg::ImageHandle add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const BufferRange& views,
                              const shader::SplatPush& base, DescriptorArena* arena);
   explicit VirPoints(Device& device);
   Status create_pipelines();
@@ -231,7 +231,7 @@ class VirPoints {
   std::vector<PointSet*> all_sets() const;
   void ensure_scratch(uint32_t layers, uint32_t resolution);
   fg::ImageHandle add_maps(fg::FrameGraph& graph, const VirFrame& frame, const std::vector<SetRead>& reads,
-                           const shader::SplatPush& base, const Buffer& views, uint32_t slot, DescriptorArena* arena,
+                           const shader::SplatPush& base, const BufferRange& views, uint32_t slot, DescriptorArena* arena,
                            bool accumulate, bool drawn_into_after);
   fg::ImageHandle add_copy_static_maps(fg::FrameGraph& graph, fg::ImageHandle kept, const fg::ImageDesc& maps_desc);
   // One generation of a set (point_generation.cpp): vir_points_<set>

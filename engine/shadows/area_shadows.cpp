@@ -45,7 +45,6 @@ AreaShadows::~AreaShadows() {
   vkDeviceWaitIdle(device_.device);
   for (Slot& slot : slots_) {
     release_layer_views(slot);
-    if (slot.views.buffer) destroy_buffer(device_, slot.views);
   }
   vir_.reset();
   pcss_.reset();
@@ -98,16 +97,12 @@ void AreaShadows::release_layer_views(Slot& slot) {
   slot.layer_views.clear();
 }
 
-void AreaShadows::write_views(Slot& slot, const FramePacket& packet) {
+void AreaShadows::write_views(Slot& slot, const FramePacket& packet, fg_vulkan::FrameResources& frame_resources) {
   const AreaShadowPacket& area = packet.area;
   const VkDeviceSize view_bytes = std::max<size_t>(area.views.size(), 1) * sizeof(shader::ShadowView);
-  if (!slot.views.buffer || slot.views.size < view_bytes) {
-    if (slot.views.buffer) destroy_buffer(device_, slot.views);  // the slot's previous frame has finished
-    slot.views = create_buffer(device_, view_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                               true);
-    name_object(device_, slot.views.buffer, "shadow_views");
-  }
-  std::memcpy(slot.views.mapped, area.views.data(), area.views.size() * sizeof(shader::ShadowView));
+  const fg_vulkan::UploadSpan span = frame_resources.allocate(view_bytes);
+  std::memcpy(span.mapped, area.views.data(), area.views.size() * sizeof(shader::ShadowView));
+  slot.views = span.range();
 }
 
 shader::ResolveUniforms AreaShadows::common_uniforms(const FramePacket& packet, uint32_t width, uint32_t height) const {
@@ -137,7 +132,7 @@ ShadowPoints AreaShadows::add_points(fg::FrameGraph& graph, const FramePacket& p
   slot.arena = frame_resources.descriptors();
   slot.resolve = frame_resources.allocate(sizeof(shader::ResolveUniforms));
   release_layer_views(slot);
-  write_views(slot, packet);
+  write_views(slot, packet, frame_resources);
   uniforms_ = common_uniforms(packet, width, height);
   points_added_ = true;
   ShadowMapsFrame frame{{graph, packet, slot, slot_index, width, height}, scene, draw, triangles, uniforms_};

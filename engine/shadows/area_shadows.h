@@ -88,7 +88,7 @@ class AreaShadows {
   AreaShadowTechnique& technique(ShadowTechnique technique) const;
   // The resolve uniforms every technique reads; each adds its own in add_maps.
   shader::ResolveUniforms common_uniforms(const FramePacket& packet, uint32_t width, uint32_t height) const;
-  void write_views(Slot& slot, const FramePacket& packet);
+  void write_views(Slot& slot, const FramePacket& packet, fg_vulkan::FrameResources& frame_resources);
   void release_layer_views(Slot& slot);
   void set_debug_sources(const FramePacket& packet, const ShadowMapSet& maps);
 

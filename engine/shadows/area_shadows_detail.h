@@ -25,8 +25,8 @@ constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
 
 // The resolves' views (binding 2, a uniform buffer: resolve_common.glsl),
 // bound as far as this frame's views reach.
-inline DescriptorWrite views_descriptor(const Device& device, const Buffer& views, size_t view_count) {
-  return buffer_descriptor(device, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, views, 0,
+inline DescriptorWrite views_descriptor(const Device& device, const BufferRange& views, size_t view_count) {
+  return buffer_descriptor(device, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *views.buffer, views.offset,
                            std::max<size_t>(view_count, 1) * sizeof(shader::ShadowView));
 }
 

@@ -250,7 +250,7 @@ void HybridRaster::spill_past_binding(std::span<const points::TriangleDraw> draw
 }
 
 HybridRaster::Maps HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene,
-                                          const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
+                                          const DrawScene& draw, const BufferRange& views, DescriptorArena* arena,
                                           uint32_t view_count, uint32_t resolution,
                                           std::vector<VkImageView>* layer_views) {
   if (plan_.raster_meshes == 0) {
@@ -263,10 +263,10 @@ HybridRaster::Maps HybridRaster::add_pass(fg::FrameGraph& graph, fg::ImageHandle
 }
 
 fg::ImageHandle HybridRaster::add_depth_pass(fg::FrameGraph& graph, const SceneInputs& scene, const DrawScene& draw,
-                                             const Buffer& views, DescriptorArena* arena, uint32_t view_count,
+                                             const BufferRange& views, DescriptorArena* arena, uint32_t view_count,
                                              uint32_t resolution, std::vector<VkImageView>* layer_views) {
   struct Raster { SceneInputs scene; fg::ImageHandle depth; };
-  const Buffer* view_buffer = &views;
+  const BufferRange view_buffer = views;  // by value: the ring's piece outlives the call, not the reference
   const Raster& pass = graph.add_pass<Raster>(
       "vir_raster_meshes",
       [&](PassBuilder& b, Raster& d) {
@@ -281,7 +281,7 @@ fg::ImageHandle HybridRaster::add_depth_pass(fg::FrameGraph& graph, const SceneI
         VkCommandBuffer cmd = ctx.cmd();
         const Image& image = ctx.image(d.depth);
         const std::vector<VkBuffer> skinned = skinned_buffers(d.scene, ctx);
-        const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer);
+        const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, view_buffer);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_pipeline_);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, std::span(&write, 1),
                          arena);
@@ -299,10 +299,10 @@ fg::ImageHandle HybridRaster::add_depth_pass(fg::FrameGraph& graph, const SceneI
 }
 
 fg::ImageHandle HybridRaster::add_atomic_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
-                                              const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
+                                              const DrawScene& draw, const BufferRange& views, DescriptorArena* arena,
                                               uint32_t view_count, uint32_t resolution) {
   struct Raster { SceneInputs scene; fg::ImageHandle maps; };
-  const Buffer* view_buffer = &views;
+  const BufferRange view_buffer = views;  // by value: the ring's piece outlives the call, not the reference
   const Raster& pass = graph.add_pass<Raster>(
       "vir_raster_meshes",
       [&](PassBuilder& b, Raster& d) {
@@ -321,7 +321,7 @@ fg::ImageHandle HybridRaster::add_atomic_pass(fg::FrameGraph& graph, fg::ImageHa
         set_square_viewport(cmd, resolution);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
         const std::array<DescriptorWrite, 2> writes = {
-            buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *view_buffer),
+            buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, view_buffer),
             image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.maps).view,
                              VK_IMAGE_LAYOUT_GENERAL)};
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, descriptors_, writes, arena);

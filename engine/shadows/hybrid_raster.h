@@ -110,7 +110,7 @@ class HybridRaster {
   // once the frame is done). When the plan rasterizes nothing no pass is
   // added (with the hybrid on, the plan lists vir_raster_meshes as skipped).
   Maps add_pass(fg::FrameGraph& graph, fg::ImageHandle points_maps, const SceneInputs& scene, const DrawScene& draw,
-                const Buffer& views, DescriptorArena* arena, uint32_t view_count, uint32_t resolution,
+                const BufferRange& views, DescriptorArena* arena, uint32_t view_count, uint32_t resolution,
                 std::vector<VkImageView>* layer_views);
   // `maps` as one r32ui array (the splat's encoding): the points' maps
   // themselves when there is no raster depth map, else both folded by
@@ -125,10 +125,10 @@ class HybridRaster {
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   DescriptorLayout descriptors_;  // the renderer's; not owned
   fg::ImageHandle add_atomic_pass(fg::FrameGraph& graph, fg::ImageHandle maps, const SceneInputs& scene,
-                                  const DrawScene& draw, const Buffer& views, DescriptorArena* arena,
+                                  const DrawScene& draw, const BufferRange& views, DescriptorArena* arena,
                                   uint32_t view_count, uint32_t resolution);
   fg::ImageHandle add_depth_pass(fg::FrameGraph& graph, const SceneInputs& scene, const DrawScene& draw,
-                                 const Buffer& views, DescriptorArena* arena, uint32_t view_count,
+                                 const BufferRange& views, DescriptorArena* arena, uint32_t view_count,
                                  uint32_t resolution, std::vector<VkImageView>* layer_views);
   VkPipeline pipeline_ = VK_NULL_HANDLE;  // vir_raster_meshes.vert + .frag (the atomic form)
   VkPipeline depth_pipeline_ = VK_NULL_HANDLE;  // shadow_view.vert, depth-tested (the depth form)

@@ -33,7 +33,7 @@ namespace penumbra::render {
 // What one frame slot's passes read: rewritten when the slot's previous
 // frame has finished.
 struct ShadowSlotBuffers {
-  Buffer views;  // the light views, host-visible (a uniform buffer to the resolves, storage to the raster passes)
+  BufferRange views;  // the light views in the backend's upload ring (a uniform buffer to the resolves, storage to the raster passes)
   fg_vulkan::UploadSpan resolve;  // shader::ResolveUniforms, in the backend's upload ring
   std::vector<VkImageView> layer_views;  // of this frame's maps, destroyed when the slot comes round again
   DescriptorArena* arena = nullptr;      // the backend's for this frame (null with push descriptors)

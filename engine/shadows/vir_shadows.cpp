@@ -104,7 +104,7 @@ fg::ImageHandle VirShadows::add_resolve(const ShadowFrame& frame, fg::ImageHandl
   in.depth = depth;
   in.maps = maps.maps;
   in.raster_depth = maps.raster_depth;
-  in.views = &frame.slot.views;
+  in.views = frame.slot.views;
   in.view_count = frame.packet.area.views.size();
   in.uniforms = frame.slot.resolve;
   in.arena = frame.slot.arena;

@@ -100,7 +100,7 @@ void VirResolve::record(const Resources& d, const Frame& frame, const fg_vulkan:
   const std::array<DescriptorWrite, 8> writes = {
       image_descriptor(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.image(d.depth).view, read, nearest_),
       image_descriptor(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_),
-      buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *frame.in.views, 0, view_bytes),
+      buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *frame.in.views.buffer, frame.in.views.offset, view_bytes),
       buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *frame.in.uniforms.buffer,
                         frame.in.uniforms.offset, frame.in.uniforms.size),
       image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.visibility).view, VK_IMAGE_LAYOUT_GENERAL),

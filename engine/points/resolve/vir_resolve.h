@@ -31,7 +31,7 @@ struct ResolveInputs {
   fg::ImageHandle depth;             // the camera's depth
   fg::ImageHandle maps;              // the V splatted maps: depth bits in r32ui texels
   fg::ImageHandle raster_depth;      // the hybrid's raster meshes' D32 maps, when it has them
-  const Buffer* views = nullptr;     // the light-sample views (resolve_common.glsl's uniform buffer)
+  BufferRange views;                 // the light-sample views (resolve_common.glsl's uniform buffer)
   size_t view_count = 0;
   fg_vulkan::UploadSpan uniforms;    // shader::ResolveUniforms, host-written
   DescriptorArena* arena = nullptr;  // the frame slot's, without push descriptors

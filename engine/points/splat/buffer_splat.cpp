@@ -111,7 +111,7 @@ fg::BufferHandle add_fill(fg::FrameGraph& graph, fg::BufferHandle created, std::
 
 fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
                                         std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc,
-                                        uint32_t group, const shader::SplatPush& base, const Buffer& views,
+                                        uint32_t group, const shader::SplatPush& base, const BufferRange& views,
                                         DescriptorArena* arena, bool read_first) {
   const VkPipeline pipeline = pipelines_.pick(read_first);
   const uint64_t layer_bytes = uint64_t{maps_desc.width} * maps_desc.height * sizeof(uint32_t);
@@ -128,7 +128,7 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
         for (const SplatSource& s : sources) d.sources.push_back(read_point_set(b, s, Stage::Compute));
         d.maps = b.write(filled, Use::StorageWrite, Stage::Compute);
       },
-      [this, pipeline, view_buffer = &views, arena, base, group, per_chunk, maps_desc, layer_bytes](
+      [this, pipeline, view_buffer = views, arena, base, group, per_chunk, maps_desc, layer_bytes](
           const Splat& d, PassContext& pass_ctx) {
         const fg_vulkan::VkPass ctx(pass_ctx);
         VkCommandBuffer cmd = ctx.cmd();
@@ -143,7 +143,7 @@ fg::ImageHandle BufferSplat::add_passes(fg::FrameGraph& graph, uint32_t slot, co
           writes[3 + c] = buffer_descriptor(device_, 3 + c, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maps, offset,
                                             std::min(chunk_bytes, maps.size - offset));
         }
-        writes[0] = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer);
+        writes[0] = buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, view_buffer);
         for (uint32_t first = 0; first < maps_desc.layers; first += group) {
           const uint32_t count = std::min(group, maps_desc.layers - first);
           for (const SplatSource& s : d.sources) {

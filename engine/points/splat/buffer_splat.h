@@ -57,7 +57,7 @@ class BufferSplat {
   // `read_first` the splat's form (points/splat/splat_pipelines.h).
   fg::ImageHandle add_passes(fg::FrameGraph& graph, uint32_t slot, const std::vector<SplatSource>& sources,
                              std::optional<fg::ImageHandle> start, const fg::ImageDesc& maps_desc, uint32_t group,
-                             const shader::SplatPush& base, const Buffer& views, DescriptorArena* arena,
+                             const shader::SplatPush& base, const BufferRange& views, DescriptorArena* arena,
                              bool read_first);
 
  private:

@@ -79,7 +79,7 @@ void copy_scratch_layers(VkCommandBuffer cmd, const Image& scratch, const Image&
 
 fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, const std::vector<SetRead>& reads,
                                      fg::ImageHandle into, const VirFrame& frame, const shader::SplatPush& base,
-                                     const Buffer& views, DescriptorArena* arena, bool keep) {
+                                     const BufferRange& views, DescriptorArena* arena, bool keep) {
   const VirSettings& vir = frame.vir;
   const auto view_count = static_cast<uint32_t>(frame.views.size());
   // Views per traversal of the points, by method (add_splat_passes made the scratch).
@@ -87,7 +87,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
   const bool gs = vir.splat == SplatMethod::GeometryShader;
   const bool accumulate = vir.accumulate && !gs && group < view_count;
   const VkPipeline pipeline = splat_.pick(reads_before_min(vir.splat_read, device_));
-  const Buffer* view_buffer = &views;
+  const BufferRange view_buffer = views;  // by value: the ring's piece outlives the call, not the reference
   struct Splat {
     std::vector<SetRead> sets;
     fg::ImageHandle maps;
@@ -125,7 +125,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
           const uint32_t level = base.source.x;
           for (const SetRead& r : d.sets) {
             const std::array<DescriptorWrite, 4> writes = {
-                buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer),
+                buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, view_buffer),
                 buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
                 level_descriptor(2, *r.set, level),
                 image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, target, VK_IMAGE_LAYOUT_GENERAL)};
@@ -151,7 +151,7 @@ fg::ImageHandle VirPoints::add_splat(fg::FrameGraph& graph, const char* name, co
 std::optional<fg::ImageHandle> VirPoints::add_buffer_splat(fg::FrameGraph& graph, const std::vector<SetRead>& reads,
                                                            std::optional<fg::ImageHandle> start,
                                                            const fg::ImageDesc& maps_desc, const VirFrame& frame,
-                                                           const shader::SplatPush& base, const Buffer& views,
+                                                           const shader::SplatPush& base, const BufferRange& views,
                                                            uint32_t slot, DescriptorArena* arena) {
   if (!frame.vir.splat_buffer) return std::nullopt;
   if (!buffer_splat_->fits(maps_desc.layers, maps_desc.width)) {
@@ -171,7 +171,7 @@ std::optional<fg::ImageHandle> VirPoints::add_buffer_splat(fg::FrameGraph& graph
                                    reads_before_min(frame.vir.splat_read, device_));
 }
 
-fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const Buffer& views,
+fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<SetRead>& reads, const BufferRange& views,
                                       const shader::SplatPush& base, DescriptorArena* arena) {
   const uint32_t resolution = base.views.z;
   struct Clear { fg::ImageHandle counts; };
@@ -190,7 +190,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
       });
   struct Count { std::vector<SetRead> sets; fg::ImageHandle counts; };
-  const Buffer* view_buffer = &views;
+  const BufferRange view_buffer = views;  // by value: the ring's piece outlives the call, not the reference
   const Count& count = graph.add_pass<Count>(
       "vir_sampling_count",
       [&](PassBuilder& b, Count& d) {
@@ -204,7 +204,7 @@ fg::ImageHandle VirPoints::add_counts(fg::FrameGraph& graph, const std::vector<S
         const uint32_t level = base.source.x;
         for (const SetRead& r : d.sets) {
           const std::array<DescriptorWrite, 4> writes = {
-              buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, *view_buffer),
+              buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, view_buffer),
               buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, r.set->counters),
               level_descriptor(2, *r.set, level),
               image_descriptor(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.counts).view,

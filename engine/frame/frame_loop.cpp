@@ -61,7 +61,7 @@ Status FrameLoop::load_asset_scene() {
     if (!loaded) return loaded.error();
     asset_ = std::make_shared<const scene::Asset>(std::move(loaded).value());
   }
-  auto skinning = GpuSkinning::create(device_, options_.frames_in_flight);
+  auto skinning = GpuSkinning::create(device_);
   if (!skinning) return skinning.error();
   skinning_ = std::move(skinning).value();
 

@@ -28,7 +28,7 @@ void skin_meshes(Registry& registry, CommandBuffer&, const FrameContext&) {
   for_frame<SkinnedVertices>(registry, [&](const RenderContext& ctx, SkinnedVertices& out) {
     out.by_mesh.clear();
     if (ctx.skinning == nullptr) return;
-    out.by_mesh = add_character_skinning(registry, *ctx.skinning, *ctx.graph, ctx.slot);
+    out.by_mesh = add_character_skinning(registry, *ctx.skinning, *ctx.graph, *ctx.frame);
   });
 }
 

@@ -48,8 +48,6 @@ Result<std::unique_ptr<VirPoints>> VirPoints::create(Device& device, uint32_t fr
     if (!graphics) return graphics.error();
     vir->graphics_ = std::move(graphics).value();
   }
-  if (!device.extensions.push_descriptor)
-    for (uint32_t i = 0; i < frames_in_flight; ++i) vir->arenas_.push_back(create_descriptor_arena(device, 4096));
   return vir;
 }
 
@@ -60,7 +58,6 @@ VirPoints::~VirPoints() {
   if (scratch_.image) destroy_image(device_, scratch_);
   static_maps_.reset();
   buffer_splat_.reset();
-  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   for (VkPipeline p : {generate_, generate_full_, split_, split_args_, tiles_, cull_, args_, count_})
     vkDestroyPipeline(device_.device, p, nullptr);
   destroy_splat_pipelines(device_, splat_);
@@ -270,7 +267,7 @@ void VirPoints::ensure_scratch(uint32_t layers, uint32_t resolution) {
 
 VirPoints::FramePoints VirPoints::add_point_sets(fg::FrameGraph& graph, const VirFrame& frame, uint32_t slot,
                                                  const TriangleSources& scene, std::span<const TriangleDraw> draws) {
-  if (!arenas_.empty()) reset_descriptor_arena(device_, arenas_.at(slot));
+  PENUMBRA_ASSERT(frame.resources, "VirPoints::add_point_sets: VirFrame::resources is null");
   drop_departed_sets(frame.characters);
   for (PointSet* set : all_sets()) read_counters(*set, slot);
   const std::vector<SetInput> inputs = set_inputs(frame, draws, scene);
@@ -292,7 +289,7 @@ VirPoints::Outputs VirPoints::add_splat_passes(fg::FrameGraph& graph, const VirF
   const bool accumulate = vir.accumulate && vir.splat != SplatMethod::GeometryShader && group < view_count;
   if (accumulate) ensure_scratch(group, frame.resolution);
 
-  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
+  DescriptorArena* arena = frame.resources->descriptors();
   shader::SplatPush base{};
   // With the worst-case rate every point is dense enough for every view, so
   // footprints are one texel and their per-view cost is skipped; the centre

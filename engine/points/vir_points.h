@@ -36,6 +36,7 @@
 
 #include "core/result.h"
 #include "fg/frame_graph.h"
+#include "fg_vulkan/frame_resources.h"
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
@@ -135,6 +136,9 @@ struct VirFrame {
   std::span<const shader::ShadowView> views; // camera-relative
   glm::dvec3 camera_position{0.0};           // world
   std::span<const PointCharacter> characters = {};  // TriangleDraw::character indexes them
+  // The frame slot's upload ring and descriptor arena (VulkanBackend::frame_resources):
+  // the generations' parameters and every pass's descriptor sets.
+  fg_vulkan::FrameResources* resources = nullptr;
 };
 
 class VirPoints {
@@ -246,10 +250,10 @@ class VirPoints {
   using SetHandles = std::array<fg::BufferHandle, 8>;  // in PointSet::buffers() order
   struct GenerationBindings {  // what the generation's passes bind, for one slot
     const PointSet* set = nullptr;
-    const Buffer* params = nullptr;
+    BufferRange params;  // this generation's shader::VirParams, in the frame's upload ring
     DescriptorArena* arena = nullptr;
   };
-  void write_params(PointSet& set, const VirFrame& frame, uint32_t slot) const;
+  BufferRange write_params(const PointSet& set, const VirFrame& frame) const;
   struct SetStage {  // one step after generation: its name in vir_<name>_<set>, its commands
     std::string name;
     std::function<void(VkCommandBuffer)> record;
@@ -282,7 +286,6 @@ class VirPoints {
   // The graphics-pipeline generator and splat; null where the device lacks their features.
   std::unique_ptr<VirGraphics> graphics_;
   Status graphics_support_ = Ok{};
-  std::vector<DescriptorArena> arenas_;  // without push descriptors only
   std::unique_ptr<PointSet> static_set_;
   std::vector<std::unique_ptr<PointSet>> dynamic_sets_;  // one per character seen, in the order they first came
   bool static_in_frame_ = false;  // the last frame's draws had static triangles

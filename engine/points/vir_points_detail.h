@@ -135,7 +135,6 @@ struct VirPoints::PointSet {
   uint64_t wanted_deferred = 0;
   bool warned_at_limit = false;  // an overflow no growth can fix has been logged
   Buffer counters, points, candidates, records, tiles, hash, pieces, deferred;
-  std::vector<Buffer> params;    // per slot, host visible
   std::vector<Buffer> readback;  // per slot: the counters after generation
   std::vector<bool> pending;     // per slot: readback holds counters not read yet
   PointSetStats stats;

@@ -53,7 +53,7 @@ SkinnedMeshData make_skinned_mesh_data(const scene::Primitive& primitive, uint32
   return data;
 }
 
-Result<std::unique_ptr<GpuSkinning>> GpuSkinning::create(Device& device, uint32_t frames_in_flight) {
+Result<std::unique_ptr<GpuSkinning>> GpuSkinning::create(Device& device) {
   std::unique_ptr<GpuSkinning> skinning(new GpuSkinning(device));
   const std::string shaders[] = {"skin.comp"};
   auto descriptors = create_reflected_layout(device, shaders);
@@ -67,9 +67,6 @@ Result<std::unique_ptr<GpuSkinning>> GpuSkinning::create(Device& device, uint32_
   vkDestroyShaderModule(device.device, shader.value(), nullptr);
   name_object(device, skinning->pipeline_, "skin");
   skinning->empty_ = create_buffer(device, 64, kStaticUsage, false);
-  skinning->uploads_.resize(frames_in_flight);
-  if (!device.extensions.push_descriptor)
-    for (uint32_t i = 0; i < frames_in_flight; ++i) skinning->arenas_.push_back(create_descriptor_arena(device, 64));
   return skinning;
 }
 
@@ -80,11 +77,6 @@ GpuSkinning::~GpuSkinning() {
       if (b->buffer != empty_.buffer) destroy_buffer(device_, *b);
     destroy_buffer(device_, mesh.output);
   }
-  for (FrameUploads& uploads : uploads_) {
-    if (uploads.palettes.buffer) destroy_buffer(device_, uploads.palettes);
-    if (uploads.morph_weights.buffer) destroy_buffer(device_, uploads.morph_weights);
-  }
-  for (DescriptorArena& arena : arenas_) destroy_descriptor_arena(device_, arena);
   destroy_buffer(device_, empty_);
   vkDestroyPipeline(device_.device, pipeline_, nullptr);
   vkDestroyPipelineLayout(device_.device, layout_, nullptr);
@@ -118,19 +110,7 @@ uint32_t GpuSkinning::add_mesh(const SkinnedMeshData& mesh) {
   return static_cast<uint32_t>(meshes_.size() - 1);
 }
 
-void GpuSkinning::ensure_upload_capacity(FrameUploads& uploads, size_t palette_bytes, size_t weight_bytes) {
-  auto ensure = [&](Buffer& buffer, size_t bytes, const char* name) {
-    bytes = std::max<size_t>(bytes, 256);
-    if (buffer.buffer && buffer.size >= bytes) return;
-    if (buffer.buffer) destroy_buffer(device_, buffer);  // the slot's previous frame has finished
-    buffer = create_buffer(device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    name_object(device_, buffer.buffer, name);
-  };
-  ensure(uploads.palettes, palette_bytes, "skin_palettes");
-  ensure(uploads.morph_weights, weight_bytes, "skin_morph_weights");
-}
-
-std::vector<fg::BufferHandle> GpuSkinning::add_passes(fg::FrameGraph& graph, uint32_t slot,
+std::vector<fg::BufferHandle> GpuSkinning::add_passes(fg::FrameGraph& graph, fg_vulkan::FrameResources& frame,
                                                       std::span<const SkinGroup> groups) {
   std::vector<SkinJob> jobs;
   for (const SkinGroup& group : groups) jobs.insert(jobs.end(), group.jobs.begin(), group.jobs.end());
@@ -144,7 +124,7 @@ std::vector<fg::BufferHandle> GpuSkinning::add_passes(fg::FrameGraph& graph, uin
 
   // Pack this frame's palettes and morph weights, each job's range aligned
   // for use as a descriptor offset. They are host-written before submission
-  // (which makes them visible) into the slot's own buffers, so the graph
+  // (which makes them visible) into the frame's upload ring, so the graph
   // needs no barrier for them and they are not imported.
   const VkDeviceSize alignment = device_.limits.minStorageBufferOffsetAlignment;
   std::vector<Range> ranges;
@@ -159,19 +139,20 @@ std::vector<fg::BufferHandle> GpuSkinning::add_passes(fg::FrameGraph& graph, uin
     weight_end = r.weight_offset + r.weight_bytes;
     ranges.push_back(r);
   }
-  FrameUploads& uploads = uploads_.at(slot);
-  ensure_upload_capacity(uploads, palette_end, weight_end);
+  // At least 64 and 4 bytes: what a job without joints or targets binds.
+  const fg_vulkan::UploadSpan palettes = frame.allocate(std::max<VkDeviceSize>(palette_end + 64, 256));
+  const fg_vulkan::UploadSpan weights = frame.allocate(std::max<VkDeviceSize>(weight_end + 4, 256));
+  const FrameUploads uploads{palettes.range(), weights.range()};
   // (An empty span may have a null data pointer, which memcpy must not see.)
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (ranges[i].palette_bytes)
-      std::memcpy(static_cast<uint8_t*>(uploads.palettes.mapped) + ranges[i].palette_offset, jobs[i].palette.data(),
+      std::memcpy(static_cast<uint8_t*>(palettes.mapped) + ranges[i].palette_offset, jobs[i].palette.data(),
                   ranges[i].palette_bytes);
     if (ranges[i].weight_bytes)
-      std::memcpy(static_cast<uint8_t*>(uploads.morph_weights.mapped) + ranges[i].weight_offset,
-                  jobs[i].morph_weights.data(), ranges[i].weight_bytes);
+      std::memcpy(static_cast<uint8_t*>(weights.mapped) + ranges[i].weight_offset, jobs[i].morph_weights.data(),
+                  ranges[i].weight_bytes);
   }
-  DescriptorArena* arena = arenas_.empty() ? nullptr : &arenas_.at(slot);
-  if (arena) reset_descriptor_arena(device_, *arena);
+  DescriptorArena* arena = frame.descriptors();
 
   // One pass per group (a character), each reading its jobs' ranges of the one upload.
   size_t first = 0;
@@ -196,7 +177,7 @@ void GpuSkinning::add_group_pass(fg::FrameGraph& graph, const SkinGroup& group, 
           d.targets.emplace_back(job.mesh, outputs[job.mesh]);
         }
       },
-      [this, ranges, &uploads, arena](const SkinPass& d, fg::PassContext& pass_ctx) {
+      [this, ranges, uploads, arena](const SkinPass& d, fg::PassContext& pass_ctx) {
         const fg_vulkan::VkPass ctx(pass_ctx);
         VkCommandBuffer cmd = ctx.cmd();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
@@ -209,9 +190,11 @@ void GpuSkinning::add_group_pass(fg::FrameGraph& graph, const SkinGroup& group, 
               buffer_descriptor(device_, 0, type, mesh.bind_vertices),
               buffer_descriptor(device_, 1, type, mesh.joints),
               buffer_descriptor(device_, 2, type, mesh.weights),
-              buffer_descriptor(device_, 3, type, uploads.palettes, r.palette_offset, std::max<VkDeviceSize>(r.palette_bytes, 64)),
+              buffer_descriptor(device_, 3, type, *uploads.palettes.buffer, uploads.palettes.offset + r.palette_offset,
+                                std::max<VkDeviceSize>(r.palette_bytes, 64)),
               buffer_descriptor(device_, 4, type, mesh.morph_deltas),
-              buffer_descriptor(device_, 5, type, uploads.morph_weights, r.weight_offset, std::max<VkDeviceSize>(r.weight_bytes, 4)),
+              buffer_descriptor(device_, 5, type, *uploads.morph_weights.buffer, uploads.morph_weights.offset + r.weight_offset,
+                                std::max<VkDeviceSize>(r.weight_bytes, 4)),
               buffer_descriptor(device_, 6, type, output)};
           bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, descriptors_, writes, arena);
           vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(mesh.params), &mesh.params);

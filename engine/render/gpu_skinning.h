@@ -19,6 +19,7 @@
 
 #include "core/result.h"
 #include "fg/frame_graph.h"
+#include "fg_vulkan/frame_resources.h"
 #include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/device.h"
@@ -59,7 +60,7 @@ struct SkinGroup {
 
 class GpuSkinning {
  public:
-  static Result<std::unique_ptr<GpuSkinning>> create(Device& device, uint32_t frames_in_flight);
+  static Result<std::unique_ptr<GpuSkinning>> create(Device& device);
   ~GpuSkinning();
   GpuSkinning(const GpuSkinning&) = delete;
   GpuSkinning& operator=(const GpuSkinning&) = delete;
@@ -71,9 +72,11 @@ class GpuSkinning {
   // Imports every mesh's skinned-vertex buffer into `graph` and adds one
   // pass per group (a character: render/skinning_system.h) that rewrites
   // its posed meshes, all from one upload of the frame's palettes and
-  // weights. Returns one handle per mesh (by id), the version later passes
-  // must read. Call once per frame.
-  std::vector<fg::BufferHandle> add_passes(fg::FrameGraph& graph, uint32_t slot, std::span<const SkinGroup> groups);
+  // weights in `frame`'s upload ring (its descriptors from `frame`'s arena).
+  // Returns one handle per mesh (by id), the version later passes must read.
+  // Call once per frame, after the frame's slot is acquired.
+  std::vector<fg::BufferHandle> add_passes(fg::FrameGraph& graph, fg_vulkan::FrameResources& frame,
+                                           std::span<const SkinGroup> groups);
 
   const Buffer& skinned_vertices(uint32_t mesh) const { return meshes_.at(mesh).output; }
 
@@ -82,9 +85,9 @@ class GpuSkinning {
     shader::SkinningPushConstants params{};
     Buffer bind_vertices, joints, weights, morph_deltas, output;
   };
-  struct FrameUploads {  // host-visible, rewritten each frame the slot is used
-    Buffer palettes;
-    Buffer morph_weights;
+  struct FrameUploads {  // this frame's, in the backend's upload ring
+    BufferRange palettes;
+    BufferRange morph_weights;
   };
 
   explicit GpuSkinning(Device& device) : device_(device) {}
@@ -92,16 +95,13 @@ class GpuSkinning {
   struct Range { VkDeviceSize palette_offset, palette_bytes, weight_offset, weight_bytes; };
   void add_group_pass(fg::FrameGraph& graph, const SkinGroup& group, const std::vector<Range>& ranges,
                       const FrameUploads& uploads, DescriptorArena* arena, std::vector<fg::BufferHandle>& outputs);
-  void ensure_upload_capacity(FrameUploads& uploads, size_t palette_bytes, size_t weight_bytes);
 
   Device& device_;
   DescriptorLayout descriptors_;
-  std::vector<DescriptorArena> arenas_;  // without push descriptors only
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
   Buffer empty_;  // bound where a mesh has no morph targets or no influences
   std::vector<MeshBuffers> meshes_;
-  std::vector<FrameUploads> uploads_;
 };
 
 }  // namespace penumbra::render

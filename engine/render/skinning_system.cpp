@@ -154,7 +154,7 @@ void cull_hidden_characters(ecs::Registry& registry, ecs::CommandBuffer&, const 
 }
 
 std::vector<fg::BufferHandle> add_character_skinning(ecs::Registry& registry, GpuSkinning& skinning,
-                                                     fg::FrameGraph& graph, uint32_t slot) {
+                                                     fg::FrameGraph& graph, fg_vulkan::FrameResources& frame) {
   std::vector<SkinGroup> groups;
   registry.view<const anim::AssetInstance, GpuSkinnedInstance>().each(
       [&](ecs::Entity entity, const anim::AssetInstance& instance, GpuSkinnedInstance& gpu) {
@@ -187,7 +187,7 @@ std::vector<fg::BufferHandle> add_character_skinning(ecs::Registry& registry, Gp
       });
   // The spans in the jobs point into the components, which stay put until
   // the passes' setups (inside add_passes) have copied what they need.
-  return skinning.add_passes(graph, slot, groups);
+  return skinning.add_passes(graph, frame, groups);
 }
 
 }  // namespace penumbra::render

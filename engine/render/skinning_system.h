@@ -63,6 +63,6 @@ void cull_hidden_characters(ecs::Registry& registry, ecs::CommandBuffer& command
 // with their reasons; returns the handles of all skinned-vertex buffers, by
 // GpuSkinning mesh id, for the passes that draw them.
 std::vector<fg::BufferHandle> add_character_skinning(ecs::Registry& registry, GpuSkinning& skinning,
-                                                     fg::FrameGraph& graph, uint32_t slot);
+                                                     fg::FrameGraph& graph, fg_vulkan::FrameResources& frame);
 
 }  // namespace penumbra::render

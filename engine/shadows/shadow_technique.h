@@ -37,6 +37,7 @@ struct ShadowSlotBuffers {
   fg_vulkan::UploadSpan resolve;  // shader::ResolveUniforms, in the backend's upload ring
   std::vector<VkImageView> layer_views;  // of this frame's maps, destroyed when the slot comes round again
   DescriptorArena* arena = nullptr;      // the backend's for this frame (null with push descriptors)
+  fg_vulkan::FrameResources* resources = nullptr;  // the slot's upload ring and arena (VulkanBackend::frame_resources)
 };
 
 // One frame of one technique: what its resolve needs ...

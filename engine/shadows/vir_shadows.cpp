@@ -39,7 +39,7 @@ namespace {
 points::VirFrame vir_frame_of(const ShadowMapsFrame& frame) {
   const AreaShadowPacket& area = frame.packet.area;
   return {area.settings.vir, area.settings.resolution, area.shape, area.views,
-          glm::dvec3(frame.packet.world.camera_position), frame.packet.characters};
+          glm::dvec3(frame.packet.world.camera_position), frame.packet.characters, frame.slot.resources};
 }
 
 }  // namespace

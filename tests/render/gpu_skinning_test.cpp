@@ -79,7 +79,7 @@ std::vector<float> cpu_skin(const TestMesh& m) {
 class GpuSkinningTest : public GpuTest {};
 
 TEST_F(GpuSkinningTest, MatchesCpuSkinningAndRunsOnlyWhenPosed) {
-  auto skinning = GpuSkinning::create(device(), 1);
+  auto skinning = GpuSkinning::create(device());
   ASSERT_TRUE(skinning.ok()) << skinning.error().message;
   const TestMesh mesh = make_test_mesh();
   const uint32_t id = skinning.value()->add_mesh(mesh.data);
@@ -93,7 +93,7 @@ TEST_F(GpuSkinningTest, MatchesCpuSkinningAndRunsOnlyWhenPosed) {
       if (posed) jobs.push_back(job);
       std::vector<SkinGroup> groups;
       if (!jobs.empty()) groups.push_back({"skin", jobs});
-      skinning.value()->add_passes(graph, 0, groups);
+      skinning.value()->add_passes(graph, backend.frame_resources(backend.acquire_frame_slot(graph.frame_index())), groups);
       EXPECT_TRUE(graph.compile().ok());
       graph.execute(backend);
       backend.wait_all();

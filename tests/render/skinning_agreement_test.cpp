@@ -35,7 +35,7 @@ TEST_P(SkinningAgreementTest, CpuAndGpuAgree) {
   std::vector<glm::mat4> world;
   anim::compute_world_matrices(anim::make_hierarchy_order(asset), poses, world);
 
-  auto skinning = GpuSkinning::create(device(), 1);
+  auto skinning = GpuSkinning::create(device());
   ASSERT_TRUE(skinning.ok()) << skinning.error().message;
   struct Expected { uint32_t mesh; std::vector<glm::vec3> positions; };
   std::vector<Expected> expected;
@@ -70,7 +70,7 @@ TEST_P(SkinningAgreementTest, CpuAndGpuAgree) {
     fg_vulkan::VulkanBackend backend(device(), {.frames_in_flight = 1});
     fg::FrameGraph graph;
     const std::vector<SkinGroup> groups = {{"skin", jobs}};
-    skinning.value()->add_passes(graph, 0, groups);
+    skinning.value()->add_passes(graph, backend.frame_resources(backend.acquire_frame_slot(graph.frame_index())), groups);
     ASSERT_TRUE(graph.compile().ok());
     graph.execute(backend);
     backend.wait_all();

@@ -29,7 +29,7 @@ TEST_F(SkinningSystemTest, OnlyChangedPosesAreSkinnedAndTheResultMatchesTheHandV
   ecs::Schedule schedule;
   anim::register_animation_systems(schedule);
   const ecs::Entity character = anim::instantiate_asset(registry, asset, 0);
-  auto skinning = GpuSkinning::create(device(), 1);
+  auto skinning = GpuSkinning::create(device());
   ASSERT_TRUE(skinning.ok()) << skinning.error().message;
   upload_skinned_instance(registry, character, *skinning.value());
   const auto& refs = registry.get<GpuSkinnedInstance>(character).primitives;
@@ -39,7 +39,8 @@ TEST_F(SkinningSystemTest, OnlyChangedPosesAreSkinnedAndTheResultMatchesTheHandV
     fg::FrameGraph graph;
     auto render = [&]() {
       graph.reset();
-      add_character_skinning(registry, *skinning.value(), graph, 0);
+      add_character_skinning(registry, *skinning.value(), graph,
+                             backend.frame_resources(backend.acquire_frame_slot(graph.frame_index())));
       EXPECT_TRUE(graph.compile().ok());
       graph.execute(backend);
       backend.wait_all();

@@ -39,7 +39,6 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   const VirSettings& vir = frame.vir;
   set.origin = frame.camera_position;
 
-  write_params(set, frame, slot);
 
   SetHandles handles;
   const char* names[8] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces", "deferred"};
@@ -49,7 +48,7 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
     handles[i] = graph.import_persistent_buffer("vir_" + set_name + "_" + names[i], {buffers[i]->size},
                                                 physical_handle(*buffers[i]));
   }
-  const GenerationBindings bindings{&set, &set.params.at(slot), arenas_.empty() ? nullptr : &arenas_.at(slot)};
+  const GenerationBindings bindings{&set, write_params(set, frame), frame.resources->descriptors()};
   std::vector<SetStage> stages = split_tile_cull(set, slot);
   if (vir.generation_passes) {
     handles = add_generate_pass(graph, "vir_points_" + set_name, bindings, handles, scene, std::move(draws), vir, {});
@@ -72,8 +71,8 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
 }
 
 
-// The set's VirParams for this generation, into the slot's host-visible buffer.
-void VirPoints::write_params(PointSet& set, const VirFrame& frame, uint32_t slot) const {
+// The set's VirParams for this generation, into the frame's upload ring.
+BufferRange VirPoints::write_params(const PointSet& set, const VirFrame& frame) const {
   const VirSettings& vir = frame.vir;
   // The rate's inputs: the finest texel of any view (per unit depth), the
   // nearest near plane, the light's rectangle. All relative to the origin.
@@ -103,7 +102,7 @@ void VirPoints::write_params(PointSet& set, const VirFrame& frame, uint32_t slot
   }
   params.tangents = inputs.tangents;
   params.deferral = glm::vec4(static_cast<float>(set.deferred_capacity), 0.0f, 0.0f, 0.0f);
-  std::memcpy(set.params.at(slot).mapped, &params, sizeof(params));
+  return frame.resources->upload(&params, sizeof(params)).range();
 }
 
 // After generation: split, tile and cull. With VirSettings::generation_passes
@@ -269,7 +268,7 @@ void VirPoints::record_draws(VkCommandBuffer cmd, std::vector<DescriptorWrite>& 
 std::vector<DescriptorWrite> VirPoints::generation_writes(const GenerationBindings& bindings, const Buffer& vertices,
                                                           const Buffer& indices) const {
   const PointSet& set = *bindings.set;
-  return {buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *bindings.params),
+  return {buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindings.params),
           buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.counters),
           level_descriptor(2, set, 0),
           buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.candidates),

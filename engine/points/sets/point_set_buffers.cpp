@@ -180,10 +180,8 @@ std::unique_ptr<VirPoints::PointSet> VirPoints::make_set(std::string name) const
   set->name = std::move(name);
   set->pending.assign(frames_in_flight_, false);
   for (uint32_t i = 0; i < frames_in_flight_; ++i) {
-    set->params.push_back(create_buffer(device_, sizeof(shader::VirParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true));
     set->readback.push_back(create_buffer(device_, PENUMBRA_COUNTER_COUNT * sizeof(uint32_t),
                                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
-    name_object(device_, set->params.back().buffer, ("vir_" + set->name + "_params").c_str());
   }
   return set;
 }
@@ -214,9 +212,7 @@ void VirPoints::drop_departed_sets(std::span<const PointCharacter> characters) {
 void VirPoints::destroy_set(PointSet& set) {
   for (Buffer* b : set.buffers())
     if (b->buffer) destroy_buffer(device_, *b);
-  for (Buffer& b : set.params) destroy_buffer(device_, b);
   for (Buffer& b : set.readback) destroy_buffer(device_, b);
-  set.params.clear();
   set.readback.clear();
 }
 

@@ -247,7 +247,9 @@ class VirPoints {
                                                                const VirFrame& frame, uint32_t slot,
                                                                const TriangleSources& scene,
                                                                std::vector<TriangleDraw> draws);
-  using SetHandles = std::array<fg::BufferHandle, 8>;  // in PointSet::buffers() order
+  // The counters, the points, then the working buffers (PointSet::kScratchNames).
+  using SetHandles = std::array<fg::BufferHandle, 8>;
+  static constexpr size_t kHashHandle = 5;
   struct GenerationBindings {  // what the generation's passes bind, for one slot
     const PointSet* set = nullptr;
     BufferRange params;  // this generation's shader::VirParams, in the frame's upload ring
@@ -270,7 +272,11 @@ class VirPoints {
                     const glm::dmat4& to_origin, bool fast_pass);
   SetHandles add_set_pass(fg::FrameGraph& graph, const std::string& name, const GenerationBindings& bindings,
                           const SetHandles& in, std::function<void(VkCommandBuffer)> record);
-  std::vector<DescriptorWrite> generation_writes(const GenerationBindings& bindings, const Buffer& vertices,
+  // Clears the counters and the hash: vir_clear_<set>.
+  SetHandles add_clear_pass(fg::FrameGraph& graph, const std::string& name, const SetHandles& in);
+  // `buffers`: this frame's SetHandles, resolved by the pass.
+  std::vector<DescriptorWrite> generation_writes(const GenerationBindings& bindings,
+                                                 const std::array<const Buffer*, 8>& buffers, const Buffer& vertices,
                                                  const Buffer& indices) const;
   void dispatch_args(VkCommandBuffer cmd) const;
 

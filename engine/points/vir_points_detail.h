@@ -116,6 +116,12 @@ namespace penumbra::points {
 
 // One cached point set and its working buffers. Buffers are reached through
 // stable addresses (the graph imports them by pointer).
+//
+// The working buffers stay with the set rather than being the frame graph's
+// transients of each generation: as transients the static set's (9.4 MB at
+// the demo's defaults) were made each time the light started moving and
+// released three frames after it stopped, and the soak's resident-memory
+// peak grew 0.7-4.1 % between its halves (0.5-0.6 % kept; 2 % is its limit).
 struct VirPoints::PointSet {
   std::string name;          // point_set_name: "static", "dynamic_<character>"
   bool dynamic = false;      // skinned: moves with its character's pose
@@ -134,12 +140,16 @@ struct VirPoints::PointSet {
   uint64_t wanted_points = 0, wanted_candidates = 0, wanted_records = 0, wanted_tiles = 0, wanted_pieces = 0;
   uint64_t wanted_deferred = 0;
   bool warned_at_limit = false;  // an overflow no growth can fix has been logged
-  Buffer counters, points, candidates, records, tiles, hash, pieces, deferred;
+  Buffer counters, points;
+  std::array<Buffer, 6> scratch;  // the working buffers, in kScratchNames order
+  static constexpr std::array<const char*, 6> kScratchNames = {"candidates", "records", "tiles",
+                                                               "hash",       "pieces",  "deferred"};
   std::vector<Buffer> readback;  // per slot: the counters after generation
   std::vector<bool> pending;     // per slot: readback holds counters not read yet
   PointSetStats stats;
+  // The counters, the points, then the working buffers (VirPoints::SetHandles' order).
   std::array<Buffer*, 8> buffers() {
-    return {&counters, &points, &candidates, &records, &tiles, &hash, &pieces, &deferred};
+    return {&counters, &points, &scratch[0], &scratch[1], &scratch[2], &scratch[3], &scratch[4], &scratch[5]};
   }
 };
 

@@ -32,6 +32,17 @@ namespace penumbra::points {
 
 using namespace detail;
 
+namespace {
+
+// A pass's versions of a set's buffers as the buffers behind them.
+std::array<const Buffer*, 8> resolved(const fg_vulkan::VkPass& ctx, const std::array<fg::BufferHandle, 8>& handles) {
+  std::array<const Buffer*, 8> buffers{};
+  for (size_t i = 0; i < handles.size(); ++i) buffers[i] = &ctx.buffer(handles[i]);
+  return buffers;
+}
+
+}  // namespace
+
 std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::FrameGraph& graph, PointSet& set,
                                                                         const VirFrame& frame, uint32_t slot,
                                                                         const TriangleSources& scene,
@@ -41,14 +52,15 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
 
 
   SetHandles handles;
-  const char* names[8] = {"counters", "points", "candidates", "records", "tiles", "hash", "pieces", "deferred"};
   const std::string& set_name = set.name;
-  auto buffers = set.buffers();
-  for (size_t i = 0; i < handles.size(); ++i) {
-    handles[i] = graph.import_persistent_buffer("vir_" + set_name + "_" + names[i], {buffers[i]->size},
-                                                physical_handle(*buffers[i]));
-  }
+  const std::string prefix = "vir_" + set_name + "_";
+  handles[0] = graph.import_persistent_buffer(prefix + "counters", {set.counters.size}, physical_handle(set.counters));
+  handles[1] = graph.import_persistent_buffer(prefix + "points", {set.points.size}, physical_handle(set.points));
+  for (size_t i = 0; i < set.scratch.size(); ++i)
+    handles[2 + i] = graph.import_persistent_buffer(prefix + PointSet::kScratchNames[i], {set.scratch[i].size},
+                                                    physical_handle(set.scratch[i]));
   const GenerationBindings bindings{&set, write_params(set, frame), frame.resources->descriptors()};
+  handles = add_clear_pass(graph, "vir_clear_" + set_name, handles);
   std::vector<SetStage> stages = split_tile_cull(set, slot);
   if (vir.generation_passes) {
     handles = add_generate_pass(graph, "vir_points_" + set_name, bindings, handles, scene, std::move(draws), vir, {});
@@ -154,9 +166,32 @@ std::vector<VirPoints::SetStage> VirPoints::split_tile_cull(const PointSet& set,
   return stages;
 }
 
-// Clear the counters and hash, run every draw through the fast pass (in
-// pieces that fit one dispatch and one binding, points/generation/draw_windows.h), then
-// the general path over what it deferred.
+// Counters to 0, the hash's keys and inverted minima to 0 (empty;
+// vir_common.glsl): a transfer pass of its own, so the graph derives the
+// barrier into the generation.
+VirPoints::SetHandles VirPoints::add_clear_pass(fg::FrameGraph& graph, const std::string& name, const SetHandles& in) {
+  struct Clear {
+    fg::BufferHandle counters, hash;
+  };
+  const Clear& pass = graph.add_pass<Clear>(
+      name,
+      [&](PassBuilder& b, Clear& d) {
+        d.counters = b.write(in[0], Use::TransferDst, Stage::Transfer);
+        d.hash = b.write(in[kHashHandle], Use::TransferDst, Stage::Transfer);
+      },
+      [](const Clear& d, PassContext& pass_ctx) {
+        const fg_vulkan::VkPass ctx(pass_ctx);
+        for (fg::BufferHandle h : {d.counters, d.hash}) vkCmdFillBuffer(ctx.cmd(), ctx.buffer(h).buffer, 0, VK_WHOLE_SIZE, 0);
+      });
+  SetHandles out = in;
+  out[0] = pass.counters;
+  out[kHashHandle] = pass.hash;
+  return out;
+}
+
+// Every draw through the fast pass (in pieces that fit one dispatch and one
+// binding, points/generation/draw_windows.h), then the general path over what
+// it deferred.
 VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const std::string& name,
                                                    const GenerationBindings& bindings, const SetHandles& in,
                                                    const TriangleSources& scene, std::vector<TriangleDraw> draws,
@@ -187,14 +222,7 @@ VirPoints::SetHandles VirPoints::add_generate_pass(fg::FrameGraph& graph, const 
         for (const fg::BufferHandle& h : d.scene.skinned) skinned.push_back(&ctx.buffer(h));
         const Buffer& vertices = ctx.buffer(d.scene.vertices);
         const Buffer& indices = ctx.buffer(d.scene.indices);
-        // Clear: counters to 0, the hash's keys and inverted minima to 0 (empty; vir_common.glsl).
-        vkCmdFillBuffer(cmd, s->counters.buffer, 0, VK_WHOLE_SIZE, 0);
-        vkCmdFillBuffer(cmd, s->hash.buffer, 0, VK_WHOLE_SIZE, 0);
-        compute_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT |
-                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        std::vector<DescriptorWrite> writes = generation_writes(bindings, vertices, indices);
+        std::vector<DescriptorWrite> writes = generation_writes(bindings, resolved(ctx, d.out), vertices, indices);
         record_draws(cmd, writes, bindings.arena, raster, draws, skinned, vertices, indices, to_origin, fast_pass);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
                          bindings.arena);
@@ -265,16 +293,20 @@ void VirPoints::record_draws(VkCommandBuffer cmd, std::vector<DescriptorWrite>& 
   }
 }
 
-std::vector<DescriptorWrite> VirPoints::generation_writes(const GenerationBindings& bindings, const Buffer& vertices,
-                                                          const Buffer& indices) const {
+std::vector<DescriptorWrite> VirPoints::generation_writes(const GenerationBindings& bindings,
+                                                          const std::array<const Buffer*, 8>& buffers,
+                                                          const Buffer& vertices, const Buffer& indices) const {
   const PointSet& set = *bindings.set;
+  auto scratch = [&](uint32_t binding, size_t i) {
+    return buffer_descriptor(device_, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *buffers[2 + i]);
+  };
   return {buffer_descriptor(device_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindings.params),
-          buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.counters),
+          buffer_descriptor(device_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, *buffers[0]),
           level_descriptor(2, set, 0),
-          buffer_descriptor(device_, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.candidates),
-          buffer_descriptor(device_, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.records),
-          buffer_descriptor(device_, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.tiles),
-          buffer_descriptor(device_, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.hash),
+          scratch(3, 0),
+          scratch(4, 1),
+          scratch(5, 2),
+          scratch(6, 3),
           // 7, 8: a draw's windows (add_generate_pass); until then the first binding's worth.
           buffer_descriptor(device_, 7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, vertices, 0,
                             std::min<VkDeviceSize>(vertices.size, device_.limits.maxStorageBufferRange)),
@@ -283,8 +315,8 @@ std::vector<DescriptorWrite> VirPoints::generation_writes(const GenerationBindin
           level_descriptor(9, set, 1),
           level_descriptor(10, set, 2),
           level_descriptor(11, set, 3),
-          buffer_descriptor(device_, 12, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.pieces),
-          buffer_descriptor(device_, 13, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, set.deferred)};
+          scratch(12, 4),
+          scratch(13, 5)};
 }
 
 // The indirect arguments of the next dispatch from the counters (vir_args.comp).
@@ -313,10 +345,11 @@ VirPoints::SetHandles VirPoints::add_set_pass(fg::FrameGraph& graph, const std::
         for (size_t i = 0; i < in.size(); ++i) d.out[i] = builder.write(in[i], Use::StorageWrite, Stage::Compute);
         builder.side_effect();  // the points are kept for later frames, which the graph cannot see
       },
-      [this, b, record = std::move(record)](const SetPass&, PassContext& pass_ctx) {
+      [this, b, record = std::move(record)](const SetPass& d, PassContext& pass_ctx) {
         const fg_vulkan::VkPass ctx(pass_ctx);
         VkCommandBuffer cmd = ctx.cmd();
-        const std::vector<DescriptorWrite> writes = generation_writes(b, b.set->counters, b.set->counters);
+        const std::vector<DescriptorWrite> writes =
+            generation_writes(b, resolved(ctx, d.out), b.set->counters, b.set->counters);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, point_layout_, 0, point_descriptors_, writes,
                          b.arena);
         record(cmd);

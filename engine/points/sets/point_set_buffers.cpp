@@ -10,6 +10,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -289,12 +290,15 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
                                false);
   set.points = create_buffer(device_, capacity * vir.levels * sizeof(glm::uvec4), storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                              false, capacity * sizeof(glm::uvec4));
-  set.candidates = create_buffer(device_, candidate_capacity * sizeof(glm::uvec4), storage, false);
-  set.records = create_buffer(device_, record_capacity * record_bytes, storage, false);
-  set.tiles = create_buffer(device_, tile_capacity * sizeof(glm::uvec2), storage, false);
-  set.hash = create_buffer(device_, hash_size * 2 * sizeof(uint32_t), storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  set.pieces = create_buffer(device_, piece_capacity * piece_bytes, storage, false);
-  set.deferred = create_buffer(device_, deferred_capacity * deferred_bytes, storage, false);
+  const std::array<uint64_t, 6> scratch_bytes = {
+      candidate_capacity * sizeof(glm::uvec4), record_capacity * record_bytes,  tile_capacity * sizeof(glm::uvec2),
+      hash_size * 2 * sizeof(uint32_t),         piece_capacity * piece_bytes,   deferred_capacity * deferred_bytes};
+  for (size_t i = 0; i < scratch_bytes.size(); ++i) {
+    // The hash is cleared by a transfer (vir_clear_<set>).
+    const bool hash = std::string_view(PointSet::kScratchNames[i]) == "hash";
+    const VkBufferUsageFlags usage = hash ? storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT : storage;
+    set.scratch[i] = create_buffer(device_, scratch_bytes[i], usage, false);
+  }
   const std::string prefix = "vir_" + set.name + "_";
   name_object(device_, set.points.buffer, (prefix + "points").c_str());
   name_object(device_, set.counters.buffer, (prefix + "counters").c_str());

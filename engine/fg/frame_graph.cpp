@@ -175,6 +175,15 @@ bool FrameGraph::has_pass(std::string_view name) const {
   return false;
 }
 
+ImageHandle FrameGraph::latest_image(std::string_view name) const {
+  for (size_t id = 0; id < state_.resources.size(); ++id) {
+    const detail::ResourceNode& r = state_.resources[id];
+    if (r.is_image && r.name == name)
+      return {static_cast<ResourceId>(id), static_cast<uint32_t>(r.versions.size() - 1)};
+  }
+  return {};
+}
+
 void FrameGraph::reset() {
   state_.owner.clear();
   state_.skipped.clear();

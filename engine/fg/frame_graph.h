@@ -118,6 +118,10 @@ class FrameGraph {
   const CompiledGraph& compiled() const;
   // Whether a pass of that name was added this frame.
   bool has_pass(std::string_view name) const;
+  // The newest version declared so far this frame of the image named `name`
+  // (a capture or debugging tool's way to a resource it did not create);
+  // invalid when there is none.
+  ImageHandle latest_image(std::string_view name) const;
   // The passes systems chose not to add this frame (skip_pass), in call order.
   const std::vector<CulledPass>& skipped() const { return state_.skipped; }
   const FrameTimings& last_timings() const { return timings_; }

@@ -87,7 +87,6 @@ void shadow_maps(Registry& registry, CommandBuffer&, const FrameContext&) {
                    const AreaShadowPoints& points, AreaShadowMaps& out) {
         out = {};
         if (!points.made) return;
-        ctx.area_shadows->test_hooks.raster_into_kept_maps = ctx.renderer->debug.raster_into_kept_maps;
         out.maps = ctx.area_shadows->add_maps(*ctx.graph, packet, ctx.slot, scene.inputs, ctx.output.width,
                                               ctx.output.height, points.casters.draw, points.casters.triangles,
                                               points.points);

@@ -61,13 +61,6 @@ struct FrameOutput {
   OverlayRecorder overlay;
 };
 
-// The one deliberately broken variant a test cannot make from outside (the
-// rest are systems of the tests' own, tests/support/broken_variants.h): the
-// hybrid's atomic raster drawn into the kept static maps themselves, a choice
-// inside VirShadows::add_maps that no component reaches.
-struct RenderDebug {
-  bool raster_into_kept_maps = false;  // VIR's hybrid draws moving raster meshes into the kept static maps (trails)
-};
 
 class Renderer {
  public:
@@ -114,7 +107,6 @@ class Renderer {
   VkPipelineLayout draw_layout() const { return pipelines_.layout; }
   const DescriptorLayout& draw_descriptors() const { return descriptors_; }
 
-  RenderDebug debug;
   // What the frame shows instead of the shaded image (needs an area light;
   // `layer`: which depth map for DebugView::ShadowMap).
   void set_debug_view(DebugView view, uint32_t layer) {

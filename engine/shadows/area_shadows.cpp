@@ -146,7 +146,6 @@ ShadowMapSet AreaShadows::add_maps(fg::FrameGraph& graph, const FramePacket& pac
   PENUMBRA_ASSERT(points_added_, "AreaShadows::add_maps: add_points first, in the same frame");
   points_added_ = false;
   Slot& slot = slots_.at(slot_index);
-  vir_->raster_into_kept_maps = test_hooks.raster_into_kept_maps;
   ShadowMapsFrame frame{{graph, packet, slot, slot_index, width, height}, scene, draw, triangles, uniforms_};
   const ShadowMapSet maps = technique(packet.area.technique).add_maps(frame, points);
   std::memcpy(slot.resolve.mapped, &uniforms_, sizeof(uniforms_));  // host-written before submission

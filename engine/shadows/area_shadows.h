@@ -76,11 +76,6 @@ class AreaShadows {
   // How the last VIR frame split its meshes between raster and points.
   const HybridPlan& hybrid_plan() const;
 
-  // Broken on purpose for the tests (RenderDebug), set by the shadow_maps system each frame.
-  struct TestHooks {
-    bool raster_into_kept_maps = false;  // the hybrid's atomic form draws into the kept static maps themselves
-  } test_hooks;
-
  private:
   using Slot = ShadowSlotBuffers;
 

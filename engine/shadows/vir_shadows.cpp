@@ -60,7 +60,7 @@ ShadowMapSet VirShadows::add_maps(ShadowMapsFrame& frame, const ShadowPoints& po
   // writes the same maps by atomic min: the order does not change a bit).
   // The atomic form draws into the points' maps, which must then be this
   // frame's copy of the kept static maps, not the kept maps themselves.
-  const bool atomic_raster = plan.raster_meshes > 0 && !plan.depth_maps && !raster_into_kept_maps;
+  const bool atomic_raster = plan.raster_meshes > 0 && !plan.depth_maps;
   const SceneInputs& scene = frame.scene;
   const points::VirPoints::Outputs outputs = vir_->add_splat_passes(frame.graph, vir_frame_of(frame), frame.slot_index,
                                                                     points.vir, frame.slot.views, atomic_raster);

@@ -35,9 +35,6 @@ class VirShadows : public AreaShadowTechnique {
   // How the last frame split its meshes between raster and points.
   const HybridPlan& hybrid_plan() const { return hybrid_->last_plan(); }
 
-  // Broken on purpose for the tests (RenderDebug), set each frame.
-  bool raster_into_kept_maps = false;  // the hybrid's atomic form draws into the kept static maps themselves
-
  private:
   VirShadows(Device& device, const RasterMaps& maps) : device_(device), raster_maps_(maps) {}
   fg::ImageHandle add_sampling_view(ShadowMapsFrame& frame, fg::ImageHandle counts);

@@ -35,6 +35,28 @@ TEST_F(Versioning, WriteReturnsANewVersionOfTheSameResource) {
   EXPECT_NE(plan.find("write 'x' v1 -> v2 as ColorAttachment"), std::string::npos) << plan;
 }
 
+TEST_F(Versioning, TheLatestImageOfANameIsItsNewestVersion) {
+  FrameGraph g;
+  EXPECT_FALSE(g.latest_image("x").valid()) << "nothing declared yet";
+  ImageHandle v1, v2;
+  g.add_pass<Data>(
+      "first",
+      [&](PassBuilder& b, Data&) {
+        b.create_image("other", kColor);
+        v1 = b.write(b.create_image("x", kColor), Use::ColorAttachment);
+      },
+      kNoExecute);
+  EXPECT_EQ(g.latest_image("x"), v1);
+  g.add_pass<Data>("second", [&](PassBuilder& b, Data&) { v2 = b.write(v1, Use::ColorAttachment); }, kNoExecute);
+  const BufferHandle buffer = g.create_buffer("y", {64});
+  EXPECT_EQ(g.latest_image("x"), v2);
+  EXPECT_EQ(g.latest_image("x").version, 2u);
+  EXPECT_FALSE(g.latest_image("y").valid()) << "a buffer is not an image: " << buffer.id;
+  EXPECT_FALSE(g.latest_image("z").valid());
+  g.reset();
+  EXPECT_FALSE(g.latest_image("x").valid()) << "handles end with the frame";
+}
+
 TEST_F(Versioning, ReadReturnsTheSameHandle) {
   FrameGraph g;
   const ImageHandle x = g.import_image("x", kColor, 1, ResourceState::of(Use::SampledRead, Stage::Fragment));

@@ -16,6 +16,7 @@
 #include "gpu/testing/gpu_test_fixture.h"
 #include "render/asset_scene.h"
 #include "frame/frame_loop.h"
+#include "support/broken_variants.h"
 #include "support/frame_captures.h"
 
 namespace penumbra::render {
@@ -124,7 +125,7 @@ TEST_F(VirFrameCostTest, KeptStaticMapsAreAFreshSplatsBitsAndFollowTheLightAndSt
 // them into a copy of the kept maps. The reference draws them into depth maps
 // of their own (which never touch the kept maps), read back merged: the two
 // forms give the same bits (VirHybridTest.DepthMapsAndAtomicMinGiveTheSameShadows).
-// Drawn into the kept maps themselves (RenderDebug::raster_into_kept_maps,
+// Drawn into the kept maps themselves (test_support::raster_meshes_into_kept_maps,
 // broken on purpose) the characters leave trails.
 TEST_F(VirFrameCostTest, RasterMeshesOverKeptStaticMapsLeaveNoTrails) {
   auto raster_characters = [](bool atomic) {
@@ -139,7 +140,7 @@ TEST_F(VirFrameCostTest, RasterMeshesOverKeptStaticMapsLeaveNoTrails) {
     auto kept = make_loop(raster_characters(true));
     auto fresh = make_loop(raster_characters(false));  // the reference: depth maps of their own
     ASSERT_TRUE(kept && fresh);
-    kept->renderer().debug.raster_into_kept_maps = broken;
+    if (broken) test_support::raster_meshes_into_kept_maps(*kept);
     size_t differ = 0;
     for (int frame = 0; frame < 4; ++frame) {
       render(*kept);

@@ -74,6 +74,36 @@ void draw_coarsest_outlines(Registry& registry, CommandBuffer&, const FrameConte
   });
 }
 
+// The frame's VIR maps, the hybrid's raster meshes drawn in, copied into the
+// kept static maps, which should hold the static points only.
+void overwrite_kept_maps(Registry& registry, CommandBuffer&, const FrameContext&) {
+  registry.view<const render::RenderContext, const render::AreaShadowMaps>().each(
+      [](ecs::Entity, const render::RenderContext& render_ctx, const render::AreaShadowMaps& out) {
+        fg::FrameGraph& graph = *render_ctx.graph;
+        const fg::ImageHandle kept = graph.latest_image("vir_static_maps");
+        if (!out.made || !out.maps.splatted || !kept.valid() || kept == out.maps.maps) return;
+        if (!(graph.desc(kept) == graph.desc(out.maps.maps))) return;
+        struct Copy { fg::ImageHandle from, to; };
+        graph.add_pass<Copy>(
+            "broken_overwrite_kept_maps",
+            [&](fg::PassBuilder& b, Copy& d) {
+              d.from = b.read(out.maps.maps, fg::Use::TransferSrc);
+              d.to = b.write(kept, fg::Use::TransferDst);
+              b.side_effect();  // read by later frames only
+            },
+            [layers = graph.desc(kept).layers](const Copy& d, fg::PassContext& pass_ctx) {
+              const fg_vulkan::VkPass ctx(pass_ctx);
+              const Image& from = ctx.image(d.from);
+              VkImageCopy copy{};
+              copy.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
+              copy.dstSubresource = copy.srcSubresource;
+              copy.extent = {from.extent.width, from.extent.height, 1};
+              vkCmdCopyImage(ctx.cmd(), from.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ctx.image(d.to).image,
+                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+            });
+      });
+}
+
 void add_caster_wrap(render::FrameLoop& loop, const char* name, ecs::SystemFn run) {
   loop.schedule().add_system({.name = name,
                               .phase = ecs::Phase::Render,
@@ -97,6 +127,16 @@ void drop_skinned_draws(render::FrameLoop& loop) {
                               .writes = ecs::components<render::FramePacket>(),
                               .after = {"fit_light_views"},
                               .run = &drop_skinned});
+}
+
+void raster_meshes_into_kept_maps(render::FrameLoop& loop) {
+  loop.schedule().add_system({.name = "broken_overwrite_kept_maps",
+                              .phase = ecs::Phase::Render,
+                              .reads = ecs::components<render::RenderContext, render::AreaShadowMaps>(),
+                              .after = {"shadow_maps"},
+                              .before = {"shadow_resolve"},
+                              .serial = true,
+                              .run = &overwrite_kept_maps});
 }
 
 void empty_directional_shadow_map(render::FrameLoop& loop) {

@@ -28,4 +28,10 @@ void hybrid_raster_meshes_draw_nothing(render::FrameLoop& loop);
 // VirSettings::outline_levels off there are none and nothing changes).
 void coarsest_outlines(render::FrameLoop& loop);
 
+// VIR's kept static maps get the frame's maps, the hybrid's raster meshes
+// drawn in: the moving meshes leave trails in later frames (system
+// broken_overwrite_kept_maps, between shadow_maps and shadow_resolve, copies
+// them into the image named vir_static_maps).
+void raster_meshes_into_kept_maps(render::FrameLoop& loop);
+
 }  // namespace penumbra::test_support

@@ -6,7 +6,9 @@ penumbra_warnings(game_unit_tests)
 gtest_discover_tests(game_unit_tests PROPERTIES LABELS unit)
 
 add_executable(game_tests session_test.cpp overlay_test.cpp)
-target_link_libraries(game_tests PRIVATE penumbra_game penumbra::gpu_testing penumbra_test_support GTest::gtest_main)
+# ImGui too: the overlay tests move its mouse (imgui.h) and find its items (imgui_internal.h).
+target_link_libraries(game_tests PRIVATE penumbra_game penumbra::gpu_testing penumbra_test_support GTest::gtest_main
+  PkgConfig::IMGUI)
 target_compile_definitions(game_tests PRIVATE PENUMBRA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   PENUMBRA_CONTENT_DIR="${PROJECT_SOURCE_DIR}/content")
 penumbra_warnings(game_tests)

@@ -4,7 +4,8 @@
 // frame inside its windows and nothing far from them; an overlay that records
 // nothing and one that clears instead of loading are both caught by the same
 // check; resizes and forgotten targets leave no validation error behind; and
-// the model comes from the frame graph's timings and pool and VIR's counts.
+// the model comes from the frame graph's timings and pool and VIR's counts; the
+// settings panel, driven by the mouse through ImGui's io, sends its edits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,15 +13,20 @@
 #include <tuple>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <imgui.h>
+#include <imgui_internal.h>
 
 #include "fg/transient_pool.h"
 #include "game/overlay.h"
 #include "gpu/readback.h"
 #include "gpu/testing/gpu_test_fixture.h"
 #include "points/vir_points.h"
+#include "render/shadow_settings_schema.h"
 #include "frame/frame_loop.h"
 #include "support/frame_captures.h"
 
@@ -248,6 +254,75 @@ TEST_F(OverlayTest, BuildingWithoutInputLeavesTheControlsAlone) {
   EXPECT_EQ(controls.trace_frames_requested, 0u);
   EXPECT_FALSE(overlay->wants_mouse());
   EXPECT_FALSE(overlay->wants_keyboard());
+}
+
+// The mouse as GLFW's backend feeds it to ImGui (io.MousePos, io.MouseDown),
+// one build per step: the overlay's own ImGui context is the current one.
+struct OverlayMouse {
+  Overlay& overlay;
+  const OverlayModel& model;
+  DemoControls& controls;
+
+  void build_at(ImVec2 at, bool down, float wheel = 0.0f) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = at;
+    io.MouseDown[0] = down;
+    io.MouseWheel = wheel;
+    overlay.build(model, controls);
+  }
+  // Moves down the controls window until the item `label` is under the mouse
+  // (ImGui's hovered item, by the ID the window gives the label), scrolling
+  // the window when it is not in view; nullopt if it never is.
+  std::optional<ImVec2> find(const char* label) {
+    const OverlayRect rect = overlay.window_rects()[1];
+    for (int scroll = 0; scroll < 20; ++scroll) {
+      for (float y = rect.y + 2.0f; y < rect.y + rect.height; y += 3.0f) {
+        const ImVec2 at(rect.x + 16.0f, y);  // over a checkbox's box, and any header
+        build_at(at, false);
+        ImGuiWindow* window = ImGui::FindWindowByName("controls");
+        if (window && GImGui->HoveredId == window->GetID(label)) return at;
+      }
+      build_at(ImVec2(rect.x + rect.width / 2, rect.y + rect.height / 2), false, -1.0f);  // a notch down
+    }
+    return std::nullopt;
+  }
+  void click(ImVec2 at) {
+    build_at(at, true);
+    build_at(at, false);
+  }
+};
+
+// The settings panel through the mouse: its header opened, a setting's box
+// ticked, and the edit goes out as the table's "name=value" assignment.
+TEST_F(OverlayTest, ClickingASettingsBoxRequestsItsAssignment) {
+  auto overlay = make_overlay();
+  ASSERT_TRUE(overlay);
+  DemoControls controls;
+  OverlayModel model;
+  model.shadow_settings = render::ShadowSettings{};
+  OverlayMouse mouse{*overlay, model, controls};
+  mouse.build_at(ImVec2(-100.0f, -100.0f), false);  // lays the windows out
+  const auto fields = render::shadow_setting_fields();
+  const auto box = std::find_if(fields.begin(), fields.end(),
+                                [](const auto& f) { return f.kind == render::SettingKind::Bool; });
+  ASSERT_NE(box, fields.end());
+  const std::string name(box->name);
+  EXPECT_FALSE(mouse.find(name.c_str())) << "the panel starts closed: no " << name << " box to hover";
+
+  const std::optional<ImVec2> header = mouse.find("all shadow settings");
+  ASSERT_TRUE(header) << "the panel's header is in the controls window";
+  mouse.click(*header);
+  const std::optional<ImVec2> at = mouse.find(name.c_str());
+  ASSERT_TRUE(at) << "the open panel shows the " << name << " box";
+  EXPECT_TRUE(controls.shadow_assignments.empty()) << "hovering edits nothing";
+  mouse.click(*at);
+  const bool was_on = box->get(*model.shadow_settings) != 0.0;
+  ASSERT_EQ(controls.shadow_assignments.size(), 1u);
+  EXPECT_EQ(controls.shadow_assignments[0], name + (was_on ? "=false" : "=true"));
+  // What the demo does with it: the table takes it back (render/shadow_settings_schema.h).
+  render::ShadowSettings applied = *model.shadow_settings;
+  ASSERT_TRUE(render::apply_shadow_assignment(applied, controls.shadow_assignments[0]).ok());
+  EXPECT_EQ(box->get(applied) != 0.0, !was_on);
 }
 
 TEST(OverlayModel, ComesFromTheTimingsThePoolAndVirsCounts) {

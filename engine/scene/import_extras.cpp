@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "scene/import_passes.h"
 
@@ -66,6 +67,21 @@ void read_area_light(const ImportContext& ctx, const tinygltf::Value& extras, Ar
 
 // A camera or light of a type the importer does not know stays in its array
 // (indices keep their meaning) but no node uses it.
+// The spec wants innerConeAngle < outerConeAngle, but Blender writes them
+// equal for a spot with Blend 0 (a hard edge), and nothing is unsafe in
+// either order: the cone keeps its outer angle and gets the narrowest falloff
+// the spot formula's cosine difference still resolves in floats.
+void clamp_inner_cone(const ImportContext& ctx, PunctualLight& light, const std::string& where) {
+  constexpr float kHardEdge = 1e-3f;  // radians of falloff
+  char defect[160];
+  std::snprintf(defect, sizeof defect,
+                "innerConeAngle %.6g is not below outerConeAngle %.6g; clamped to %.6g (a hard edge)",
+                static_cast<double>(light.inner_cone), static_cast<double>(light.outer_cone),
+                static_cast<double>(std::max(0.0f, light.outer_cone - kHardEdge)));
+  ctx.warn(where, defect);
+  light.inner_cone = std::max(0.0f, light.outer_cone - kHardEdge);
+}
+
 void detach(Asset& asset, int Node::*reference, int index) {
   for (Node& node : asset.nodes)
     if (node.*reference == index) node.*reference = kNone;
@@ -173,8 +189,10 @@ void import_cameras_and_lights(const ImportContext& ctx, Asset& asset) {
     if (l.type == PunctualLight::Type::Spot) {
       l.inner_cone = finite(ctx, src.spot.innerConeAngle, where + ".spot.innerConeAngle");
       l.outer_cone = finite(ctx, src.spot.outerConeAngle, where + ".spot.outerConeAngle");
-      if (l.inner_cone < 0.0f || l.inner_cone >= l.outer_cone || l.outer_cone > 1.5707964f)
-        ctx.fail(where + ".spot", "needs 0 <= innerConeAngle < outerConeAngle <= pi/2");
+      if (l.inner_cone < 0.0f || !(l.outer_cone > 0.0f) || l.outer_cone > 1.5707964f)
+        ctx.fail(where + ".spot", "needs innerConeAngle >= 0 and 0 < outerConeAngle <= pi/2");
+      else if (l.inner_cone >= l.outer_cone)
+        clamp_inner_cone(ctx, l, where + ".spot");
     }
     asset.lights.push_back(std::move(l));
   }

@@ -124,6 +124,41 @@ TEST(GltfCrafted, WeightsOffByMoreThanATenthOfAPercentAreRenormalized) {
   EXPECT_NE(r.value().warnings[0].find("2 vertices' weights did not sum to 1; renormalized"), std::string::npos);
 }
 
+// A spot as Blender exports one with Blend 0, and one with the angles the
+// wrong way round: warned and clamped, the file loads. A cone past a
+// half-turn stays an error.
+CraftedGltf spot_scene(double inner, double outer) {
+  CraftedGltf g;
+  g.add_triangle_mesh(kTriangle);
+  g.json["extensionsUsed"] = {"KHR_lights_punctual"};
+  g.json["extensions"]["KHR_lights_punctual"]["lights"] = {
+      {{"type", "spot"}, {"name", "Spot"}, {"spot", {{"innerConeAngle", inner}, {"outerConeAngle", outer}}}}};
+  g.json["nodes"].push_back({{"name", "lamp"}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  g.json["scenes"][0]["nodes"].push_back(1);
+  return g;
+}
+
+TEST(GltfCrafted, ASpotWhoseInnerConeIsNotInsideItsOuterConeIsClampedWithAWarning) {
+  for (const double inner : {0.5, 0.6}) {
+    const auto r = spot_scene(inner, 0.5).load();
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r.value().lights.size(), 1u);
+    const PunctualLight& spot = r.value().lights[0];
+    EXPECT_FLOAT_EQ(spot.outer_cone, 0.5f) << "the authored cone is kept";
+    EXPECT_LT(spot.inner_cone, spot.outer_cone);
+    EXPECT_GT(spot.inner_cone, 0.498f) << "a hard edge";
+    ASSERT_EQ(r.value().warnings.size(), 1u);
+    EXPECT_NE(r.value().warnings[0].find("test.gltf: extensions.KHR_lights_punctual.lights[0].spot: innerConeAngle"),
+              std::string::npos)
+        << r.value().warnings[0];
+  }
+  const auto fine = spot_scene(0.25, 0.5).load();
+  ASSERT_TRUE(fine.ok()) << fine.error().message;
+  EXPECT_TRUE(fine.value().warnings.empty());
+  EXPECT_FLOAT_EQ(fine.value().lights[0].inner_cone, 0.25f);
+  EXPECT_FALSE(spot_scene(0.25, 2.0).load().ok()) << "outerConeAngle past pi/2";
+}
+
 TEST(GltfCrafted, UnsupportedRequiredExtensionIsRejected) {
   const std::string gltf = R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_draco_mesh_compression"]})";
   EXPECT_EQ(rejected(load_text(gltf)),

@@ -30,12 +30,6 @@ float axis(const InputState& input, Key negative, Key positive) {
   return (input.held_key(positive) ? 1.0f : 0.0f) - (input.held_key(negative) ? 1.0f : 0.0f);
 }
 
-// The light shines along its local -Z: yaw about +y, then pitch about x.
-glm::quat light_orientation(const LightControls& light) {
-  return glm::angleAxis(glm::radians(light.yaw_degrees), glm::vec3(0.0f, 1.0f, 0.0f)) *
-         glm::angleAxis(glm::radians(light.pitch_degrees), glm::vec3(1.0f, 0.0f, 0.0f));
-}
-
 // The settings the controls show, as `settings` has them.
 void show_settings(DemoControls& controls, const render::ShadowSettings& settings) {
   controls.technique = settings.technique;
@@ -59,6 +53,12 @@ render::ShadowSettings settings_with(const render::ShadowSettings& current, cons
 }
 
 }  // namespace
+
+// The light shines along its local -Z: yaw about +y, then pitch about x.
+glm::quat light_orientation(const LightControls& light) {
+  return glm::angleAxis(glm::radians(light.yaw_degrees), glm::vec3(0.0f, 1.0f, 0.0f)) *
+         glm::angleAxis(glm::radians(light.pitch_degrees), glm::vec3(1.0f, 0.0f, 0.0f));
+}
 
 std::string_view key_name(Key key) { return kKeyNames[static_cast<size_t>(key)]; }
 

@@ -55,6 +55,9 @@ void update_fly_camera(FlyCamera& camera, const InputState& input, float dt_s);
 glm::vec3 fly_forward(const FlyCamera& camera);
 // Held keys that move the light, per frame.
 void update_light(LightControls& light, const InputState& input, float dt_s);
+// The orientation yaw and pitch give (no roll: a file's light keeps its own
+// until the player turns it, apply_controls).
+glm::quat light_orientation(const LightControls& light);
 // A key press (not hold): technique, V, R, LoD, debug views, requests.
 void press_key(DemoControls& controls, Key key, bool shift);
 

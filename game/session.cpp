@@ -26,6 +26,9 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(Device& device, const D
   if (!loop) return loop.error();
   session->loop_ = std::move(loop).value();
   session->controls_ = controls_from_loop(*session->loop_);
+  // What the loop holds counts as applied: the first frame changes only what
+  // the controls change (the file's light keeps its roll about its axis).
+  session->applied_ = session->controls_;
   if (options.lod) session->controls_.lod = *options.lod;
   if (!options.script_path.empty()) {
     auto script = load_script(options.script_path);
@@ -194,7 +197,7 @@ Status DemoSession::reload_scene() {
   controls_.camera = camera;
   controls_.animation_paused = paused;
   controls_.animation_speed = speed;
-  applied_.reset();
+  applied_ = controls_from_loop(*loop_);  // the new file's light keeps its roll
   reload_error_.clear();
   ++reloads_;
   PENUMBRA_INFO("reloaded %s", options_.scene_path.c_str());

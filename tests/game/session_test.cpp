@@ -10,6 +10,8 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
 
 #include "anim/animation_systems.h"
 #include "gpu/testing/gpu_test_fixture.h"
@@ -72,6 +74,39 @@ TEST_F(DemoSessionTest, ControlsReachTheFrame) {
   s.controls().light.center += glm::vec3(0.5f, 0.0f, 0.0f);
   ASSERT_TRUE(frame(s));
   EXPECT_NEAR(s.loop().packet().area.shape.center.x, light_before.x + 0.5f, 1e-5f);
+}
+
+// The file's light keeps its roll about its own axis until the player turns
+// it: the first frame applies only what the controls changed (the controls
+// hold yaw and pitch, which cannot say a roll).
+TEST_F(DemoSessionTest, TheFilesLightKeepsItsRollUntilThePlayerTurnsIt) {
+  const fs::path dir = fs::temp_directory_path() / ("penumbra_roll_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::copy_file(PENUMBRA_CONTENT_DIR "/scene_10k.bin", dir / "scene_10k.bin", fs::copy_options::overwrite_existing);
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(PENUMBRA_CONTENT_DIR "/scene_10k.gltf"));
+  for (nlohmann::json& node : gltf["nodes"]) {
+    if (!node.contains("extras") || !node["extras"].contains("penumbra_area_light")) continue;
+    const auto& r = node["rotation"];
+    const glm::quat file(r[3].get<float>(), r[0].get<float>(), r[1].get<float>(), r[2].get<float>());
+    const glm::quat rolled = file * glm::angleAxis(glm::radians(30.0f), glm::vec3(0.0f, 0.0f, 1.0f));
+    node["rotation"] = {rolled.x, rolled.y, rolled.z, rolled.w};
+  }
+  std::ofstream(dir / "scene.gltf") << gltf.dump();
+  auto session = DemoSession::create(device(), small_options((dir / "scene.gltf").string()), 1, true);
+  ASSERT_TRUE(session) << session.error().message;
+  DemoSession& s = *session.value();
+  const render::AreaLight& light = s.loop().registry().get<render::AreaLight>(s.loop().scene().light);
+  const glm::vec3 authored_u = light.shape.axis_u();
+  const glm::vec3 unrolled_u = (light_orientation(s.controls().light) * glm::vec3(1.0f, 0.0f, 0.0f));
+  ASSERT_LT(glm::dot(authored_u, unrolled_u), 0.95f) << "the file's light is rolled away from what yaw and pitch give";
+  ASSERT_TRUE(frame(s));
+  ASSERT_TRUE(frame(s));
+  EXPECT_GT(glm::dot(s.loop().packet().area.shape.axis_u(), authored_u), 0.9999f) << "the roll is kept";
+  s.controls().light.yaw_degrees += 10.0f;  // the player turns it
+  ASSERT_TRUE(frame(s));
+  const glm::vec3 turned_u = s.loop().packet().area.shape.axis_u();
+  EXPECT_GT(glm::dot(turned_u, light_orientation(s.controls().light) * glm::vec3(1.0f, 0.0f, 0.0f)), 0.9999f);
+  fs::remove_all(dir);
 }
 
 // Requests past the device or the light's limits from the controls (the

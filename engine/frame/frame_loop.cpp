@@ -90,6 +90,7 @@ Status FrameLoop::load_asset_scene() {
   const bool overridden = options_.shadow_settings || options_.shadow_technique;
   if (!overridden)
     for (const std::string& note : light.notes) PENUMBRA_INFO("%s", note.c_str());
+  for (const std::string& warning : light.warnings) PENUMBRA_WARN("%s", warning.c_str());
   if (options_.shadow_settings) light.settings = *options_.shadow_settings;
   if (options_.shadow_technique) light.settings.technique = *options_.shadow_technique;
   if (options_.shadow_views) light.settings.views = *options_.shadow_views;

@@ -256,10 +256,16 @@ std::string_view shadow_technique_name(ShadowTechnique technique) {
 // with the file, the node's key and the limit. The group may be written with
 // an underscore ("vir_density") for tools that keep dots out of names.
 namespace {
-Result<ShadowSettings> file_light_settings(const scene::Asset& asset, const scene::AreaLight& source) {
+// What a light plays with when the file says nothing: the engine's own technique.
+ShadowSettings default_light_settings() {
   ShadowSettings settings;
   settings.technique = ShadowTechnique::Vir;
   settings.slope_bias = 1.5f;
+  return settings;
+}
+
+Result<ShadowSettings> file_light_settings(const scene::Asset& asset, const scene::AreaLight& source) {
+  ShadowSettings settings = default_light_settings();
   for (const scene::AreaLight::ShadowSetting& key : source.shadow_settings) {
     std::string name = key.name;
     if (find_shadow_setting(name) == nullptr && name.starts_with("vir_")) name = "vir." + name.substr(4);
@@ -276,6 +282,17 @@ Result<ShadowSettings> file_light_settings(const scene::Asset& asset, const scen
 Result<SceneAreaLight> area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
                                             const Bounds& scene_bounds) {
   SceneAreaLight result;
+  std::vector<std::string> lights;  // every area light's node, in node order
+  for (const scene::Node& node : asset.nodes)
+    if (node.area_light != scene::kNone)
+      lights.push_back("'" + asset.area_lights.at(static_cast<size_t>(node.area_light)).name + "'");
+  if (lights.size() > 1) {
+    std::string rest;
+    for (size_t i = 1; i < lights.size(); ++i) rest += (i > 1 ? ", " : "") + lights[i];
+    result.warnings.push_back(asset.source_name + ": " + std::to_string(lights.size()) + " area lights; the first, " +
+                              lights[0] + ", lights the scene and casts the shadows, and " + rest +
+                              (lights.size() > 2 ? " are" : " is") + " not used (one area light a scene for now)");
+  }
   for (size_t n = 0; n < asset.nodes.size(); ++n) {
     const scene::Node& node = asset.nodes[n];
     if (node.area_light == scene::kNone) continue;
@@ -299,8 +316,9 @@ Result<SceneAreaLight> area_light_for_asset(const scene::Asset& asset, const std
   const glm::quat down = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
   result.light.shape = {glm::vec3(centre.x, scene_bounds.max.y + 0.5f * size, centre.z), down, 0.1f * size,
                         0.1f * size};
-  result.settings.technique = ShadowTechnique::Pcss;
-  result.notes.push_back(asset.source_name + ": no area light; added one above the scene");
+  result.settings = default_light_settings();
+  result.notes.push_back(asset.source_name + ": no area light; added one above the scene, with the engine's default "
+                         "shadow settings (VIR)");
   return result;
 }
 

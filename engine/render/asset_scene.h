@@ -72,7 +72,8 @@ struct SceneAreaLight {
   AreaLight light;
   ShadowSettings settings;
   bool from_file = false;
-  std::vector<std::string> notes;  // what was substituted, for the log
+  std::vector<std::string> notes;     // what was substituted, for the log
+  std::vector<std::string> warnings;  // what the file has that is not used, naming file and lights
 };
 Result<SceneAreaLight> area_light_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>& world,
                                             const Bounds& scene_bounds);

@@ -128,5 +128,36 @@ TEST(ShadowSettingsSchema, TheFilesShadowKeysGoThroughTheTable) {
             0u);
 }
 
+// A file with two area lights: the first is used and the second named in a
+// warning; a file with none gets a light that plays the engine's technique.
+TEST(ShadowSettingsSchema, ExtraAreaLightsAreNamedAndAFileWithoutOnePlaysVir) {
+  scene::Asset two = asset_with_light({});
+  two.nodes.push_back(two.nodes[0]);
+  two.nodes[1].area_light = 1;
+  two.area_lights.push_back(two.area_lights[0]);
+  two.area_lights[1].name = "fill";
+  const std::vector<glm::mat4> world = {glm::mat4(1.0f), glm::mat4(1.0f)};
+  const Bounds bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
+  auto both = area_light_for_asset(two, world, bounds);
+  ASSERT_TRUE(both.ok()) << both.error().message;
+  ASSERT_EQ(both.value().warnings.size(), 1u);
+  EXPECT_EQ(both.value().warnings[0],
+            "lamp.gltf: 2 area lights; the first, 'lamp', lights the scene and casts the shadows, and 'fill' is not "
+            "used (one area light a scene for now)");
+  auto one = area_light_for_asset(asset_with_light({}), {glm::mat4(1.0f)}, bounds);
+  ASSERT_TRUE(one.ok());
+  EXPECT_TRUE(one.value().warnings.empty());
+
+  scene::Asset none;
+  none.source_name = "bare.gltf";
+  auto fallback = area_light_for_asset(none, {}, bounds);
+  ASSERT_TRUE(fallback.ok()) << fallback.error().message;
+  EXPECT_FALSE(fallback.value().from_file);
+  EXPECT_EQ(fallback.value().settings.technique, ShadowTechnique::Vir) << "not PCSS";
+  EXPECT_EQ(fallback.value().settings.slope_bias, one.value().settings.slope_bias) << "a file light's defaults";
+  ASSERT_EQ(fallback.value().notes.size(), 1u);
+  EXPECT_NE(fallback.value().notes[0].find("bare.gltf: no area light"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace penumbra::render

@@ -14,8 +14,12 @@ namespace penumbra::game {
 namespace {
 
 constexpr float kMargin = 10.0f;  // between the windows and the display's edges
-const ImVec2 kStatsSize{380.0f, 520.0f};
+// Compact at first (about 11 % of a 960x540 display with the controls
+// collapsed to their title bar); a window grows to kOpenHeight while one of
+// its sections is open.
+const ImVec2 kStatsSize{380.0f, 140.0f};
 const ImVec2 kControlsSize{330.0f, 520.0f};
+constexpr float kOpenHeight = 520.0f;
 const ImVec4 kErrorRed{1.0f, 0.35f, 0.3f, 1.0f};
 
 // Both axes of the size given, so a new window shows on its first frame:
@@ -26,6 +30,13 @@ void place_next_window(ImVec2 position, ImVec2 pivot, ImVec2 size, const WindowL
   ImGui::SetNextWindowPos(position, when, pivot);
   ImGui::SetNextWindowSize(size, when);
   ImGui::SetNextWindowBgAlpha(0.85f);
+}
+
+// The current window at its compact height, or taller while a section is
+// open (from the next frame: ImGui applies a size set inside a window then).
+void fit_height(bool open, const WindowLayout& layout) {
+  const float height = open ? std::min(kOpenHeight, layout.display_height - 2.0f * kMargin) : kStatsSize.y;
+  if (ImGui::GetWindowHeight() != height) ImGui::SetWindowSize(ImVec2(ImGui::GetWindowWidth(), height));
 }
 
 OverlayRect current_window_rect() {
@@ -41,7 +52,7 @@ void frame_time_graph(const OverlayModel& model) {
   char label[32];
   std::snprintf(label, sizeof(label), "max %.2f ms", slowest);
   ImGui::PlotLines("##frame_ms", model.frame_ms.data(), static_cast<int>(model.frame_ms.size()), 0, label, 0.0f,
-                   slowest * 1.1f, ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
+                   slowest * 1.1f, ImVec2(ImGui::GetContentRegionAvail().x, 40.0f));
 }
 
 // A bar scaled to the largest time of the table, with the figure on it.
@@ -91,7 +102,7 @@ void pass_notes(const char* kind, std::span<const OverlayPassNote> notes) {
   }
 }
 
-void points_memory_and_errors(const OverlayModel& model) {
+void points_and_memory(const OverlayModel& model) {
   if (model.vir) {
     ImGui::Text("VIR points (level %u)", model.point_lod);
     ImGui::Text("  raster meshes %u (%llu triangles) / point meshes %u (%llu)", model.raster_meshes,
@@ -109,11 +120,12 @@ void points_memory_and_errors(const OverlayModel& model) {
                          static_cast<unsigned long long>(model.overflow_points));
   }
   ImGui::Text("transient memory: %.1f MB", model.transient_mb);
-  if (model.validation_errors > 0) {
-    ImGui::TextColored(kErrorRed, "validation errors: %u", model.validation_errors);
-  } else {
-    ImGui::Text("validation errors: 0");
-  }
+  if (model.validation_errors == 0) ImGui::Text("validation errors: 0");
+}
+
+// Shown whatever is open: what went wrong must not hide in a closed section.
+void errors(const OverlayModel& model) {
+  if (model.validation_errors > 0) ImGui::TextColored(kErrorRed, "validation errors: %u", model.validation_errors);
   if (!model.reload_error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kErrorRed);
     ImGui::TextWrapped("%s", model.reload_error.c_str());
@@ -256,11 +268,16 @@ OverlayRect draw_stats_window(const OverlayModel& model, const WindowLayout& lay
   const OverlayRect rect = current_window_rect();
   if (expanded) {
     frame_time_graph(model);
-    pass_time_table(model);
-    pass_notes("culled", model.culled);
-    pass_notes("skipped", model.skipped);
-    ImGui::Separator();
-    points_memory_and_errors(model);
+    errors(model);
+    const bool passes = ImGui::CollapsingHeader("passes");
+    if (passes) {
+      pass_time_table(model);
+      pass_notes("culled", model.culled);
+      pass_notes("skipped", model.skipped);
+    }
+    const bool memory = ImGui::CollapsingHeader("points and memory");
+    if (memory) points_and_memory(model);
+    fit_height(passes || memory, layout);
   }
   ImGui::End();  // even when collapsed: ImGui pairs every Begin with an End
   return rect;
@@ -269,6 +286,7 @@ OverlayRect draw_stats_window(const OverlayModel& model, const WindowLayout& lay
 OverlayRect draw_controls_window(DemoControls& controls, const render::ShadowSettings* settings,
                                  uint32_t& trace_frames, const WindowLayout& layout) {
   place_next_window(ImVec2(layout.display_width - kMargin, kMargin), ImVec2(1.0f, 0.0f), kControlsSize, layout);
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // its title bar until the player opens it
   const bool expanded = ImGui::Begin("controls");
   const OverlayRect rect = current_window_rect();
   if (expanded) {

@@ -226,9 +226,75 @@ TEST_F(OverlayTest, ResizesAndForgottenTargetsLeaveNoValidationErrors) {
   loop->set_overlay({});
 }
 
+// The mouse as GLFW's backend feeds it to ImGui (io.MousePos, io.MouseDown),
+// one build per step: the overlay's own ImGui context is the current one.
+struct OverlayMouse {
+  Overlay& overlay;
+  const OverlayModel& model;
+  DemoControls& controls;
+
+  void build_at(ImVec2 at, bool down, float wheel = 0.0f) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = at;
+    io.MouseDown[0] = down;
+    io.MouseWheel = wheel;
+    overlay.build(model, controls);
+  }
+  // Moves down the controls window until the item `label` is under the mouse
+  // (ImGui's hovered item, by the ID the window gives the label), scrolling
+  // the window when it is not in view; nullopt if it never is.
+  std::optional<ImVec2> find(const char* label) { return find_in(1, label); }
+  // The same in window `index` of window_rects() (0: "frame", 1: "controls").
+  std::optional<ImVec2> find_in(size_t index, const char* label) {
+    const char* name = index == 0 ? "frame" : "controls";
+    const OverlayRect rect = overlay.window_rects()[index];
+    for (int scroll = 0; scroll < 20; ++scroll) {
+      for (float y = rect.y + 2.0f; y < rect.y + rect.height; y += 3.0f) {
+        const ImVec2 at(rect.x + 16.0f, y);  // over a checkbox's box, and any header
+        build_at(at, false);
+        ImGuiWindow* window = ImGui::FindWindowByName(name);
+        if (window && GImGui->HoveredId == window->GetID(label)) return at;
+      }
+      build_at(ImVec2(rect.x + rect.width / 2, rect.y + rect.height / 2), false, -1.0f);  // a notch down
+    }
+    return std::nullopt;
+  }
+  void click(ImVec2 at) {
+    build_at(at, true);
+    build_at(at, false);
+  }
+};
+
+// At first the overlay is compact: the statistics window's first lines and
+// the controls' title bar, under 15 % of a 960x540 display. Opening a section
+// grows its window.
+TEST_F(OverlayTest, StartsCompactAndASectionOpenedGrowsItsWindow) {
+  auto overlay = make_overlay();
+  ASSERT_TRUE(overlay);
+  DemoControls controls;
+  OverlayModel model;
+  model.shadow_settings = render::ShadowSettings{};
+  OverlayMouse mouse{*overlay, model, controls};
+  for (int frame = 0; frame < 2; ++frame) mouse.build_at(ImVec2(-100.0f, -100.0f), false);
+  double covered = 0.0;
+  for (const OverlayRect& r : overlay->window_rects()) covered += double{r.width} * r.height;
+  const double fraction = covered / (double{kWidth} * kHeight);
+  std::printf("overlay covers %.1f %% of %ux%u at first\n", 100.0 * fraction, kWidth, kHeight);
+  EXPECT_LT(fraction, 0.15);
+  const float compact = overlay->window_rects()[0].height;
+  const std::optional<ImVec2> passes = mouse.find_in(0, "passes");
+  ASSERT_TRUE(passes) << "the statistics window's passes section";
+  mouse.click(*passes);
+  for (int frame = 0; frame < 2; ++frame) mouse.build_at(ImVec2(-100.0f, -100.0f), false);
+  EXPECT_GT(overlay->window_rects()[0].height, 2.0f * compact) << "the open section has room";
+}
+
 TEST_F(OverlayTest, BuildingWithoutInputLeavesTheControlsAlone) {
   auto overlay = make_overlay();
   ASSERT_TRUE(overlay);
+  DemoControls first;
+  overlay->build(OverlayModel{}, first);
+  ImGui::SetWindowCollapsed("controls", false);  // its widgets are built from now on
   DemoControls controls;
   controls.debug_view = DebugView::ShadowMap;  // shows the layer slider too
   controls.shadow_map_layer = 3;
@@ -236,6 +302,7 @@ TEST_F(OverlayTest, BuildingWithoutInputLeavesTheControlsAlone) {
   OverlayModel model;
   model.shadow_settings = render::ShadowSettings{};  // the settings panel's widgets too
   for (int frame = 0; frame < 3; ++frame) overlay->build(model, controls);
+  ASSERT_GT(overlay->window_rects()[1].height, 100.0f) << "the controls window is open";
   EXPECT_TRUE(controls.shadow_assignments.empty());
   EXPECT_EQ(controls.technique, before.technique);
   EXPECT_EQ(controls.views, before.views);
@@ -256,42 +323,6 @@ TEST_F(OverlayTest, BuildingWithoutInputLeavesTheControlsAlone) {
   EXPECT_FALSE(overlay->wants_keyboard());
 }
 
-// The mouse as GLFW's backend feeds it to ImGui (io.MousePos, io.MouseDown),
-// one build per step: the overlay's own ImGui context is the current one.
-struct OverlayMouse {
-  Overlay& overlay;
-  const OverlayModel& model;
-  DemoControls& controls;
-
-  void build_at(ImVec2 at, bool down, float wheel = 0.0f) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = at;
-    io.MouseDown[0] = down;
-    io.MouseWheel = wheel;
-    overlay.build(model, controls);
-  }
-  // Moves down the controls window until the item `label` is under the mouse
-  // (ImGui's hovered item, by the ID the window gives the label), scrolling
-  // the window when it is not in view; nullopt if it never is.
-  std::optional<ImVec2> find(const char* label) {
-    const OverlayRect rect = overlay.window_rects()[1];
-    for (int scroll = 0; scroll < 20; ++scroll) {
-      for (float y = rect.y + 2.0f; y < rect.y + rect.height; y += 3.0f) {
-        const ImVec2 at(rect.x + 16.0f, y);  // over a checkbox's box, and any header
-        build_at(at, false);
-        ImGuiWindow* window = ImGui::FindWindowByName("controls");
-        if (window && GImGui->HoveredId == window->GetID(label)) return at;
-      }
-      build_at(ImVec2(rect.x + rect.width / 2, rect.y + rect.height / 2), false, -1.0f);  // a notch down
-    }
-    return std::nullopt;
-  }
-  void click(ImVec2 at) {
-    build_at(at, true);
-    build_at(at, false);
-  }
-};
-
 // The settings panel through the mouse: its header opened, a setting's box
 // ticked, and the edit goes out as the table's "name=value" assignment.
 TEST_F(OverlayTest, ClickingASettingsBoxRequestsItsAssignment) {
@@ -302,6 +333,12 @@ TEST_F(OverlayTest, ClickingASettingsBoxRequestsItsAssignment) {
   model.shadow_settings = render::ShadowSettings{};
   OverlayMouse mouse{*overlay, model, controls};
   mouse.build_at(ImVec2(-100.0f, -100.0f), false);  // lays the windows out
+  // The controls start collapsed to their title bar: its arrow opens them.
+  const std::optional<ImVec2> arrow = mouse.find("#COLLAPSE");
+  ASSERT_TRUE(arrow) << "the controls window's collapse arrow";
+  mouse.click(*arrow);
+  mouse.build_at(ImVec2(-100.0f, -100.0f), false);
+  EXPECT_GT(overlay->window_rects()[1].height, 100.0f) << "the controls opened";
   const auto fields = render::shadow_setting_fields();
   const auto box = std::find_if(fields.begin(), fields.end(),
                                 [](const auto& f) { return f.kind == render::SettingKind::Bool; });

@@ -168,8 +168,14 @@ DemoControls controls_from_loop(render::FrameLoop& loop) {
 Status apply_controls(DemoControls& controls, const std::optional<DemoControls>& applied, render::FrameLoop& loop) {
   ecs::Registry& registry = loop.registry();
   render::Camera& camera = registry.get<render::Camera>(loop.scene().camera);
+  // The file's camera keeps its direction and roll until the player turns it
+  // (the fly camera's yaw and pitch say neither a roll nor straight down).
+  const bool camera_turned = !applied || applied->camera.yaw_radians != controls.camera.yaw_radians ||
+                             applied->camera.pitch_radians != controls.camera.pitch_radians;
+  const glm::vec3 forward = camera_turned ? fly_forward(controls.camera) : camera.target - camera.position;
+  if (camera_turned) camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
   camera.position = controls.camera.position;
-  camera.target = controls.camera.position + fly_forward(controls.camera);
+  camera.target = controls.camera.position + forward;
 
   auto* light = registry.try_get<render::AreaLight>(loop.scene().light);
   // A value typed into the overlay may be anything: the light keeps its place and size.

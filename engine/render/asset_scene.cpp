@@ -174,6 +174,7 @@ Camera camera_for_asset(const scene::Asset& asset, const std::vector<glm::mat4>&
     // glTF cameras look down their local -Z.
     const glm::vec3 forward = glm::normalize(glm::vec3(m * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
     camera.target = camera.position + forward * radius;
+    camera.up = glm::normalize(glm::vec3(m * glm::vec4(0.0f, 1.0f, 0.0f, 0.0f)));  // its roll
     camera.vertical_fov_radians = source.yfov;
     camera.near_plane = source.znear;
     camera.far_plane = source.zfar > 0.0f ? source.zfar : std::max(1000.0f, radius * 8.0f);

@@ -47,6 +47,7 @@ struct Spin {
 struct Camera {
   glm::vec3 position{6.0f, 5.0f, 8.0f};
   glm::vec3 target{0.0f, 0.5f, 0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};      // the image's up (a file camera's roll); need not be square to the view
   float vertical_fov_radians = 0.87f;  // about 50 degrees
   float near_plane = 0.1f;
   float far_plane = 100.0f;

@@ -130,12 +130,12 @@ void extract_frame_packet(ecs::Registry& registry, ecs::CommandBuffer&, const ec
     registry.view<const Camera>().each([&](ecs::Entity, const Camera& camera) {
       packet.world.camera_view_proj = camera_view_projection(
           camera.position, camera.target, camera.vertical_fov_radians, camera.aspect, camera.near_plane,
-          camera.far_plane);
+          camera.far_plane, camera.up);
       packet.world.camera_position = camera.position;
       // The same camera standing at the origin: what the GPU uses.
       packet.uniforms.camera_view_proj =
           camera_view_projection(glm::vec3(0.0f), camera.target - camera.position, camera.vertical_fov_radians,
-                                 camera.aspect, camera.near_plane, camera.far_plane);
+                                 camera.aspect, camera.near_plane, camera.far_plane, camera.up);
       packet.uniforms.camera_position = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     });
     packet.shadows = false;

@@ -8,10 +8,17 @@
 namespace penumbra::render {
 
 glm::mat4 camera_view_projection(const glm::vec3& eye, const glm::vec3& target, float vertical_fov_radians,
-                                 float aspect, float near_plane, float far_plane) {
+                                 float aspect, float near_plane, float far_plane, const glm::vec3& up) {
   glm::mat4 projection = glm::perspectiveRH_ZO(vertical_fov_radians, aspect, near_plane, far_plane);
   projection[1][1] *= -1.0f;
-  return projection * glm::lookAtRH(eye, target, glm::vec3(0.0f, 1.0f, 0.0f));
+  const glm::vec3 forward = glm::normalize(target - eye);
+  glm::vec3 usable_up = up;
+  if (glm::length(glm::cross(forward, glm::normalize(up))) < 1e-4f) {
+    // Straight along the view: the world axis most across it (straight down
+    // or up, -Z: the image's top towards the scene's back).
+    usable_up = std::abs(forward.y) > 0.5f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  }
+  return projection * glm::lookAtRH(eye, target, usable_up);
 }
 
 glm::mat4 directional_light_view_projection(const glm::vec3& direction_to_light, const Bounds& scene_bounds) {

@@ -7,8 +7,12 @@
 
 namespace penumbra::render {
 
+// `up`: the camera's own up (a glTF camera's local +Y: its roll). Where it
+// is (nearly) along the view direction, a world axis across the view takes
+// its place, so a camera looking straight down is not degenerate.
 glm::mat4 camera_view_projection(const glm::vec3& eye, const glm::vec3& target, float vertical_fov_radians,
-                                 float aspect, float near_plane, float far_plane);
+                                 float aspect, float near_plane, float far_plane,
+                                 const glm::vec3& up = glm::vec3(0.0f, 1.0f, 0.0f));
 
 // Orthographic view-projection looking along -direction_to_light that just
 // covers the world-space bounds (a hard shadow map fitted to the receivers).

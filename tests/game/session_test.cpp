@@ -7,6 +7,7 @@
 #include <set>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,67 @@ TEST_F(DemoSessionTest, ControlsReachTheFrame) {
   s.controls().light.center += glm::vec3(0.5f, 0.0f, 0.0f);
   ASSERT_TRUE(frame(s));
   EXPECT_NEAR(s.loop().packet().area.shape.center.x, light_before.x + 0.5f, 1e-5f);
+}
+
+// scene_10k.gltf copied into a temporary folder with `edit` applied to its JSON.
+fs::path edited_scene(const std::string& tag, const std::function<void(nlohmann::json&)>& edit) {
+  const fs::path dir = fs::temp_directory_path() / ("penumbra_" + tag + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::copy_file(PENUMBRA_CONTENT_DIR "/scene_10k.bin", dir / "scene_10k.bin", fs::copy_options::overwrite_existing);
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(PENUMBRA_CONTENT_DIR "/scene_10k.gltf"));
+  edit(gltf);
+  std::ofstream(dir / "scene.gltf") << gltf.dump();
+  return dir / "scene.gltf";
+}
+
+glm::quat rotation_of(const nlohmann::json& node) {
+  const auto& r = node["rotation"];
+  return glm::quat(r[3].get<float>(), r[0].get<float>(), r[1].get<float>(), r[2].get<float>());
+}
+void set_rotation(nlohmann::json& node, const glm::quat& q) { node["rotation"] = {q.x, q.y, q.z, q.w}; }
+
+// The file's camera keeps its roll, and one looking straight down works,
+// until the player turns it.
+TEST_F(DemoSessionTest, TheFilesCameraKeepsItsRollAndMayLookStraightDown) {
+  const glm::quat roll = glm::angleAxis(glm::radians(30.0f), glm::vec3(0.0f, 0.0f, 1.0f));
+  const fs::path rolled = edited_scene("camera_roll", [&](nlohmann::json& gltf) {
+    for (nlohmann::json& node : gltf["nodes"])
+      if (node.contains("camera")) set_rotation(node, rotation_of(node) * roll);
+  });
+  auto session = DemoSession::create(device(), small_options(rolled.string()), 1, true);
+  ASSERT_TRUE(session) << session.error().message;
+  DemoSession& s = *session.value();
+  const render::Camera& camera = s.loop().registry().get<render::Camera>(s.loop().scene().camera);
+  const glm::vec3 authored_up = camera.up;
+  ASSERT_LT(authored_up.y, 0.9f) << "rolled away from the world's up";
+  ASSERT_TRUE(frame(s));
+  ASSERT_TRUE(frame(s));
+  EXPECT_GT(glm::dot(camera.up, authored_up), 0.9999f) << "the roll is kept";
+  // The image's up is the camera's: a point above the target along the
+  // authored up lands straight above the centre on screen.
+  const glm::vec4 clip = s.loop().packet().world.camera_view_proj * glm::vec4(camera.target + 0.5f * authored_up, 1.0f);
+  EXPECT_NEAR(clip.x / clip.w, 0.0f, 1e-3f);
+  EXPECT_LT(clip.y / clip.w, 0.0f) << "Vulkan's y points down: above is negative";
+  s.controls().camera.yaw_radians += 0.1f;  // the player turns it
+  ASSERT_TRUE(frame(s));
+  EXPECT_EQ(camera.up, glm::vec3(0.0f, 1.0f, 0.0f));
+  fs::remove_all(rolled.parent_path());
+
+  const fs::path down = edited_scene("camera_down", [&](nlohmann::json& gltf) {
+    for (nlohmann::json& node : gltf["nodes"])
+      if (node.contains("camera"))
+        set_rotation(node, glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f)));
+  });
+  auto looking_down = DemoSession::create(device(), small_options(down.string()), 1, true);
+  ASSERT_TRUE(looking_down) << looking_down.error().message;
+  ASSERT_TRUE(frame(*looking_down.value()));
+  const glm::mat4& view_proj = looking_down.value()->loop().packet().world.camera_view_proj;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) ASSERT_TRUE(std::isfinite(view_proj[c][r])) << "column " << c << " row " << r;
+  const render::Camera& down_camera =
+      looking_down.value()->loop().registry().get<render::Camera>(looking_down.value()->loop().scene().camera);
+  EXPECT_LT(glm::normalize(down_camera.target - down_camera.position).y, -0.9999f) << "still straight down";
+  fs::remove_all(down.parent_path());
 }
 
 // The file's light keeps its roll about its own axis until the player turns

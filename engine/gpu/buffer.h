@@ -22,13 +22,12 @@ struct Buffer {
 };
 
 // Part of a buffer bound on its own: a piece of the frame's upload ring
-// (fg_vulkan/frame_resources.h) or a whole buffer.
+// (fg_vulkan/frame_resources.h).
 struct BufferRange {
   const Buffer* buffer = nullptr;
   VkDeviceSize offset = 0;
   VkDeviceSize size = 0;  // bytes from offset
 };
-inline BufferRange whole(const Buffer& buffer) { return {&buffer, 0, buffer.size}; }
 
 // The index of a memory type in `type_bits` with all of `required` flags;
 // asserts when there is none (no conformant driver lacks the combinations used here).

@@ -247,7 +247,7 @@ class VirPoints {
                                                                const VirFrame& frame, uint32_t slot,
                                                                const TriangleSources& scene,
                                                                std::vector<TriangleDraw> draws);
-  // The counters, the points, then the working buffers (PointSet::kScratchNames).
+  // In PointSet::buffers() order (PointSet::kBufferNames).
   using SetHandles = std::array<fg::BufferHandle, 8>;
   static constexpr size_t kHashHandle = 5;
   struct GenerationBindings {  // what the generation's passes bind, for one slot

@@ -121,7 +121,7 @@ namespace penumbra::points {
 // transients of each generation: as transients the static set's (9.4 MB at
 // the demo's defaults) were made each time the light started moving and
 // released three frames after it stopped, and the soak's resident-memory
-// peak grew 0.7-4.1 % between its halves (0.5-0.6 % kept; 2 % is its limit).
+// peak grew 1.2-4.1 % between its halves (0.5-0.7 % kept; 2 % is its limit).
 struct VirPoints::PointSet {
   std::string name;          // point_set_name: "static", "dynamic_<character>"
   bool dynamic = false;      // skinned: moves with its character's pose
@@ -141,9 +141,10 @@ struct VirPoints::PointSet {
   uint64_t wanted_deferred = 0;
   bool warned_at_limit = false;  // an overflow no growth can fix has been logged
   Buffer counters, points;
-  std::array<Buffer, 6> scratch;  // the working buffers, in kScratchNames order
-  static constexpr std::array<const char*, 6> kScratchNames = {"candidates", "records", "tiles",
-                                                               "hash",       "pieces",  "deferred"};
+  std::array<Buffer, 6> scratch;  // the working buffers, kBufferNames[2..]
+  // The graph's names of buffers(), after "vir_<set>_".
+  static constexpr std::array<const char*, 8> kBufferNames = {"counters", "points", "candidates", "records",
+                                                              "tiles",    "hash",   "pieces",     "deferred"};
   std::vector<Buffer> readback;  // per slot: the counters after generation
   std::vector<bool> pending;     // per slot: readback holds counters not read yet
   PointSetStats stats;

@@ -61,7 +61,6 @@ struct FrameOutput {
   OverlayRecorder overlay;
 };
 
-
 class Renderer {
  public:
   // `meshes` is the mesh table DrawItem::mesh indexes. A mesh without

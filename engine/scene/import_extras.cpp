@@ -65,23 +65,24 @@ void read_area_light(const ImportContext& ctx, const tinygltf::Value& extras, Ar
   }
 }
 
-// A camera or light of a type the importer does not know stays in its array
-// (indices keep their meaning) but no node uses it.
 // The spec wants innerConeAngle < outerConeAngle, but Blender writes them
 // equal for a spot with Blend 0 (a hard edge), and nothing is unsafe in
 // either order: the cone keeps its outer angle and gets the narrowest falloff
 // the spot formula's cosine difference still resolves in floats.
 void clamp_inner_cone(const ImportContext& ctx, PunctualLight& light, const std::string& where) {
   constexpr float kHardEdge = 1e-3f;  // radians of falloff
+  const float clamped = std::max(0.0f, light.outer_cone - kHardEdge);
   char defect[160];
   std::snprintf(defect, sizeof defect,
                 "innerConeAngle %.6g is not below outerConeAngle %.6g; clamped to %.6g (a hard edge)",
                 static_cast<double>(light.inner_cone), static_cast<double>(light.outer_cone),
-                static_cast<double>(std::max(0.0f, light.outer_cone - kHardEdge)));
+                static_cast<double>(clamped));
   ctx.warn(where, defect);
-  light.inner_cone = std::max(0.0f, light.outer_cone - kHardEdge);
+  light.inner_cone = clamped;
 }
 
+// A camera or light of a type the importer does not know stays in its array
+// (indices keep their meaning) but no node uses it.
 void detach(Asset& asset, int Node::*reference, int index) {
   for (Node& node : asset.nodes)
     if (node.*reference == index) node.*reference = kNone;

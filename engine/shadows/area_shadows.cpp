@@ -130,7 +130,6 @@ ShadowPoints AreaShadows::add_points(fg::FrameGraph& graph, const FramePacket& p
   // The slot's previous frame has finished: its layer views can go; its
   // descriptors and uniforms are the backend's, recycled with the slot.
   slot.resources = &frame_resources;
-  slot.arena = frame_resources.descriptors();
   slot.resolve = frame_resources.allocate(sizeof(shader::ResolveUniforms));
   release_layer_views(slot);
   write_views(slot, packet, frame_resources);

@@ -132,7 +132,7 @@ fg::ImageHandle RasterMaps::add_maps(ShadowMapsFrame& frame) {
         vkCmdSetDepthBias(cmd, settings.raster_constant_bias, 0.0f, settings.slope_bias);
         const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slot->views);
         bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
-                         std::span(&write, 1), slot->arena);
+                         std::span(&write, 1), slot->arena());
         if (multiview || layered) {
           // One render pass: each draw broadcast to views 0..V-1 by the
           // driver (multiview), or instance v of each draw to layer v.
@@ -160,7 +160,7 @@ void RasterMaps::record_view(VkCommandBuffer cmd, const ShadowSlotBuffers& slot,
   vkCmdSetDepthBias(cmd, 0.0f, 0.0f, 0.0f);
   const DescriptorWrite write = buffer_descriptor(device_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slot.views);
   bind_descriptors(device_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_layout_, 0, draw_descriptors_,
-                   std::span(&write, 1), slot.arena);
+                   std::span(&write, 1), slot.arena());
   begin_depth_rendering(cmd, target, resolution, 1);
   draw(cmd, draw_layout_, skinned, glm::uvec4(0u), 1, {});
   vkCmdEndRendering(cmd);
@@ -215,7 +215,7 @@ fg::ImageHandle RasterResolve::add_pass(const ShadowFrame& frame, fg::ImageHandl
             image_descriptor(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.image(d.visibility).view, VK_IMAGE_LAYOUT_GENERAL),
             image_descriptor(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maps_view, read, nearest_)};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-        bind_descriptors(*device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, descriptors_, writes, slot->arena);
+        bind_descriptors(*device_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, descriptors_, writes, slot->arena());
         vkCmdDispatch(cmd, (width + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE,
                       (height + PENUMBRA_RESOLVE_GROUP_SIZE - 1) / PENUMBRA_RESOLVE_GROUP_SIZE, 1);
       });

@@ -36,8 +36,9 @@ struct ShadowSlotBuffers {
   BufferRange views;  // the light views in the backend's upload ring (a uniform buffer to the resolves, storage to the raster passes)
   fg_vulkan::UploadSpan resolve;  // shader::ResolveUniforms, in the backend's upload ring
   std::vector<VkImageView> layer_views;  // of this frame's maps, destroyed when the slot comes round again
-  DescriptorArena* arena = nullptr;      // the backend's for this frame (null with push descriptors)
   fg_vulkan::FrameResources* resources = nullptr;  // the slot's upload ring and arena (VulkanBackend::frame_resources)
+  // The backend's descriptor arena for this frame (null with push descriptors).
+  DescriptorArena* arena() const { return resources ? resources->descriptors() : nullptr; }
 };
 
 // One frame of one technique: what its resolve needs ...

@@ -65,14 +65,14 @@ ShadowMapSet VirShadows::add_maps(ShadowMapsFrame& frame, const ShadowPoints& po
   const points::VirPoints::Outputs outputs = vir_->add_splat_passes(frame.graph, vir_frame_of(frame), frame.slot_index,
                                                                     points.vir, frame.slot.views, atomic_raster);
   const HybridRaster::Maps maps =
-      hybrid_->add_pass(frame.graph, outputs.maps, scene, frame.draw, frame.slot.views, frame.slot.arena,
+      hybrid_->add_pass(frame.graph, outputs.maps, scene, frame.draw, frame.slot.views, frame.slot.arena(),
                         static_cast<uint32_t>(area.views.size()), area.settings.resolution, &frame.slot.layer_views);
   ShadowMapSet set;
   set.splatted = true;
   set.maps = maps.points;
   set.raster_depth = maps.raster_depth;
   // What reads the maps whole sees one array with the raster meshes in it.
-  set.whole = hybrid_->merged(frame.graph, maps, frame.slot.arena, resolve_->nearest());
+  set.whole = hybrid_->merged(frame.graph, maps, frame.slot.arena(), resolve_->nearest());
   if (outputs.counts.valid()) set.sampling_view = add_sampling_view(frame, outputs.counts);
   return set;
 }
@@ -96,7 +96,7 @@ fg::ImageHandle VirShadows::add_sampling_view(ShadowMapsFrame& frame, fg::ImageH
         raster_maps_.record_view(ctx.cmd(), *slot, ctx.image(d.depth).view, resolution, draw,
                                  skinned_buffers(d.scene, ctx));
       });
-  return sampling_view_->add_pass(frame.graph, counts, coverage.depth, mode, resolution, slot->arena);
+  return sampling_view_->add_pass(frame.graph, counts, coverage.depth, mode, resolution, slot->arena());
 }
 
 fg::ImageHandle VirShadows::add_resolve(const ShadowFrame& frame, fg::ImageHandle depth, const ShadowMapSet& maps) {
@@ -107,7 +107,7 @@ fg::ImageHandle VirShadows::add_resolve(const ShadowFrame& frame, fg::ImageHandl
   in.views = frame.slot.views;
   in.view_count = frame.packet.area.views.size();
   in.uniforms = frame.slot.resolve;
-  in.arena = frame.slot.arena;
+  in.arena = frame.slot.arena();
   in.width = frame.width;
   in.height = frame.height;
   return resolve_->add_passes(frame.graph, in, frame.packet.area.settings.vir);

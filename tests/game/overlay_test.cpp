@@ -263,6 +263,21 @@ struct OverlayMouse {
     build_at(at, true);
     build_at(at, false);
   }
+  // Builds `frames` frames with the mouse off every window.
+  void away(int frames = 1) {
+    for (int frame = 0; frame < frames; ++frame) build_at(ImVec2(-100.0f, -100.0f), false);
+  }
+};
+
+// What the mouse tests share: controls, a model that shows the settings
+// panel, and the mouse over `overlay`.
+struct MousedOverlay {
+  explicit MousedOverlay(Overlay& overlay) : mouse{overlay, model, controls} {
+    model.shadow_settings = render::ShadowSettings{};
+  }
+  DemoControls controls;
+  OverlayModel model;
+  OverlayMouse mouse;
 };
 
 // At first the overlay is compact: the statistics window's first lines and
@@ -271,11 +286,9 @@ struct OverlayMouse {
 TEST_F(OverlayTest, StartsCompactAndASectionOpenedGrowsItsWindow) {
   auto overlay = make_overlay();
   ASSERT_TRUE(overlay);
-  DemoControls controls;
-  OverlayModel model;
-  model.shadow_settings = render::ShadowSettings{};
-  OverlayMouse mouse{*overlay, model, controls};
-  for (int frame = 0; frame < 2; ++frame) mouse.build_at(ImVec2(-100.0f, -100.0f), false);
+  MousedOverlay moused(*overlay);
+  OverlayMouse& mouse = moused.mouse;
+  mouse.away(2);
   double covered = 0.0;
   for (const OverlayRect& r : overlay->window_rects()) covered += double{r.width} * r.height;
   const double fraction = covered / (double{kWidth} * kHeight);
@@ -285,7 +298,7 @@ TEST_F(OverlayTest, StartsCompactAndASectionOpenedGrowsItsWindow) {
   const std::optional<ImVec2> passes = mouse.find_in(0, "passes");
   ASSERT_TRUE(passes) << "the statistics window's passes section";
   mouse.click(*passes);
-  for (int frame = 0; frame < 2; ++frame) mouse.build_at(ImVec2(-100.0f, -100.0f), false);
+  mouse.away(2);
   EXPECT_GT(overlay->window_rects()[0].height, 2.0f * compact) << "the open section has room";
 }
 
@@ -328,16 +341,16 @@ TEST_F(OverlayTest, BuildingWithoutInputLeavesTheControlsAlone) {
 TEST_F(OverlayTest, ClickingASettingsBoxRequestsItsAssignment) {
   auto overlay = make_overlay();
   ASSERT_TRUE(overlay);
-  DemoControls controls;
-  OverlayModel model;
-  model.shadow_settings = render::ShadowSettings{};
-  OverlayMouse mouse{*overlay, model, controls};
-  mouse.build_at(ImVec2(-100.0f, -100.0f), false);  // lays the windows out
+  MousedOverlay moused(*overlay);
+  OverlayMouse& mouse = moused.mouse;
+  DemoControls& controls = moused.controls;
+  const OverlayModel& model = moused.model;
+  mouse.away();  // lays the windows out
   // The controls start collapsed to their title bar: its arrow opens them.
   const std::optional<ImVec2> arrow = mouse.find("#COLLAPSE");
   ASSERT_TRUE(arrow) << "the controls window's collapse arrow";
   mouse.click(*arrow);
-  mouse.build_at(ImVec2(-100.0f, -100.0f), false);
+  mouse.away();
   EXPECT_GT(overlay->window_rects()[1].height, 100.0f) << "the controls opened";
   const auto fields = render::shadow_setting_fields();
   const auto box = std::find_if(fields.begin(), fields.end(),

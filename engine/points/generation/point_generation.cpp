@@ -50,15 +50,12 @@ std::pair<fg::BufferHandle, fg::BufferHandle> VirPoints::add_generation(fg::Fram
   const VirSettings& vir = frame.vir;
   set.origin = frame.camera_position;
 
-
   SetHandles handles;
   const std::string& set_name = set.name;
-  const std::string prefix = "vir_" + set_name + "_";
-  handles[0] = graph.import_persistent_buffer(prefix + "counters", {set.counters.size}, physical_handle(set.counters));
-  handles[1] = graph.import_persistent_buffer(prefix + "points", {set.points.size}, physical_handle(set.points));
-  for (size_t i = 0; i < set.scratch.size(); ++i)
-    handles[2 + i] = graph.import_persistent_buffer(prefix + PointSet::kScratchNames[i], {set.scratch[i].size},
-                                                    physical_handle(set.scratch[i]));
+  const auto buffers = set.buffers();
+  for (size_t i = 0; i < handles.size(); ++i)
+    handles[i] = graph.import_persistent_buffer("vir_" + set_name + "_" + PointSet::kBufferNames[i],
+                                                {buffers[i]->size}, physical_handle(*buffers[i]));
   const GenerationBindings bindings{&set, write_params(set, frame), frame.resources->descriptors()};
   handles = add_clear_pass(graph, "vir_clear_" + set_name, handles);
   std::vector<SetStage> stages = split_tile_cull(set, slot);

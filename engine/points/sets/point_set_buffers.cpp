@@ -295,7 +295,7 @@ void VirPoints::ensure_buffers(PointSet& set, const VirSettings& vir, uint64_t t
       hash_size * 2 * sizeof(uint32_t),         piece_capacity * piece_bytes,   deferred_capacity * deferred_bytes};
   for (size_t i = 0; i < scratch_bytes.size(); ++i) {
     // The hash is cleared by a transfer (vir_clear_<set>).
-    const bool hash = std::string_view(PointSet::kScratchNames[i]) == "hash";
+    const bool hash = std::string_view(PointSet::kBufferNames[2 + i]) == "hash";
     const VkBufferUsageFlags usage = hash ? storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT : storage;
     set.scratch[i] = create_buffer(device_, scratch_bytes[i], usage, false);
   }

@@ -32,8 +32,9 @@ void place_next_window(ImVec2 position, ImVec2 pivot, ImVec2 size, const WindowL
   ImGui::SetNextWindowBgAlpha(0.85f);
 }
 
-// The current window at its compact height, or taller while a section is
-// open (from the next frame: ImGui applies a size set inside a window then).
+// The current window at its compact height, or taller while `open` (a
+// section open, or errors shown); from the next frame: ImGui applies a size
+// set inside a window then.
 void fit_height(bool open, const WindowLayout& layout) {
   const float height = open ? std::min(kOpenHeight, layout.display_height - 2.0f * kMargin) : kStatsSize.y;
   if (ImGui::GetWindowHeight() != height) ImGui::SetWindowSize(ImVec2(ImGui::GetWindowWidth(), height));
@@ -277,7 +278,9 @@ OverlayRect draw_stats_window(const OverlayModel& model, const WindowLayout& lay
     }
     const bool memory = ImGui::CollapsingHeader("points and memory");
     if (memory) points_and_memory(model);
-    fit_height(passes || memory, layout);
+    // Errors take room of their own: the sections' headers stay in view.
+    const bool has_errors = model.validation_errors > 0 || !model.reload_error.empty();
+    fit_height(passes || memory || has_errors, layout);
   }
   ImGui::End();  // even when collapsed: ImGui pairs every Begin with an End
   return rect;

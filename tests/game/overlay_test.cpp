@@ -302,6 +302,21 @@ TEST_F(OverlayTest, StartsCompactAndASectionOpenedGrowsItsWindow) {
   EXPECT_GT(overlay->window_rects()[0].height, 2.0f * compact) << "the open section has room";
 }
 
+// An error shown in the compact window takes room of its own: the window
+// grows and the sections' headers stay in view below it.
+TEST_F(OverlayTest, AnErrorGrowsTheCompactWindowAndKeepsTheHeadersInView) {
+  auto overlay = make_overlay();
+  ASSERT_TRUE(overlay);
+  MousedOverlay moused(*overlay);
+  moused.mouse.away(2);
+  const float compact = overlay->window_rects()[0].height;
+  moused.model.reload_error = "scene.glb: the file is truncated (expected 1,204 bytes of buffer 0, found 12); the "
+                              "previous scene stays";
+  moused.mouse.away(2);
+  EXPECT_GT(overlay->window_rects()[0].height, compact);
+  EXPECT_TRUE(moused.mouse.find_in(0, "points and memory")) << "the last header is still in view";
+}
+
 TEST_F(OverlayTest, BuildingWithoutInputLeavesTheControlsAlone) {
   auto overlay = make_overlay();
   ASSERT_TRUE(overlay);
